@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.20)
+project(activesurf VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Every dependency comes from Debian packages (see scripts/setup.sh).
+find_package(SUNDIALS 6.4 REQUIRED
+  COMPONENTS ida kinsol nvecserial sunmatrixsparse sunlinsolklu)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(MPI REQUIRED COMPONENTS C)
+find_package(GTest REQUIRED)
+# OpenSubdiv is used only as an independent cross-check of our own Loop evaluation.
+# Debian 12's OpenSubdivConfig.cmake references static archives it does not ship, so the
+# library is located directly.
+find_library(OSD_CPU_LIBRARY osdCPU)
+find_path(OSD_INCLUDE_DIR opensubdiv/bfr/surface.h)
+if(OSD_CPU_LIBRARY AND OSD_INCLUDE_DIR)
+  add_library(activesurf_opensubdiv INTERFACE)
+  target_link_libraries(activesurf_opensubdiv INTERFACE ${OSD_CPU_LIBRARY})
+  target_include_directories(activesurf_opensubdiv SYSTEM INTERFACE ${OSD_INCLUDE_DIR})
+endif()
+# Post-processing uses Debian's interpreter, which has h5py, numpy and matplotlib.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# Warnings on for our own targets only (not for third-party headers).
+add_library(activesurf_warnings INTERFACE)
+target_compile_options(activesurf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+add_subdirectory(lib)
+add_subdirectory(drivers)
+
+enable_testing()
+add_subdirectory(tests)

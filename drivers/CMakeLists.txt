@@ -1,0 +1,2 @@
+add_executable(activesurf-geometry geometry_report.cpp)
+target_link_libraries(activesurf-geometry PRIVATE activesurf_geometry activesurf_io activesurf_warnings)

@@ -1,0 +1,5 @@
+# One target per layer; each links only to the layers below it.
+add_subdirectory(mesh)
+add_subdirectory(subdivision)
+add_subdirectory(geometry)
+add_subdirectory(io)

@@ -1,0 +1,7 @@
+add_library(activesurf_geometry
+  surface_point.cpp
+  surface_integrals.cpp
+  limit_positions.cpp
+  sphere_fit.cpp
+  sphere_convergence.cpp)
+target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE activesurf_warnings)

@@ -1,0 +1,128 @@
+#include "io/config_reader.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+namespace activesurf {
+namespace {
+
+template <typename T>
+const char* type_name() {
+  if constexpr (std::is_same_v<T, bool>) return "a boolean";
+  else if constexpr (std::is_integral_v<T>) return "an integer";
+  else if constexpr (std::is_floating_point_v<T>) return "a number";
+  else if constexpr (std::is_same_v<T, std::string>) return "a string";
+  else return "a list";
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+}  // namespace
+
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best;
+}
+
+ConfigSection::ConfigSection(YAML::Node node, std::string path, std::string file)
+    : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {}
+
+void ConfigSection::fail(const std::string& key, const std::string& message) const {
+  throw ConfigError(file_ + ": " + key_path(key) + ": " + message);
+}
+
+template <typename T>
+T ConfigSection::convert(const std::string& key, const YAML::Node& value) const {
+  constexpr bool is_list = !std::is_arithmetic_v<T> && !std::is_same_v<T, std::string>;
+  if (is_list ? !value.IsSequence() : !value.IsScalar())
+    fail(key, std::string("expected ") + type_name<T>());
+  try {
+    return value.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(key, std::string("expected ") + type_name<T>() + ", got '" +
+                  (value.IsScalar() ? value.Scalar() : std::string("a structure")) + "'");
+  }
+}
+
+template <typename T>
+T ConfigSection::require(const std::string& key) {
+  read_.insert(key);
+  const YAML::Node v = node_[key];
+  if (!v) fail(key, "required value is missing");
+  return convert<T>(key, v);
+}
+
+template <typename T>
+T ConfigSection::get(const std::string& key, const T& fallback) {
+  read_.insert(key);
+  const YAML::Node v = node_[key];
+  return v ? convert<T>(key, v) : fallback;
+}
+
+ConfigSection ConfigSection::section(const std::string& key) {
+  read_.insert(key);
+  const YAML::Node v = node_[key];
+  if (!v) fail(key, "required section is missing");
+  if (!v.IsMap()) fail(key, "expected a mapping of keys to values");
+  return ConfigSection(v, key_path(key), file_);
+}
+
+double ConfigSection::require_positive(const std::string& key) {
+  const double v = require<double>(key);
+  if (!(v > 0)) fail(key, "must be positive, got " + std::to_string(v));
+  return v;
+}
+
+void ConfigSection::finish() const {
+  std::vector<std::string> known(read_.begin(), read_.end());
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (read_.count(key)) continue;
+    const std::string hint = closest_match(key, known);
+    fail(key, "unknown key" + (hint.empty() ? std::string() : " (did you mean '" + key_path(hint) + "'?)"));
+  }
+}
+
+ConfigSection load_config(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file + ": cannot open file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file + ": malformed YAML at line " + std::to_string(e.mark.line + 1) +
+                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(file + ": expected a mapping of keys to values at the top level");
+  return ConfigSection(root, "", file);
+}
+
+template int ConfigSection::require<int>(const std::string&);
+template double ConfigSection::require<double>(const std::string&);
+template bool ConfigSection::require<bool>(const std::string&);
+template std::string ConfigSection::require<std::string>(const std::string&);
+template std::vector<int> ConfigSection::require<std::vector<int>>(const std::string&);
+template std::vector<double> ConfigSection::require<std::vector<double>>(const std::string&);
+template int ConfigSection::get<int>(const std::string&, const int&);
+template double ConfigSection::get<double>(const std::string&, const double&);
+template bool ConfigSection::get<bool>(const std::string&, const bool&);
+template std::string ConfigSection::get<std::string>(const std::string&, const std::string&);
+template std::vector<int> ConfigSection::get<std::vector<int>>(const std::string&, const std::vector<int>&);
+template std::vector<double> ConfigSection::get<std::vector<double>>(const std::string&, const std::vector<double>&);
+
+}  // namespace activesurf

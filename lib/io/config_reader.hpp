@@ -1,0 +1,54 @@
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace activesurf {
+
+// One-line, user-facing configuration error; the message names the file and the key.
+class ConfigError : public std::runtime_error {
+ public:
+  explicit ConfigError(const std::string& what) : std::runtime_error(what) {}
+};
+
+// A validated view of one YAML mapping. Every key must be read (require/get/section)
+// before finish(); finish() rejects any key that was not, with a suggestion for typos.
+// Values are type-checked: a string where a number is expected is an error, not a zero.
+class ConfigSection {
+ public:
+  ConfigSection(YAML::Node node, std::string path, std::string file);
+
+  template <typename T>
+  T require(const std::string& key);
+  template <typename T>
+  T get(const std::string& key, const T& fallback);
+  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  ConfigSection section(const std::string& key);
+
+  // require<double> that also rejects values <= 0 (and NaN).
+  double require_positive(const std::string& key);
+  void finish() const;
+
+  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+ private:
+  template <typename T>
+  T convert(const std::string& key, const YAML::Node& value) const;
+
+  YAML::Node node_;
+  std::string path_, file_;
+  std::set<std::string> read_;
+};
+
+// Parses `file`; throws ConfigError naming the file and line on malformed YAML, and if the
+// document is not a mapping.
+ConfigSection load_config(const std::string& file);
+
+// The closest of `candidates` to `word` by edit distance, or "" when none is close.
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace activesurf

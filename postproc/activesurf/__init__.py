@@ -1,0 +1,1 @@
+"""Post-processing for activesurf output (h5py, numpy, matplotlib)."""

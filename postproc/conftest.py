@@ -1,0 +1,5 @@
+# Lets pytest import the `activesurf` package from this folder without installation.
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))

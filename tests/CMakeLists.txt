@@ -1,0 +1,35 @@
+include(GoogleTest)
+
+function(activesurf_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE activesurf_geometry activesurf_io GTest::gtest_main activesurf_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+activesurf_test(test_mesh
+  unit/mesh/test_triangle_mesh.cpp
+  unit/mesh/test_mesh_validation.cpp
+  unit/mesh/test_mesh_quality.cpp)
+activesurf_test(test_subdivision
+  unit/subdivision/test_quadrature.cpp
+  unit/subdivision/test_box_spline.cpp
+  unit/subdivision/test_loop_patch.cpp)
+activesurf_test(test_geometry
+  unit/geometry/test_surface_point.cpp
+  verification/test_sphere_convergence.cpp)
+activesurf_test(test_io unit/io/test_config_reader.cpp)
+
+
+add_subdirectory(benchmarks)
+
+# Python post-processing tests run under ctest too.
+add_test(NAME python_postproc
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q ${PROJECT_SOURCE_DIR}/postproc/tests
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_postproc PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# Driver behaviour on bad input: a one-line error and a non-zero exit.
+add_test(NAME driver_geometry_bad_input
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_bad_input.py
+          $<TARGET_FILE:activesurf-geometry>)

@@ -1,0 +1,63 @@
+#include <gtest/gtest.h>
+
+#include "mesh/icosphere.hpp"
+
+using namespace activesurf;
+
+TEST(Icosphere, VertexEdgeTriangleCountsFollowTheRefinementLaw) {
+  for (int level = 0; level <= 4; ++level) {
+    const ControlMesh ico = make_icosphere(level);
+    const int p = 1 << (2 * level);  // 4^level
+    EXPECT_EQ(ico.mesh.num_vertices(), 10 * p + 2);
+    EXPECT_EQ(ico.mesh.num_triangles(), 20 * p);
+    EXPECT_EQ(static_cast<int>(ico.mesh.edges().size()), 30 * p);
+    int irregular = 0;
+    for (int v = 0; v < ico.mesh.num_vertices(); ++v) {
+      if (!ico.mesh.is_regular(v)) {
+        ++irregular;
+        EXPECT_EQ(ico.mesh.valence(v), 5);
+      }
+      EXPECT_NEAR(ico.positions.col(v).norm(), 1.0, 1e-14);
+    }
+    EXPECT_EQ(irregular, 12);
+  }
+}
+
+TEST(Icosphere, TrianglesAreCounterClockwiseSeenFromOutside) {
+  const ControlMesh ico = make_icosphere(2);
+  for (const auto& t : ico.mesh.triangles()) {
+    const Eigen::Vector3d a = ico.positions.col(t[0]), b = ico.positions.col(t[1]),
+                          c = ico.positions.col(t[2]);
+    EXPECT_GT((b - a).cross(c - a).dot(a + b + c), 0.0);
+  }
+}
+
+TEST(TriangleMesh, OneRingsAreOrderedCounterClockwise) {
+  const ControlMesh ico = make_icosphere(2);
+  const auto& m = ico.mesh;
+  for (int v = 0; v < m.num_vertices(); ++v) {
+    const auto ring = m.neighbours(v);
+    const auto tris = m.vertex_triangles(v);
+    ASSERT_EQ(ring.size(), tris.size());
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      // Triangle k is (v, ring[k], ring[k+1]) up to rotation.
+      EXPECT_EQ(m.third_vertex(v, ring[k]), ring[(k + 1) % ring.size()]);
+      const auto& t = m.triangle(tris[k]);
+      EXPECT_NE(std::find(t.begin(), t.end(), v), t.end());
+      EXPECT_NE(std::find(t.begin(), t.end(), ring[k]), t.end());
+    }
+  }
+  EXPECT_EQ(m.third_vertex(0, 0), -1);
+}
+
+TEST(TriangleMesh, EveryEdgeKnowsBothTriangles) {
+  const ControlMesh ico = make_icosphere(1);
+  for (const auto& e : ico.mesh.edges()) {
+    ASSERT_GE(e.t1, 0);
+    for (int t : {e.t0, e.t1}) {
+      const auto& tri = ico.mesh.triangle(t);
+      EXPECT_NE(std::find(tri.begin(), tri.end(), e.v0), tri.end());
+      EXPECT_NE(std::find(tri.begin(), tri.end(), e.v1), tri.end());
+    }
+  }
+}

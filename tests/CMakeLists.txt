@@ -33,3 +33,8 @@ set_tests_properties(python_postproc PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTE
 add_test(NAME driver_geometry_bad_input
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_bad_input.py
           $<TARGET_FILE:activesurf-geometry>)
+
+if(TARGET activesurf_opensubdiv)
+  activesurf_test(test_opensubdiv_crosscheck verification/test_opensubdiv_crosscheck.cpp)
+  target_link_libraries(test_opensubdiv_crosscheck PRIVATE activesurf_opensubdiv)
+endif()

@@ -76,6 +76,24 @@ TEST(LoopPatch, IrregularPatchHasValencePlusSixControlsAndIsLevelIndependent) {
   }
 }
 
+TEST(LoopPatch, DerivativesOnIrregularPatchesMatchFiniteDifferences) {
+  const ControlMesh ico = make_icosphere(2);
+  const LoopPatch patch(ico.mesh, first_element(ico.mesh, false));
+  const double h = 1e-6;
+  for (const auto& s : random_points(10, 17)) {
+    const PatchShape B = patch.evaluate(s);
+    for (int i = 0; i < 2; ++i) {
+      Eigen::Vector2d d = Eigen::Vector2d::Zero();
+      d[i] = h;
+      const PatchShape Bp = patch.evaluate(s + d), Bm = patch.evaluate(s - d);
+      const PatchShape fd = (Bp - Bm) / (2 * h);
+      EXPECT_LT((fd.row(kValue) - B.row(kD1 + i)).cwiseAbs().maxCoeff(), 1e-7);
+      EXPECT_LT((fd.row(kD1) - B.row(i == 0 ? kD11 : kD12)).cwiseAbs().maxCoeff(), 1e-6);
+      EXPECT_LT((fd.row(kD2) - B.row(i == 0 ? kD12 : kD22)).cwiseAbs().maxCoeff(), 1e-6);
+    }
+  }
+}
+
 TEST(LoopPatch, ApproachesLoopsLimitMaskAtAnExtraordinaryVertex) {
   const ControlMesh ico = make_icosphere(1);
   const auto& m = ico.mesh;

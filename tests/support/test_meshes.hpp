@@ -2,6 +2,7 @@
 // Meshes and configurations shared by several tests.
 #include <Eigen/Dense>
 #include <random>
+#include <vector>
 
 #include "geometry/sphere_fit.hpp"
 #include "mesh/icosphere.hpp"
@@ -17,6 +18,18 @@ inline Eigen::Matrix3Xd perturbed_sphere(const ControlMesh& ico, double amplitud
   for (Eigen::Index a = 0; a < X.cols(); ++a)
     for (int k = 0; k < 3; ++k) X(k, a) += d(gen);
   return X;
+}
+
+// Points uniformly distributed in the reference triangle.
+inline std::vector<Eigen::Vector2d> random_points(int n, unsigned seed = 11) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> d(0, 1);
+  std::vector<Eigen::Vector2d> pts;
+  while (static_cast<int>(pts.size()) < n) {
+    Eigen::Vector2d s(d(gen), d(gen));
+    if (s.sum() <= 1) pts.push_back(s);
+  }
+  return pts;
 }
 
 // Element coordinates (s1, s2) of corner k of an element.

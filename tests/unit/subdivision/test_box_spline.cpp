@@ -4,21 +4,12 @@
 #include <random>
 
 #include "subdivision/box_spline.hpp"
+#include "support/test_meshes.hpp"
 
 using namespace activesurf;
+using activesurf::testing::random_points;
 
 namespace {
-std::vector<Eigen::Vector2d> random_points(int n) {
-  std::mt19937 gen(3);
-  std::uniform_real_distribution<double> d(0, 1);
-  std::vector<Eigen::Vector2d> pts;
-  while (static_cast<int>(pts.size()) < n) {
-    Eigen::Vector2d s(d(gen), d(gen));
-    if (s.sum() <= 1) pts.push_back(s);
-  }
-  return pts;
-}
-
 // Planar lattice coordinates (in the lattice basis a1, a2) of the 12 regular-patch
 // vertices, from the adjacency stated in box_spline.hpp: element (3, 6, 7) = (0, a1, a2).
 const int kLattice[12][2] = {{0, -1}, {-1, 0}, {1, -1}, {0, 0}, {-1, 1}, {2, -1},

@@ -10,20 +10,10 @@
 #include "support/test_meshes.hpp"
 
 using namespace activesurf;
+using activesurf::testing::random_points;
 using activesurf::testing::corner_coordinates;
 
 namespace {
-
-std::vector<Eigen::Vector2d> random_points(int n, unsigned seed = 11) {
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> d(0, 1);
-  std::vector<Eigen::Vector2d> pts;
-  while (static_cast<int>(pts.size()) < n) {
-    Eigen::Vector2d s(d(gen), d(gen));
-    if (s.sum() <= 1) pts.push_back(s);
-  }
-  return pts;
-}
 
 int first_element(const TriangleMesh& m, bool regular) {
   for (int t = 0; t < m.num_triangles(); ++t) {

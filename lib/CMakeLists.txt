@@ -2,4 +2,5 @@
 add_subdirectory(mesh)
 add_subdirectory(subdivision)
 add_subdirectory(geometry)
+add_subdirectory(model)
 add_subdirectory(io)

@@ -1,0 +1,3 @@
+add_library(activesurf_model
+  energy_terms.cpp)
+target_link_libraries(activesurf_model PUBLIC activesurf_geometry PRIVATE activesurf_warnings)

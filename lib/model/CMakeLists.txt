@@ -1,3 +1,4 @@
 add_library(activesurf_model
-  energy_terms.cpp)
+  energy_terms.cpp
+  dissipation_terms.cpp)
 target_link_libraries(activesurf_model PUBLIC activesurf_geometry PRIVATE activesurf_warnings)

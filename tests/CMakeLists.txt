@@ -19,7 +19,8 @@ activesurf_test(test_geometry
   unit/geometry/test_surface_point.cpp
   verification/test_sphere_convergence.cpp)
 activesurf_test(test_io unit/io/test_config_reader.cpp)
-activesurf_test(test_model unit/model/test_energy_terms.cpp unit/model/test_dissipation_terms.cpp)
+activesurf_test(test_model unit/model/test_energy_terms.cpp unit/model/test_dissipation_terms.cpp
+  unit/model/test_spherical_harmonics.cpp)
 target_link_libraries(test_model PRIVATE activesurf_model)
 
 

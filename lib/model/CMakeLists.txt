@@ -1,4 +1,5 @@
 add_library(activesurf_model
   energy_terms.cpp
-  dissipation_terms.cpp)
+  dissipation_terms.cpp
+  spherical_harmonics.cpp)
 target_link_libraries(activesurf_model PUBLIC activesurf_geometry PRIVATE activesurf_warnings)

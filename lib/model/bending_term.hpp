@@ -23,8 +23,6 @@ class BendingTerm {
     return 0.5 * kappa_ * d * d * J;
   }
 
-  double element_energy(const BasisTable& table, int e, const Positions& X) const;
-  ElementDerivatives element_derivatives(const BasisTable& table, int e, const Positions& X) const;
 
  private:
   double kappa_, c0_;
@@ -39,8 +37,6 @@ class VolumeTerm {
     return dot(z.x(), cross(z.e1(), z.e2())) / 3.0;
   }
 
-  double element_volume(const BasisTable& table, int e, const Positions& X) const;
-  ElementDerivatives element_derivatives(const BasisTable& table, int e, const Positions& X) const;
 };
 
 }  // namespace activesurf

@@ -6,7 +6,9 @@ namespace activesurf {
 // Dissipation potential R(V; X) = int eta v_ij v^ij dS + int xi/2 |v|^2 dS (DESIGN.md §1), with
 // v = sum V_a B_a and v_ij = (e_i . d_j v + e_j . d_i v) / 2 = (d_t g_ij) / 2. Its derivative
 // dR/dV = M(X) V is the viscous (t_d = 2 eta v^ij, paper Eq. 3-4) plus friction (f_d = -xi v,
-// Eq. 7) part of the residual. Both terms are one density; eta or xi may be zero.
+// Eq. 7) part of the residual. Both terms are one density; eta or xi may be zero. With
+// dissipation_derivatives (element_integrator.hpp) the velocity part of the gradient is the
+// residual M(X) V, the (V, V) Hessian block is M(X) and the (V, X) block d(M(X) V)/dX.
 class DissipationTerm {
  public:
   DissipationTerm(double viscosity, double friction);
@@ -28,13 +30,6 @@ class DissipationTerm {
     const T J = sqrt(J2);
     return (eta_ * contraction + 0.5 * xi_ * dot(z.v(), z.v())) * J;
   }
-
-  // R over one element, and its derivatives with respect to (positions, velocities): the
-  // velocity part of the gradient is the residual M(X) V; the (V, V) block of the Hessian is
-  // M(X) and the (V, X) block is d(M(X) V)/dX at fixed V.
-  double element_dissipation(const BasisTable& table, int e, const Positions& X, const Positions& V) const;
-  ElementDerivatives element_derivatives(const BasisTable& table, int e, const Positions& X,
-                                         const Positions& V) const;
 
  private:
   double eta_, xi_;

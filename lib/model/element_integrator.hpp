@@ -38,17 +38,18 @@ double integrate_element_value(const BasisTable& table, int e, const Positions& 
   return value;
 }
 
-template <int Slots, typename Density>
+// With Hessian = false only the value and gradient are computed (residual evaluations).
+template <int Slots, bool Hessian = true, typename Density>
 ElementDerivatives integrate_element(const BasisTable& table, int e, const Positions& X,
                                      const Positions* V, const Density& density) {
   constexpr int N = 3 * Slots;
-  using T = Taylor2<N>;
+  using T = Jet<N, Hessian>;
   const auto controls = table.controls(e);
   const int K = static_cast<int>(controls.size());
   const int groups = Slots > 6 ? 2 : 1;
   ElementDerivatives out;
   out.gradient = Eigen::VectorXd::Zero(3 * K * groups);
-  out.hessian = Eigen::MatrixXd::Zero(3 * K * groups, 3 * K * groups);
+  if constexpr (Hessian) out.hessian = Eigen::MatrixXd::Zero(3 * K * groups, 3 * K * groups);
   auto dof = [K](int slot, int a) { return (slot < 6 ? 0 : 3 * K) + 3 * a; };
 
   for (int q = 0; q < table.num_points(); ++q) {
@@ -67,19 +68,45 @@ ElementDerivatives integrate_element(const BasisTable& table, int e, const Posit
     for (int a = 0; a < K; ++a)
       for (int s = 0; s < Slots; ++s)
         out.gradient.segment<3>(dof(s, a)) += w * shape(shape_row_of_slot(s), a) * f.g.template segment<3>(3 * s);
-    for (int s = 0; s < Slots; ++s)
-      for (int t = 0; t < Slots; ++t) {
-        const Eigen::Matrix3d block = w * f.h.template block<3, 3>(3 * s, 3 * t);
-        if (block.cwiseAbs().maxCoeff() == 0.0) continue;
-        for (int a = 0; a < K; ++a) {
-          const double sa = shape(shape_row_of_slot(s), a);
-          if (sa == 0.0) continue;
-          for (int b = 0; b < K; ++b)
-            out.hessian.block<3, 3>(dof(s, a), dof(t, b)) += sa * shape(shape_row_of_slot(t), b) * block;
+    if constexpr (Hessian) {
+      for (int s = 0; s < Slots; ++s)
+        for (int t = 0; t < Slots; ++t) {
+          const Eigen::Matrix3d block = w * f.h.template block<3, 3>(3 * s, 3 * t);
+          if (block.cwiseAbs().maxCoeff() == 0.0) continue;
+          for (int a = 0; a < K; ++a) {
+            const double sa = shape(shape_row_of_slot(s), a);
+            if (sa == 0.0) continue;
+            for (int b = 0; b < K; ++b)
+              out.hessian.template block<3, 3>(dof(s, a), dof(t, b)) += sa * shape(shape_row_of_slot(t), b) * block;
+          }
         }
-      }
+    }
   }
   return out;
+}
+
+// The same for a model term object: energies (densities of the configuration, Slots = 6)
+// and dissipation potentials (densities of configuration and velocity, Slots = 9).
+template <typename Term>
+double energy_value(const Term& term, const BasisTable& table, int e, const Positions& X) {
+  return integrate_element_value<6>(table, e, X, nullptr,
+                                    [&term](const auto& z, int el, int q) { return term.density(z, el, q); });
+}
+template <bool Hessian = true, typename Term>
+ElementDerivatives energy_derivatives(const Term& term, const BasisTable& table, int e, const Positions& X) {
+  return integrate_element<6, Hessian>(table, e, X, nullptr,
+                                       [&term](const auto& z, int el, int q) { return term.density(z, el, q); });
+}
+template <typename Term>
+double dissipation_value(const Term& term, const BasisTable& table, int e, const Positions& X, const Positions& V) {
+  return integrate_element_value<9>(table, e, X, &V,
+                                    [&term](const auto& z, int el, int q) { return term.density(z, el, q); });
+}
+template <bool Hessian = true, typename Term>
+ElementDerivatives dissipation_derivatives(const Term& term, const BasisTable& table, int e, const Positions& X,
+                                           const Positions& V) {
+  return integrate_element<9, Hessian>(table, e, X, &V,
+                                       [&term](const auto& z, int el, int q) { return term.density(z, el, q); });
 }
 
 }  // namespace activesurf

@@ -15,35 +15,8 @@ TensionTerm::TensionTerm(const BasisTable& table, std::vector<double> gamma_at_p
     throw std::invalid_argument("TensionTerm: one tension value per quadrature point is required");
 }
 
-double TensionTerm::element_energy(const BasisTable& table, int e, const Positions& X) const {
-  return integrate_element_value<6>(table, e, X, nullptr,
-                                    [this](const auto& z, int el, int q) { return density(z, el, q); });
-}
-ElementDerivatives TensionTerm::element_derivatives(const BasisTable& table, int e, const Positions& X) const {
-  return integrate_element<6>(table, e, X, nullptr,
-                              [this](const auto& z, int el, int q) { return density(z, el, q); });
-}
-
 BendingTerm::BendingTerm(double kappa, double spontaneous_curvature) : kappa_(kappa), c0_(spontaneous_curvature) {
   if (!(kappa >= 0)) throw std::invalid_argument("bending modulus kappa must be >= 0");
-}
-
-double BendingTerm::element_energy(const BasisTable& table, int e, const Positions& X) const {
-  return integrate_element_value<6>(table, e, X, nullptr,
-                                    [this](const auto& z, int el, int q) { return density(z, el, q); });
-}
-ElementDerivatives BendingTerm::element_derivatives(const BasisTable& table, int e, const Positions& X) const {
-  return integrate_element<6>(table, e, X, nullptr,
-                              [this](const auto& z, int el, int q) { return density(z, el, q); });
-}
-
-double VolumeTerm::element_volume(const BasisTable& table, int e, const Positions& X) const {
-  return integrate_element_value<6>(table, e, X, nullptr,
-                                    [this](const auto& z, int el, int q) { return density(z, el, q); });
-}
-ElementDerivatives VolumeTerm::element_derivatives(const BasisTable& table, int e, const Positions& X) const {
-  return integrate_element<6>(table, e, X, nullptr,
-                              [this](const auto& z, int el, int q) { return density(z, el, q); });
 }
 
 }  // namespace activesurf

@@ -1,7 +1,7 @@
 #pragma once
 #include <array>
 
-#include "model/taylor2.hpp"
+#include "model/jet.hpp"
 
 namespace activesurf {
 

@@ -21,8 +21,6 @@ class TensionTerm {
     return gamma_[static_cast<std::size_t>(e) * points_ + q] * sqrt(dot(n, n));
   }
 
-  double element_energy(const BasisTable& table, int e, const Positions& X) const;
-  ElementDerivatives element_derivatives(const BasisTable& table, int e, const Positions& X) const;
 
  private:
   int points_;

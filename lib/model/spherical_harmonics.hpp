@@ -1,0 +1,28 @@
+#pragma once
+#include <Eigen/Dense>
+#include <vector>
+
+namespace activesurf {
+
+// Real spherical harmonics Y_A^a on the unit sphere, orthonormal (int Y_A^a Y_B^b dOmega =
+// delta_AB delta_ab), WITHOUT the Condon-Shortley phase (-1)^a:
+//   a = 0:  Y = N_A0 P_A^0(cos theta)
+//   a > 0:  Y = sqrt(2) N_Aa P_A^a(cos theta) cos(a phi)
+//   a < 0:  Y = sqrt(2) N_A|a| P_A^|a|(cos theta) sin(|a| phi)
+// with N_Aa = sqrt((2A + 1) / (4 pi) (A - a)! / (A + a)!) and P_A^a(x) = (1 - x^2)^{a/2}
+// d^a/dx^a P_A(x) (positive for small theta). theta is measured from +z, phi from +x towards +y.
+struct HarmonicValue {
+  double value = 0;
+  Eigen::Vector3d surface_gradient = Eigen::Vector3d::Zero();  // on the unit sphere, tangent
+};
+
+HarmonicValue real_spherical_harmonic(int A, int a, const Eigen::Vector3d& direction);
+
+// A field sum_{A,a} c_Aa Y_A^a(x / |x|) given by its coefficients.
+struct HarmonicCoefficient {
+  int A, a;
+  double value;
+};
+double evaluate_harmonic_series(const std::vector<HarmonicCoefficient>& series, const Eigen::Vector3d& direction);
+
+}  // namespace activesurf

@@ -1,5 +1,6 @@
 add_library(activesurf_model
   energy_terms.cpp
   dissipation_terms.cpp
-  spherical_harmonics.cpp)
+  spherical_harmonics.cpp
+  sphere_flow_solution.cpp)
 target_link_libraries(activesurf_model PUBLIC activesurf_geometry PRIVATE activesurf_warnings)

@@ -1,0 +1,9 @@
+add_library(activesurf_assembly
+  sparse_pattern.cpp
+  mechanics_system.cpp
+  flow_solve.cpp
+  cell_factory.cpp
+  flow_error.cpp)
+target_link_libraries(activesurf_assembly
+  PUBLIC activesurf_model SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::nvecserial
+  PRIVATE activesurf_warnings)

@@ -1,0 +1,30 @@
+#pragma once
+#include <vector>
+
+#include "assembly/cell_model.hpp"
+#include "model/spherical_harmonics.hpp"
+
+namespace activesurf {
+
+// Physical parameters of one cell (units: any consistent set; the drivers use the paper's
+// nondimensionalisation, docs/units.md).
+struct CellParameters {
+  double tension = 1;                               // uniform gamma, used when the pattern is empty
+  std::vector<HarmonicCoefficient> tension_pattern; // gamma = sum c_Aa Y_A^a / radius on the initial sphere
+  double kappa = 0, spontaneous_curvature = 0;
+  double viscosity = 1, friction = 0;
+  PressureControl pressure;                         // target_volume 0 means "the initial volume"
+  int quadrature_points = 6;
+};
+
+struct SphereCell {
+  CellModel model;
+  Eigen::Matrix3Xd positions;
+};
+
+// A cell whose limit surface is fitted to the sphere |x - centre| = radius on an icosphere
+// of the given level. A tension pattern is sampled at the quadrature points of that initial
+// sphere and then carried with the material points.
+SphereCell make_sphere_cell(int level, double radius, const Eigen::Vector3d& centre, const CellParameters& p);
+
+}  // namespace activesurf

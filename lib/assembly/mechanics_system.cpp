@@ -1,0 +1,160 @@
+#include "assembly/mechanics_system.hpp"
+
+#include <algorithm>
+
+#include "geometry/surface_integrals.hpp"
+
+namespace activesurf {
+namespace {
+
+using ConstMap = Eigen::Map<const Eigen::Matrix3Xd>;
+
+// Couplings of one cell: vertex a couples to every vertex sharing an element patch with it
+// (its first three rings), plus the cell pressure.
+std::vector<std::vector<int>> cell_rows(const CellModel& m, int offset, int pressure_dof) {
+  const int n = m.num_vertices();
+  std::vector<std::vector<int>> vertex_adj(n);
+  for (int e = 0; e < m.table->num_elements(); ++e) {
+    const auto c = m.table->controls(e);
+    for (int a : c) vertex_adj[a].insert(vertex_adj[a].end(), c.begin(), c.end());
+  }
+  std::vector<std::vector<int>> rows(m.num_dofs());
+  for (int a = 0; a < n; ++a) {
+    auto& adj = vertex_adj[a];
+    std::sort(adj.begin(), adj.end());
+    adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+    std::vector<int> cols;
+    cols.reserve(3 * adj.size() + 1);
+    for (int b : adj)
+      for (int l = 0; l < 3; ++l) cols.push_back(offset + 3 * b + l);
+    if (pressure_dof >= 0) cols.push_back(pressure_dof);
+    for (int k = 0; k < 3; ++k) rows[3 * a + k] = cols;
+  }
+  if (pressure_dof >= 0) {
+    auto& prow = rows[3 * n];
+    for (int i = 0; i <= 3 * n; ++i) prow.push_back(offset + i);  // includes the (zero) diagonal
+  }
+  return rows;
+}
+
+}  // namespace
+
+MechanicsSystem::MechanicsSystem(std::vector<CellModel> cells) : cells_(std::move(cells)) {
+  std::vector<std::vector<int>> rows;
+  for (int c = 0; c < num_cells(); ++c) {
+    offsets_.push_back(size_);
+    size_ += cells_[c].num_dofs();
+    auto r = cell_rows(cells_[c], offsets_[c], pressure_dof(c));
+    for (auto& row : r) rows.push_back(std::move(row));
+  }
+  pattern_ = pattern_from_rows(std::move(rows));
+}
+
+int MechanicsSystem::pressure_dof(int c) const {
+  return cells_[c].has_pressure_dof() ? offsets_[c] + 3 * cells_[c].num_vertices() : -1;
+}
+
+std::vector<double> MechanicsSystem::differential_mask() const {
+  std::vector<double> id(size_, 1.0);
+  for (int c = 0; c < num_cells(); ++c)
+    if (pressure_dof(c) >= 0) id[pressure_dof(c)] = 0.0;
+  return id;
+}
+
+void MechanicsSystem::residual(double t, const double* y, const double* ydot, double* F) const {
+  std::fill(F, F + size_, 0.0);
+  for (int c = 0; c < num_cells(); ++c) assemble_cell(c, t, y, ydot, F, 0, 0, nullptr);
+}
+
+void MechanicsSystem::matrix(double t, const double* y, const double* ydot, double alpha, double beta,
+                             double* values) const {
+  std::fill(values, values + pattern_.nnz(), 0.0);
+  for (int c = 0; c < num_cells(); ++c) assemble_cell(c, t, y, ydot, nullptr, alpha, beta, values);
+}
+
+void MechanicsSystem::assemble_cell(int c, double t, const double* y, const double* ydot, double* F,
+                                    double alpha, double beta, double* values) const {
+  const CellModel& m = cells_[c];
+  const int off = offsets_[c], n = m.num_vertices(), pdof = pressure_dof(c);
+  const ConstMap X(y + off, 3, n), V(ydot + off, 3, n);
+  const double P = pdof >= 0 ? y[pdof] : m.pressure.imposed;
+  const VolumeTerm volume_term;
+  const BasisTable& table = *m.table;
+  CsrFiller J(pattern_, values);
+
+  Eigen::VectorXd grad_volume = Eigen::VectorXd::Zero(3 * n);
+  double volume = 0;
+  for (int e = 0; e < table.num_elements(); ++e) {
+    const auto controls = table.controls(e);
+    const int K = static_cast<int>(controls.size());
+    auto dof = [&](int a) { return off + 3 * controls[a]; };
+    if (!values) {
+      const auto dT = energy_derivatives<false>(m.tension, table, e, X);
+      const auto dB = energy_derivatives<false>(m.bending, table, e, X);
+      const auto dV = energy_derivatives<false>(volume_term, table, e, X);
+      const auto dR = dissipation_derivatives<false>(m.dissipation, table, e, X, V);
+      const Eigen::VectorXd r = dR.gradient.tail(3 * K) + dT.gradient + dB.gradient - P * dV.gradient;
+      for (int a = 0; a < K; ++a) {
+        for (int k = 0; k < 3; ++k) F[dof(a) + k] += r[3 * a + k];
+        grad_volume.segment<3>(3 * controls[a]) += dV.gradient.segment<3>(3 * a);
+      }
+      volume += dV.value;
+      continue;
+    }
+    const auto dT = energy_derivatives<true>(m.tension, table, e, X);
+    const auto dB = energy_derivatives<true>(m.bending, table, e, X);
+    const auto dV = energy_derivatives<true>(volume_term, table, e, X);
+    const auto dR = dissipation_derivatives<true>(m.dissipation, table, e, X, V);
+    const Eigen::MatrixXd block =
+        alpha * (dR.hessian.bottomLeftCorner(3 * K, 3 * K) + dT.hessian + dB.hessian - P * dV.hessian) +
+        beta * dR.hessian.bottomRightCorner(3 * K, 3 * K);
+    for (int a = 0; a < K; ++a)
+      for (int b = 0; b < K; ++b)
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) J.add(dof(a) + k, dof(b) + l, block(3 * a + k, 3 * b + l));
+    for (int a = 0; a < K; ++a) grad_volume.segment<3>(3 * controls[a]) += dV.gradient.segment<3>(3 * a);
+    if (pdof < 0) continue;
+    // Row of F_P: d(grad V . Xdot)/dX = Hess V . Xdot, d/dXdot = grad V; column: dF_X/dP = -grad V.
+    Eigen::VectorXd v_local(3 * K);
+    for (int a = 0; a < K; ++a) v_local.segment<3>(3 * a) = V.col(controls[a]);
+    const Eigen::VectorXd prow = alpha * (dV.hessian * v_local) + beta * dV.gradient;
+    for (int a = 0; a < K; ++a)
+      for (int k = 0; k < 3; ++k) {
+        J.add(pdof, dof(a) + k, prow[3 * a + k]);
+        J.add(dof(a) + k, pdof, -dV.gradient[3 * a + k]);
+      }
+  }
+  if (pdof < 0) return;
+  const double tau = m.pressure.tau_volume;
+  if (F) {
+    const Eigen::Map<const Eigen::VectorXd> v(ydot + off, 3 * n);
+    F[pdof] = grad_volume.dot(v) - m.pressure.volume_rate + (volume - m.pressure.V0(t)) / tau;
+  } else {
+    for (int i = 0; i < 3 * n; ++i) J.add(pdof, off + i, alpha * grad_volume[i] / tau);
+  }
+}
+
+double MechanicsSystem::volume(int c, const double* y) const {
+  const CellModel& m = cells_[c];
+  const ConstMap X(y + offsets_[c], 3, m.num_vertices());
+  const VolumeTerm v;
+  double sum = 0;
+  for (int e = 0; e < m.table->num_elements(); ++e) sum += energy_value(v, *m.table, e, X);
+  return sum;
+}
+
+double MechanicsSystem::energy(int c, const double* y) const {
+  const CellModel& m = cells_[c];
+  const ConstMap X(y + offsets_[c], 3, m.num_vertices());
+  double sum = 0;
+  for (int e = 0; e < m.table->num_elements(); ++e)
+    sum += energy_value(m.tension, *m.table, e, X) + energy_value(m.bending, *m.table, e, X);
+  return sum;
+}
+
+double MechanicsSystem::area(int c, const double* y) const {
+  const CellModel& m = cells_[c];
+  return measure_surface(*m.table, ConstMap(y + offsets_[c], 3, m.num_vertices())).area;
+}
+
+}  // namespace activesurf

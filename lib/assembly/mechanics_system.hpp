@@ -1,0 +1,52 @@
+#pragma once
+#include <vector>
+
+#include "assembly/cell_model.hpp"
+#include "assembly/sparse_pattern.hpp"
+
+namespace activesurf {
+
+// The discrete virtual-work equations of all cells as the residual of a DAE (DESIGN.md §2):
+//   F_X = M(X) Xdot + grad E(X) - P grad V(X)                        (3 rows per vertex)
+//   F_P = grad V(X) . Xdot - V0'(t) + (V(X) - V0(t)) / tau_V        (one row per constrained cell)
+// Unknowns y per cell, contiguous: control positions (x, y, z of vertex 0, 1, ...), then the
+// pressure when it is constrained. An imposed pressure enters F_X as a constant.
+class MechanicsSystem {
+ public:
+  explicit MechanicsSystem(std::vector<CellModel> cells);
+
+  int size() const { return size_; }
+  int num_cells() const { return static_cast<int>(cells_.size()); }
+  const CellModel& cell(int c) const { return cells_[c]; }
+  int first_dof(int c) const { return offsets_[c]; }
+  // dofs of the pressure of cell c, or -1 when it is imposed
+  int pressure_dof(int c) const;
+  // Which unknowns are differential (1: positions) or algebraic (0: pressures), for IDASetId.
+  std::vector<double> differential_mask() const;
+  const SparsePattern& pattern() const { return pattern_; }
+
+  // F(t, y, ydot).
+  void residual(double t, const double* y, const double* ydot, double* F) const;
+
+  // The matrix  alpha dF/dX + beta dF/dXdot + dF/dP  in CSR pattern order (values only).
+  //   IDA's Jacobian dF/dy + c_j dF/dydot:        alpha = 1, beta = c_j;
+  //   the velocity system of a given X (d/d(Xdot, P) of F, which is linear in them):
+  //                                               alpha = 0, beta = 1.
+  void matrix(double t, const double* y, const double* ydot, double alpha, double beta, double* values) const;
+
+  // Per-cell observables of a state.
+  double volume(int c, const double* y) const;
+  double energy(int c, const double* y) const;  // tension + bending
+  double area(int c, const double* y) const;
+
+ private:
+  void assemble_cell(int c, double t, const double* y, const double* ydot, double* F, double alpha,
+                     double beta, double* values) const;
+
+  std::vector<CellModel> cells_;
+  std::vector<int> offsets_;
+  int size_ = 0;
+  SparsePattern pattern_;
+};
+
+}  // namespace activesurf

@@ -1,0 +1,100 @@
+// Global residual and Jacobian of the mechanics DAE: the assembled sparse Jacobian against
+// finite differences of the assembled residual, and the Laplace law.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "assembly/cell_factory.hpp"
+#include "assembly/flow_solve.hpp"
+#include "assembly/mechanics_system.hpp"
+
+using namespace activesurf;
+
+namespace {
+
+std::vector<double> state_of(const SphereCell& cell, double pressure) {
+  std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());
+  if (cell.model.has_pressure_dof()) y.push_back(pressure);
+  return y;
+}
+
+// Dense copy of a CSR matrix.
+Eigen::MatrixXd dense(const SparsePattern& p, const std::vector<double>& values) {
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(p.size, p.size);
+  for (int r = 0; r < p.size; ++r)
+    for (auto k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) A(r, p.cols[k]) = values[k];
+  return A;
+}
+
+}  // namespace
+
+TEST(MechanicsSystem, SparseJacobianEqualsFiniteDifferencesOfTheResidual) {
+  CellParameters params;
+  params.tension_pattern = {{0, 0, 2 * std::sqrt(std::numbers::pi)}, {2, 1, 0.4}, {3, -2, 0.3}};
+  params.kappa = 0.2;
+  params.spontaneous_curvature = 0.7;
+  params.viscosity = 1.3;
+  params.friction = 0.6;
+  params.pressure.tau_volume = 0.8;
+  SphereCell cell = make_sphere_cell(1, 1.0, Eigen::Vector3d(0.1, 0.2, -0.3), params);
+  cell.positions += 0.05 * Eigen::Matrix3Xd::Random(3, cell.positions.cols());
+  const MechanicsSystem sys({cell.model});
+  const int n = sys.size();
+  std::vector<double> y = state_of(cell, 1.7), yp(n);
+  for (int i = 0; i < n; ++i) yp[i] = 0.3 * std::sin(1.0 + i);
+  const double t = 0.2, cj = 3.5;
+
+  std::vector<double> values(sys.pattern().nnz());
+  sys.matrix(t, y.data(), yp.data(), 1.0, cj, values.data());
+  const Eigen::MatrixXd J = dense(sys.pattern(), values);
+
+  Eigen::MatrixXd fd(n, n);
+  const double h = 1e-6;
+  std::vector<double> Fp(n), Fm(n), Gp(n), Gm(n);
+  for (int j = 0; j < n; ++j) {
+    auto yj = y, ypj = yp;
+    yj[j] += h;
+    sys.residual(t, yj.data(), yp.data(), Fp.data());
+    yj[j] -= 2 * h;
+    sys.residual(t, yj.data(), yp.data(), Fm.data());
+    ypj[j] += h;
+    sys.residual(t, y.data(), ypj.data(), Gp.data());
+    ypj[j] -= 2 * h;
+    sys.residual(t, y.data(), ypj.data(), Gm.data());
+    for (int i = 0; i < n; ++i) fd(i, j) = (Fp[i] - Fm[i]) / (2 * h) + cj * (Gp[i] - Gm[i]) / (2 * h);
+  }
+  EXPECT_LT((J - fd).norm(), 1e-6 * J.norm());
+  // Every nonzero of the true Jacobian lies in the pattern (no dropped entry).
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (std::abs(fd(i, j)) > 1e-8 * J.norm()) EXPECT_GE(sys.pattern().find(i, j), 0) << i << ", " << j;
+}
+
+TEST(MechanicsSystem, LaplaceLawForAVolumeConstrainedSphereConvergesWithTheMesh) {
+  // Uniform tension, volume constrained: no flow and P = 2 gamma / R - kappa C0 (2/R - C0) / R
+  // (dE/dR = P dV/dR with E = 4 pi R^2 gamma + 2 pi kappa (2 - C0 R)^2; the same uniform
+  // balance as paper Eq. 35).
+  const double gamma = 1.5, R = 1.2, kappa = getenv("K") ? atof(getenv("K")) : 0.3, c0 = 0.8;
+  const double exact = 2 * gamma / R - kappa * c0 * (2 / R - c0) / R;
+  SundialsContext ctx;
+  std::vector<double> err;
+  for (int level = 1; level <= (getenv("L") ? atoi(getenv("L")) : 3); ++level) {
+    CellParameters p;
+    p.tension = gamma;
+    p.kappa = kappa;
+    p.spontaneous_curvature = c0;
+    p.friction = 1.0;
+    const SphereCell cell = make_sphere_cell(level, R, Eigen::Vector3d::Zero(), p);
+    const MechanicsSystem sys({cell.model});
+    const auto flow = solve_instantaneous_flow(sys, 0.0, state_of(cell, 0.0), ctx);
+    const double P = flow.y[sys.pressure_dof(0)];
+    err.push_back(std::abs(P - exact) / exact);
+    double vmax = 0;
+    for (int i = 0; i < 3 * cell.model.num_vertices(); ++i) vmax = std::max(vmax, std::abs(flow.ydot[i]));
+    std::printf("level %d  P = %.8f (exact %.8f, rel err %.2e), max |Xdot| %.2e\n", level, P, exact, err.back(), vmax);
+    EXPECT_LT(vmax, 0.05 * gamma / 1.0);  // only the discretisation error of the sphere drives flow
+  }
+  EXPECT_LT(err.back(), 1e-3);
+  EXPECT_LT(err[2], err[1]);
+  EXPECT_LT(err[1], err[0]);
+}

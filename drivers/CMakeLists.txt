@@ -1,2 +1,6 @@
 add_executable(activesurf-geometry geometry_report.cpp)
 target_link_libraries(activesurf-geometry PRIVATE activesurf_geometry activesurf_io activesurf_warnings)
+
+add_executable(activesurf-flow sphere_flow.cpp)
+target_link_libraries(activesurf-flow PRIVATE activesurf_assembly activesurf_io activesurf_warnings)
+target_compile_definitions(activesurf-flow PRIVATE ACTIVESURF_VERSION="${PROJECT_VERSION}")

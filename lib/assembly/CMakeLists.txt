@@ -3,7 +3,8 @@ add_library(activesurf_assembly
   mechanics_system.cpp
   flow_solve.cpp
   cell_factory.cpp
-  flow_error.cpp)
+  flow_error.cpp
+  sphere_flow_study.cpp)
 target_link_libraries(activesurf_assembly
   PUBLIC activesurf_model SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::nvecserial
   PRIVATE activesurf_warnings)

@@ -82,6 +82,20 @@ ConfigSection ConfigSection::section(const std::string& key) {
   return ConfigSection(v, key_path(key), file_);
 }
 
+std::vector<ConfigSection> ConfigSection::list(const std::string& key) {
+  read_.insert(key);
+  const YAML::Node v = node_[key];
+  if (!v) fail(key, "required list is missing");
+  if (!v.IsSequence()) fail(key, "expected a list");
+  std::vector<ConfigSection> out;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const std::string item = key + "[" + std::to_string(k) + "]";
+    if (!v[k].IsMap()) fail(item, "expected a mapping of keys to values");
+    out.emplace_back(v[k], key_path(item), file_);
+  }
+  return out;
+}
+
 double ConfigSection::require_positive(const std::string& key) {
   const double v = require<double>(key);
   if (!(v > 0)) fail(key, "must be positive, got " + std::to_string(v));

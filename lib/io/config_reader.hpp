@@ -27,6 +27,8 @@ class ConfigSection {
   T get(const std::string& key, const T& fallback);
   bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
   ConfigSection section(const std::string& key);
+  // A required list of mappings; element k is addressed as key[k] in messages.
+  std::vector<ConfigSection> list(const std::string& key);
 
   // require<double> that also rejects values <= 0 (and NaN).
   double require_positive(const std::string& key);

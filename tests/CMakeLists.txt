@@ -34,8 +34,14 @@ set_tests_properties(python_postproc PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTE
 
 # Driver behaviour on bad input: a one-line error and a non-zero exit.
 add_test(NAME driver_geometry_bad_input
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_bad_input.py
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_bad_input.py geometry
           $<TARGET_FILE:activesurf-geometry>)
+add_test(NAME driver_flow_bad_input
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_bad_input.py flow
+          $<TARGET_FILE:activesurf-flow>)
+add_test(NAME driver_flow_end_to_end
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_flow_driver.py
+          $<TARGET_FILE:activesurf-flow> ${PROJECT_SOURCE_DIR}/postproc)
 
 if(TARGET activesurf_opensubdiv)
   activesurf_test(test_opensubdiv_crosscheck verification/test_opensubdiv_crosscheck.cpp)

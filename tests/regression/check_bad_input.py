@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
 """Bad input to a driver gives one clear error line naming the key or file, and exit != 0.
 
-Usage: check_bad_input.py DRIVER
+Usage: check_bad_input.py {geometry|flow} DRIVER
 """
 import os
 import subprocess
 import sys
 import tempfile
 
-CASES = [
+GEOMETRY_CASES = [
     # (yaml text, text the error must contain)
     ("radius: 1\nlevels: [1, 2]\nquadrature_point: 6\n", "quadrature_point: unknown key (did you mean 'quadrature_points'?)"),
     ("radius: one\nlevels: [1]\n", "radius: expected a number"),
@@ -19,12 +19,28 @@ CASES = [
     ("radius: 1\nlevels: [1\n", "malformed YAML at line"),
 ]
 
+FLOW_OK = ("radius: 1\nviscosity: 1\nfriction: 4\npressure: 2\nbending_moduli: [0]\nlevels: [1]\n"
+           "tension_pattern:\n  - {A: 0, a: 0, value: 3.5}\n")
+FLOW_CASES = [
+    (FLOW_OK + "viscosty: 2\n", "viscosty: unknown key (did you mean 'viscosity'?)"),
+    (FLOW_OK.replace("viscosity: 1", "viscosity: fast"), "viscosity: expected a number, got 'fast'"),
+    (FLOW_OK.replace("viscosity: 1", "viscosity: 0"), "viscosity: must be positive"),
+    (FLOW_OK.replace("viscosity: 1", "viscosity: -1"), "viscosity: must be positive"),
+    (FLOW_OK.replace("pressure: 2\n", ""), "pressure: required value is missing"),
+    (FLOW_OK.replace("friction: 4", "friction: -4"), "friction: must be >= 0"),
+    (FLOW_OK.replace("bending_moduli: [0]", "bending_moduli: [-1]"), "bending_moduli: each bending modulus must be >= 0"),
+    (FLOW_OK.replace("{A: 0, a: 0, value: 3.5}", "{A: 1, a: 2, value: 1}"), "tension_pattern[0].a: need 0 <= |a| <= A"),
+    (FLOW_OK.replace("{A: 0, a: 0, value: 3.5}", "{A: 0, a: 0, valeu: 1}"), "tension_pattern[0].value: required value is missing"),
+    (FLOW_OK.replace("levels: [1]", "levels: 1"), "levels: expected a list"),
+]
+
 
 def main():
-    driver = sys.argv[1]
+    cases = {"geometry": GEOMETRY_CASES, "flow": FLOW_CASES}[sys.argv[1]]
+    driver = sys.argv[2]
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
-        for i, (text, expected) in enumerate(CASES):
+        for i, (text, expected) in enumerate(cases):
             path = os.path.join(tmp, f"case{i}.yaml")
             with open(path, "w") as f:
                 f.write(text)
@@ -37,7 +53,7 @@ def main():
         ok = r.returncode != 0 and "missing.yaml: cannot open file" in r.stderr
         print(("ok   " if ok else "FAIL ") + "unreadable file -> " + repr(r.stderr.strip()))
         failures += not ok
-    print(f"{len(CASES) + 1 - failures} passed, {failures} failed")
+    print(f"{len(cases) + 1 - failures} passed, {failures} failed")
     return 1 if failures else 0
 
 

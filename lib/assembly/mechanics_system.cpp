@@ -89,10 +89,10 @@ void MechanicsSystem::assemble_cell(int c, double t, const double* y, const doub
     const int K = static_cast<int>(controls.size());
     auto dof = [&](int a) { return off + 3 * controls[a]; };
     if (!values) {
-      const auto dT = energy_derivatives<false>(m.tension, table, e, X);
-      const auto dB = energy_derivatives<false>(m.bending, table, e, X);
-      const auto dV = energy_derivatives<false>(volume_term, table, e, X);
-      const auto dR = dissipation_derivatives<false>(m.dissipation, table, e, X, V);
+      const auto dT = element_derivatives<false>(m.tension, table, e, X);
+      const auto dB = element_derivatives<false>(m.bending, table, e, X);
+      const auto dV = element_derivatives<false>(volume_term, table, e, X);
+      const auto dR = element_derivatives<false>(m.dissipation, table, e, X, V);
       const Eigen::VectorXd r = dR.gradient.tail(3 * K) + dT.gradient + dB.gradient - P * dV.gradient;
       for (int a = 0; a < K; ++a) {
         for (int k = 0; k < 3; ++k) F[dof(a) + k] += r[3 * a + k];
@@ -101,10 +101,10 @@ void MechanicsSystem::assemble_cell(int c, double t, const double* y, const doub
       volume += dV.value;
       continue;
     }
-    const auto dT = energy_derivatives<true>(m.tension, table, e, X);
-    const auto dB = energy_derivatives<true>(m.bending, table, e, X);
-    const auto dV = energy_derivatives<true>(volume_term, table, e, X);
-    const auto dR = dissipation_derivatives<true>(m.dissipation, table, e, X, V);
+    const auto dT = element_derivatives<true>(m.tension, table, e, X);
+    const auto dB = element_derivatives<true>(m.bending, table, e, X);
+    const auto dV = element_derivatives<true>(volume_term, table, e, X);
+    const auto dR = element_derivatives<true>(m.dissipation, table, e, X, V);
     const Eigen::MatrixXd block =
         alpha * (dR.hessian.bottomLeftCorner(3 * K, 3 * K) + dT.hessian + dB.hessian - P * dV.hessian) +
         beta * dR.hessian.bottomRightCorner(3 * K, 3 * K);
@@ -139,7 +139,7 @@ double MechanicsSystem::volume(int c, const double* y) const {
   const ConstMap X(y + offsets_[c], 3, m.num_vertices());
   const VolumeTerm v;
   double sum = 0;
-  for (int e = 0; e < m.table->num_elements(); ++e) sum += energy_value(v, *m.table, e, X);
+  for (int e = 0; e < m.table->num_elements(); ++e) sum += element_value(v, *m.table, e, X);
   return sum;
 }
 
@@ -148,7 +148,7 @@ double MechanicsSystem::energy(int c, const double* y) const {
   const ConstMap X(y + offsets_[c], 3, m.num_vertices());
   double sum = 0;
   for (int e = 0; e < m.table->num_elements(); ++e)
-    sum += energy_value(m.tension, *m.table, e, X) + energy_value(m.bending, *m.table, e, X);
+    sum += element_value(m.tension, *m.table, e, X) + element_value(m.bending, *m.table, e, X);
   return sum;
 }
 

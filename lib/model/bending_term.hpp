@@ -10,8 +10,10 @@ class BendingTerm {
  public:
   BendingTerm(double kappa, double spontaneous_curvature);
 
+  static constexpr std::array<int, 5> active_slots = {1, 2, 3, 4, 5};  // e_i, d_i e_j
+
   template <typename T>
-  T density(const PointVariables<T, 6>& z, int, int) const {
+  T density(const PointVariables<T>& z, int, int) const {
     using std::sqrt;
     const Vec3<T> m = cross(z.e1(), z.e2());
     const T J = sqrt(dot(m, m));
@@ -32,8 +34,10 @@ class BendingTerm {
 // V(X) = V0 whose multiplier is the pressure (f_e = P n, paper Eq. 6).
 class VolumeTerm {
  public:
+  static constexpr std::array<int, 3> active_slots = {0, 1, 2};  // x, e_i
+
   template <typename T>
-  T density(const PointVariables<T, 6>& z, int, int) const {
+  T density(const PointVariables<T>& z, int, int) const {
     return dot(z.x(), cross(z.e1(), z.e2())) / 3.0;
   }
 

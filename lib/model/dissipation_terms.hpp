@@ -7,14 +7,16 @@ namespace activesurf {
 // v = sum V_a B_a and v_ij = (e_i . d_j v + e_j . d_i v) / 2 = (d_t g_ij) / 2. Its derivative
 // dR/dV = M(X) V is the viscous (t_d = 2 eta v^ij, paper Eq. 3-4) plus friction (f_d = -xi v,
 // Eq. 7) part of the residual. Both terms are one density; eta or xi may be zero. With
-// dissipation_derivatives (element_integrator.hpp) the velocity part of the gradient is the
+// element_derivatives (element_integrator.hpp) the velocity part of the gradient is the
 // residual M(X) V, the (V, V) Hessian block is M(X) and the (V, X) block d(M(X) V)/dX.
 class DissipationTerm {
  public:
   DissipationTerm(double viscosity, double friction);
 
+  static constexpr std::array<int, 5> active_slots = {1, 2, 6, 7, 8};  // e_i, v, d_i v
+
   template <typename T>
-  T density(const PointVariables<T, 9>& z, int, int) const {
+  T density(const PointVariables<T>& z, int, int) const {
     using std::sqrt;
     const Vec3<T> m = cross(z.e1(), z.e2());
     const T J2 = dot(m, m);

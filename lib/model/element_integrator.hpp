@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Dense>
+#include <array>
 
 #include "geometry/surface_point.hpp"
 #include "model/point_variables.hpp"
@@ -8,45 +9,75 @@ namespace activesurf {
 
 // Value, gradient and Hessian of  sum_q (w_q / 2) f(z_q)  over one element with respect to
 // its element dofs: the 3K control positions (x, y, z of each control in table order), then,
-// for velocity-dependent densities (Slots = 9), the 3K control velocities.
+// for velocity-dependent densities, the 3K control velocities.
 struct ElementDerivatives {
   double value = 0;
   Eigen::VectorXd gradient;
   Eigen::MatrixXd hessian;
 };
 
-// The density is called as density(z, e, q) with z a PointVariables<T, Slots>; it returns
-// the integrand per unit parametric area (so it includes |e_1 x e_2| where it integrates
-// over the surface).
-template <int Slots, typename Density>
-double integrate_element_value(const BasisTable& table, int e, const Positions& X,
-                               const Positions* V, const Density& density) {
+// A model term declares the point-variable slots its density reads (point_variables.hpp),
+// e.g. {1, 2} for a density of e_1 and e_2 only; automatic differentiation then runs in
+// 3 * (number of slots) variables instead of all of them, which is where the cost is.
+// Slots >= 6 make the term velocity dependent (a dissipation potential).
+template <typename Term>
+constexpr bool velocity_dependent() {
+  for (int s : Term::active_slots)
+    if (s >= 6) return true;
+  return false;
+}
+
+namespace detail {
+
+template <typename T, std::size_t S>
+PointVariables<T, 9> point_variables(const ShapeView& shape, std::span<const int> controls,
+                                     const std::array<int, S>& slots, const Positions& X, const Positions* V,
+                                     bool seed) {
+  PointVariables<T, 9> z;
+  for (std::size_t i = 0; i < S; ++i) {
+    const int s = slots[i];
+    const Positions& P = s < 6 ? X : *V;
+    Eigen::Vector3d val = Eigen::Vector3d::Zero();
+    for (std::size_t a = 0; a < controls.size(); ++a)
+      val += shape(shape_row_of_slot(s), static_cast<Eigen::Index>(a)) * P.col(controls[a]);
+    for (int k = 0; k < 3; ++k) {
+      if constexpr (std::is_same_v<T, double>) {
+        z.slot[s][k] = val[k];
+      } else {
+        z.slot[s][k] = seed ? T::variable(val[k], static_cast<int>(3 * i) + k) : T(val[k]);
+      }
+    }
+  }
+  return z;
+}
+
+}  // namespace detail
+
+// Element value of a term's density (pass the velocities V for velocity-dependent terms).
+template <typename Term>
+double element_value_impl(const Term& term, const BasisTable& table, int e, const Positions& X,
+                          const Positions* V) {
   const auto controls = table.controls(e);
   double value = 0;
   for (int q = 0; q < table.num_points(); ++q) {
-    const auto shape = table.shape_matrix(e, q);
-    PointVariables<double, Slots> z;
-    for (int s = 0; s < Slots; ++s) {
-      const Positions& P = s < 6 ? X : *V;
-      Eigen::Vector3d val = Eigen::Vector3d::Zero();
-      for (std::size_t a = 0; a < controls.size(); ++a)
-        val += shape(shape_row_of_slot(s), static_cast<Eigen::Index>(a)) * P.col(controls[a]);
-      z.slot[s] = {val[0], val[1], val[2]};
-    }
-    value += 0.5 * table.rule().weights[q] * density(z, e, q);
+    const auto z = detail::point_variables<double>(table.shape_matrix(e, q), controls, Term::active_slots, X, V, false);
+    value += 0.5 * table.rule().weights[q] * term.density(z, e, q);
   }
   return value;
 }
 
-// With Hessian = false only the value and gradient are computed (residual evaluations).
-template <int Slots, bool Hessian = true, typename Density>
-ElementDerivatives integrate_element(const BasisTable& table, int e, const Positions& X,
-                                     const Positions* V, const Density& density) {
-  constexpr int N = 3 * Slots;
-  using T = Jet<N, Hessian>;
+// Element value, gradient and (when Hessian) Hessian of a term, with respect to positions
+// and, for velocity-dependent terms, velocities. With Hessian = false only the value and
+// gradient are computed (residual evaluations).
+template <bool Hessian, typename Term>
+ElementDerivatives element_derivatives_impl(const Term& term, const BasisTable& table, int e, const Positions& X,
+                                            const Positions* V) {
+  constexpr auto slots = Term::active_slots;
+  constexpr int S = static_cast<int>(slots.size());
+  using T = Jet<3 * S, Hessian>;
   const auto controls = table.controls(e);
   const int K = static_cast<int>(controls.size());
-  const int groups = Slots > 6 ? 2 : 1;
+  const int groups = velocity_dependent<Term>() ? 2 : 1;
   ElementDerivatives out;
   out.gradient = Eigen::VectorXd::Zero(3 * K * groups);
   if constexpr (Hessian) out.hessian = Eigen::MatrixXd::Zero(3 * K * groups, 3 * K * groups);
@@ -55,29 +86,26 @@ ElementDerivatives integrate_element(const BasisTable& table, int e, const Posit
   for (int q = 0; q < table.num_points(); ++q) {
     const auto shape = table.shape_matrix(e, q);
     const double w = 0.5 * table.rule().weights[q];
-    PointVariables<T, Slots> z;
-    for (int s = 0; s < Slots; ++s) {
-      const Positions& P = s < 6 ? X : *V;
-      Eigen::Vector3d val = Eigen::Vector3d::Zero();
-      for (int a = 0; a < K; ++a) val += shape(shape_row_of_slot(s), a) * P.col(controls[a]);
-      for (int k = 0; k < 3; ++k) z.slot[s][k] = T::variable(val[k], 3 * s + k);
-    }
-    const T f = density(z, e, q);
+    const auto z = detail::point_variables<T>(shape, controls, slots, X, V, true);
+    const T f = term.density(z, e, q);
     out.value += w * f.v;
-    // z_{3s+k} = sum_a shape(row(s), a) * dof(s, a)_k: the chain rule is a sum over slots.
-    for (int a = 0; a < K; ++a)
-      for (int s = 0; s < Slots; ++s)
-        out.gradient.segment<3>(dof(s, a)) += w * shape(shape_row_of_slot(s), a) * f.g.template segment<3>(3 * s);
+    // z_{3i+k} = sum_a shape(row(slot i), a) * dof(slot i, a)_k: the chain rule is a sum over slots.
+    for (int i = 0; i < S; ++i) {
+      const int row = shape_row_of_slot(slots[i]);
+      const Eigen::Vector3d gi = w * f.g.template segment<3>(3 * i);
+      for (int a = 0; a < K; ++a) out.gradient.template segment<3>(dof(slots[i], a)) += shape(row, a) * gi;
+    }
     if constexpr (Hessian) {
-      for (int s = 0; s < Slots; ++s)
-        for (int t = 0; t < Slots; ++t) {
-          const Eigen::Matrix3d block = w * f.h.template block<3, 3>(3 * s, 3 * t);
+      for (int i = 0; i < S; ++i)
+        for (int j = 0; j < S; ++j) {
+          const Eigen::Matrix3d block = w * f.h.template block<3, 3>(3 * i, 3 * j);
           if (block.cwiseAbs().maxCoeff() == 0.0) continue;
+          const int ri = shape_row_of_slot(slots[i]), rj = shape_row_of_slot(slots[j]);
           for (int a = 0; a < K; ++a) {
-            const double sa = shape(shape_row_of_slot(s), a);
+            const double sa = shape(ri, a);
             if (sa == 0.0) continue;
             for (int b = 0; b < K; ++b)
-              out.hessian.template block<3, 3>(dof(s, a), dof(t, b)) += sa * shape(shape_row_of_slot(t), b) * block;
+              out.hessian.template block<3, 3>(dof(slots[i], a), dof(slots[j], b)) += sa * shape(rj, b) * block;
           }
         }
     }
@@ -85,28 +113,24 @@ ElementDerivatives integrate_element(const BasisTable& table, int e, const Posit
   return out;
 }
 
-// The same for a model term object: energies (densities of the configuration, Slots = 6)
-// and dissipation potentials (densities of configuration and velocity, Slots = 9).
 template <typename Term>
-double energy_value(const Term& term, const BasisTable& table, int e, const Positions& X) {
-  return integrate_element_value<6>(table, e, X, nullptr,
-                                    [&term](const auto& z, int el, int q) { return term.density(z, el, q); });
-}
-template <bool Hessian = true, typename Term>
-ElementDerivatives energy_derivatives(const Term& term, const BasisTable& table, int e, const Positions& X) {
-  return integrate_element<6, Hessian>(table, e, X, nullptr,
-                                       [&term](const auto& z, int el, int q) { return term.density(z, el, q); });
+double element_value(const Term& term, const BasisTable& table, int e, const Positions& X) {
+  static_assert(!velocity_dependent<Term>(), "this term needs the velocities");
+  return element_value_impl(term, table, e, X, nullptr);
 }
 template <typename Term>
-double dissipation_value(const Term& term, const BasisTable& table, int e, const Positions& X, const Positions& V) {
-  return integrate_element_value<9>(table, e, X, &V,
-                                    [&term](const auto& z, int el, int q) { return term.density(z, el, q); });
+double element_value(const Term& term, const BasisTable& table, int e, const Positions& X, const Positions& V) {
+  return element_value_impl(term, table, e, X, &V);
 }
-template <bool Hessian = true, typename Term>
-ElementDerivatives dissipation_derivatives(const Term& term, const BasisTable& table, int e, const Positions& X,
-                                           const Positions& V) {
-  return integrate_element<9, Hessian>(table, e, X, &V,
-                                       [&term](const auto& z, int el, int q) { return term.density(z, el, q); });
+template <bool Hessian, typename Term>
+ElementDerivatives element_derivatives(const Term& term, const BasisTable& table, int e, const Positions& X) {
+  static_assert(!velocity_dependent<Term>(), "this term needs the velocities");
+  return element_derivatives_impl<Hessian>(term, table, e, X, nullptr);
+}
+template <bool Hessian, typename Term>
+ElementDerivatives element_derivatives(const Term& term, const BasisTable& table, int e, const Positions& X,
+                                       const Positions& V) {
+  return element_derivatives_impl<Hessian>(term, table, e, X, &V);
 }
 
 }  // namespace activesurf

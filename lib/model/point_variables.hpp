@@ -23,9 +23,8 @@ Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
 // with the shape rows of box_spline.hpp:
 //   slot 0 x = sum B_a X_a,  1 e_1,  2 e_2,  3 d_1 e_1,  4 d_1 e_2,  5 d_2 e_2,
 //   slot 6 v = sum B_a V_a,  7 d_1 v,  8 d_2 v.
-// With Slots = 6 a density is a function of the configuration only (an energy); with
-// Slots = 9 it may also depend on the velocity (a dissipation potential).
-template <typename T, int Slots>
+// Only the slots a term declares active (element_integrator.hpp) are filled.
+template <typename T, int Slots = 9>
 struct PointVariables {
   std::array<Vec3<T>, Slots> slot;
   const Vec3<T>& x() const { return slot[0]; }

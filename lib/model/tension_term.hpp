@@ -14,8 +14,10 @@ class TensionTerm {
   TensionTerm(const BasisTable& table, double uniform_gamma);
   TensionTerm(const BasisTable& table, std::vector<double> gamma_at_points);
 
+  static constexpr std::array<int, 2> active_slots = {1, 2};  // e_1, e_2
+
   template <typename T>
-  T density(const PointVariables<T, 6>& z, int e, int q) const {
+  T density(const PointVariables<T>& z, int e, int q) const {
     const Vec3<T> n = cross(z.e1(), z.e2());
     using std::sqrt;
     return gamma_[static_cast<std::size_t>(e) * points_ + q] * sqrt(dot(n, n));

@@ -1,3 +1,6 @@
 # Benchmarks print their figures; they are not tests (no timing is ever asserted).
 add_executable(bench_geometry bench_geometry.cpp)
 target_link_libraries(bench_geometry PRIVATE activesurf_geometry activesurf_warnings)
+
+add_executable(bench_assembly bench_assembly.cpp)
+target_link_libraries(bench_assembly PRIVATE activesurf_assembly activesurf_warnings)

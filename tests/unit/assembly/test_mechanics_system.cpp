@@ -70,15 +70,17 @@ TEST(MechanicsSystem, SparseJacobianEqualsFiniteDifferencesOfTheResidual) {
       if (std::abs(fd(i, j)) > 1e-8 * J.norm()) EXPECT_GE(sys.pattern().find(i, j), 0) << i << ", " << j;
 }
 
-TEST(MechanicsSystem, LaplaceLawForAVolumeConstrainedSphereConvergesWithTheMesh) {
-  // Uniform tension, volume constrained: no flow and P = 2 gamma / R - kappa C0 (2/R - C0) / R
-  // (dE/dR = P dV/dR with E = 4 pi R^2 gamma + 2 pi kappa (2 - C0 R)^2; the same uniform
-  // balance as paper Eq. 35).
-  const double gamma = 1.5, R = 1.2, kappa = getenv("K") ? atof(getenv("K")) : 0.3, c0 = 0.8;
+// Uniform tension, volume constrained: P = 2 gamma / R - kappa C0 (2/R - C0) / R
+// (dE/dR = P dV/dR with E = 4 pi R^2 gamma + 2 pi kappa (2 - C0 R)^2; the uniform balance
+// of paper Eq. 35), and no flow but the small spurious flow the discrete sphere's geometric
+// error drives (largest next to the valence-5 vertices, docs/sphere-flow.md).
+std::vector<double> laplace_pressure_errors(double kappa, double c0, int max_level, double* max_speed) {
+  const double gamma = 1.5, R = 1.2;
   const double exact = 2 * gamma / R - kappa * c0 * (2 / R - c0) / R;
   SundialsContext ctx;
   std::vector<double> err;
-  for (int level = 1; level <= (getenv("L") ? atoi(getenv("L")) : 3); ++level) {
+  *max_speed = 0;
+  for (int level = 1; level <= max_level; ++level) {
     CellParameters p;
     p.tension = gamma;
     p.kappa = kappa;
@@ -89,12 +91,23 @@ TEST(MechanicsSystem, LaplaceLawForAVolumeConstrainedSphereConvergesWithTheMesh)
     const auto flow = solve_instantaneous_flow(sys, 0.0, state_of(cell, 0.0), ctx);
     const double P = flow.y[sys.pressure_dof(0)];
     err.push_back(std::abs(P - exact) / exact);
-    double vmax = 0;
-    for (int i = 0; i < 3 * cell.model.num_vertices(); ++i) vmax = std::max(vmax, std::abs(flow.ydot[i]));
-    std::printf("level %d  P = %.8f (exact %.8f, rel err %.2e), max |Xdot| %.2e\n", level, P, exact, err.back(), vmax);
-    EXPECT_LT(vmax, 0.05 * gamma / 1.0);  // only the discretisation error of the sphere drives flow
+    for (int i = 0; i < 3 * cell.model.num_vertices(); ++i) *max_speed = std::max(*max_speed, std::abs(flow.ydot[i]));
+    std::printf("kappa %.1f level %d  P = %.8f (exact %.8f, rel err %.2e)\n", kappa, level, P, exact, err.back());
   }
-  EXPECT_LT(err.back(), 1e-3);
-  EXPECT_LT(err[2], err[1]);
-  EXPECT_LT(err[1], err[0]);
+  return err;
+}
+
+TEST(MechanicsSystem, LaplaceLawWithoutBendingConvergesFast) {
+  double speed = 0;
+  const auto err = laplace_pressure_errors(0.0, 0.0, 3, &speed);
+  EXPECT_LT(err[2], 1e-5);
+  EXPECT_GE(std::log(err[1] / err[2]) / std::log(2.0), 3.0);  // h halves per level
+  EXPECT_LT(speed, 5e-3);  // gamma / eta ~ 1.5: the spurious flow is three orders smaller
+}
+
+TEST(MechanicsSystem, LaplaceLawWithBendingIncludesTheBendingPressure) {
+  double speed = 0;
+  const auto err = laplace_pressure_errors(0.3, 0.8, 3, &speed);
+  EXPECT_LT(err[1], 1e-4);
+  EXPECT_LT(err[2], 1e-4);  // 7 % away if the bending pressure had the wrong sign
 }

@@ -37,8 +37,8 @@ TEST(DissipationTerm, GradientAndAllHessianBlocksMatchFiniteDifferences) {
     const int e = element_of_kind(s.ico.mesh, regular);
     const auto controls = s.table.controls(e);
     const int K = static_cast<int>(controls.size());
-    const ElementDerivatives d = dissipation_derivatives(term, s.table, e, s.X, s.V);
-    EXPECT_NEAR(d.value, dissipation_value(term, s.table, e, s.X, s.V), 1e-13 * d.value);
+    const ElementDerivatives d = element_derivatives<true>(term, s.table, e, s.X, s.V);
+    EXPECT_NEAR(d.value, element_value(term, s.table, e, s.X, s.V), 1e-13 * d.value);
     const double h = 1e-6;
     Eigen::VectorXd fd_grad(6 * K);
     Eigen::MatrixXd fd_hess(6 * K, 6 * K);
@@ -49,9 +49,9 @@ TEST(DissipationTerm, GradientAndAllHessianBlocksMatchFiniteDifferences) {
       auto& minus = i < 3 * K ? Xm : Vm;
       plus(k, controls[a]) += h;
       minus(k, controls[a]) -= h;
-      fd_grad[i] = (dissipation_value(term, s.table, e, Xp, Vp) - dissipation_value(term, s.table, e, Xm, Vm)) / (2 * h);
-      fd_hess.col(i) = (dissipation_derivatives(term, s.table, e, Xp, Vp).gradient -
-                        dissipation_derivatives(term, s.table, e, Xm, Vm).gradient) / (2 * h);
+      fd_grad[i] = (element_value(term, s.table, e, Xp, Vp) - element_value(term, s.table, e, Xm, Vm)) / (2 * h);
+      fd_hess.col(i) = (element_derivatives<true>(term, s.table, e, Xp, Vp).gradient -
+                        element_derivatives<true>(term, s.table, e, Xm, Vm).gradient) / (2 * h);
     }
     EXPECT_LT((fd_grad - d.gradient).norm(), 1e-6 * d.gradient.norm());
     // M = d2R/dV2 and d(M V)/dX, the two blocks the Jacobian uses.
@@ -75,13 +75,13 @@ TEST(DissipationTerm, RigidVelocitiesDissipateOnlyThroughFrictionAndMIsPositiveD
   for (Eigen::Index a = 0; a < s.X.cols(); ++a) rigid.col(a) = u + omega.cross(Eigen::Vector3d(s.X.col(a)));
   double r_visc = 0, r_fric = 0, r_ref = 0;
   for (int e = 0; e < s.table.num_elements(); ++e) {
-    r_visc += dissipation_value(viscous, s.table, e, s.X, rigid);
-    r_fric += dissipation_value(friction, s.table, e, s.X, rigid);
-    r_ref += dissipation_value(viscous, s.table, e, s.X, s.V);
+    r_visc += element_value(viscous, s.table, e, s.X, rigid);
+    r_fric += element_value(friction, s.table, e, s.X, rigid);
+    r_ref += element_value(viscous, s.table, e, s.X, s.V);
   }
   EXPECT_LT(std::abs(r_visc), 1e-13 * r_ref);
   EXPECT_GT(r_fric, 0);
-  const auto d = dissipation_derivatives(both, s.table, element_of_kind(s.ico.mesh, false), s.X, s.V);
+  const auto d = element_derivatives<true>(both, s.table, element_of_kind(s.ico.mesh, false), s.X, s.V);
   const int n = static_cast<int>(d.gradient.size()) / 2;
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(d.hessian.bottomRightCorner(n, n));
   EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);

@@ -37,7 +37,7 @@ void check_derivatives(const Term& term, Energy energy, const char* name) {
   const BasisTable table(ico.mesh, triangle_rule(6));
   for (bool regular : {true, false}) {
     const int e = first_element(ico.mesh, regular);
-    const ElementDerivatives d = energy_derivatives(term, table, e, X);
+    const ElementDerivatives d = element_derivatives<true>(term, table, e, X);
     EXPECT_NEAR(d.value, energy(table, e, X), 1e-14 * std::abs(d.value)) << name;
     const int n = static_cast<int>(d.gradient.size());
     const double h = 1e-6;
@@ -46,14 +46,14 @@ void check_derivatives(const Term& term, Energy energy, const char* name) {
     for (int i = 0; i < n; ++i) {
       const auto Xp = moved(X, table, e, i, h), Xm = moved(X, table, e, i, -h);
       fd_grad[i] = (energy(table, e, Xp) - energy(table, e, Xm)) / (2 * h);
-      fd_hess.col(i) = (energy_derivatives(term, table, e, Xp).gradient -
-                        energy_derivatives(term, table, e, Xm).gradient) / (2 * h);
+      fd_hess.col(i) = (element_derivatives<true>(term, table, e, Xp).gradient -
+                        element_derivatives<true>(term, table, e, Xm).gradient) / (2 * h);
     }
     EXPECT_LT((fd_grad - d.gradient).norm(), 1e-6 * d.gradient.norm()) << name << (regular ? " regular" : " irregular");
     EXPECT_LT((fd_hess - d.hessian).norm(), 1e-6 * d.hessian.norm()) << name << (regular ? " regular" : " irregular");
     EXPECT_LT((d.hessian - d.hessian.transpose()).norm(), 1e-12 * d.hessian.norm()) << name;
     // The first-order (residual-only) path gives the same value and gradient.
-    const ElementDerivatives first = energy_derivatives<false>(term, table, e, X);
+    const ElementDerivatives first = element_derivatives<false>(term, table, e, X);
     EXPECT_LT((first.gradient - d.gradient).norm(), 1e-14 * d.gradient.norm()) << name;
   }
 }
@@ -64,7 +64,7 @@ std::pair<double, Eigen::Matrix3Xd> total(const Term& term, const BasisTable& ta
   double value = 0;
   Eigen::Matrix3Xd force = Eigen::Matrix3Xd::Zero(3, X.cols());
   for (int e = 0; e < table.num_elements(); ++e) {
-    const auto d = energy_derivatives(term, table, e, X);
+    const auto d = element_derivatives<true>(term, table, e, X);
     value += d.value;
     for (std::size_t a = 0; a < table.controls(e).size(); ++a)
       force.col(table.controls(e)[a]) += d.gradient.template segment<3>(3 * a);
@@ -81,17 +81,17 @@ TEST(TensionTerm, ResidualAndJacobianAreExactDerivativesOfTheEnergy) {
   std::vector<double> gamma(table.num_elements() * table.num_points());
   for (std::size_t i = 0; i < gamma.size(); ++i) gamma[i] = 1.0 + 0.3 * std::sin(0.1 * i);
   const TensionTerm term(table, gamma);
-  check_derivatives(term, [&](const BasisTable& t, int e, const Eigen::Matrix3Xd& X) { return energy_value(term, t, e, X); }, "tension");
+  check_derivatives(term, [&](const BasisTable& t, int e, const Eigen::Matrix3Xd& X) { return element_value(term, t, e, X); }, "tension");
 }
 
 TEST(BendingTerm, ResidualAndJacobianAreExactDerivativesOfTheEnergy) {
   const BendingTerm term(0.7, 1.3);
-  check_derivatives(term, [&](const BasisTable& t, int e, const Eigen::Matrix3Xd& X) { return energy_value(term, t, e, X); }, "bending");
+  check_derivatives(term, [&](const BasisTable& t, int e, const Eigen::Matrix3Xd& X) { return element_value(term, t, e, X); }, "bending");
 }
 
 TEST(VolumeTerm, GradientAndHessianAreExactDerivativesOfTheVolume) {
   const VolumeTerm term;
-  check_derivatives(term, [&](const BasisTable& t, int e, const Eigen::Matrix3Xd& X) { return energy_value(term, t, e, X); }, "volume");
+  check_derivatives(term, [&](const BasisTable& t, int e, const Eigen::Matrix3Xd& X) { return element_value(term, t, e, X); }, "volume");
 }
 
 TEST(EnergyTerms, RigidMotionsLeaveEnergiesUnchangedAndForcesBalanced) {
@@ -125,7 +125,7 @@ TEST(BendingTerm, SphereBendingEnergyConvergesToEightPiKappa) {
     const Eigen::Matrix3Xd X = fit_sphere(ico.mesh, ico.positions, 1.7);
     const BasisTable table(ico.mesh, triangle_rule(6));
     double E = 0;
-    for (int e = 0; e < table.num_elements(); ++e) E += energy_value(bending, table, e, X);
+    for (int e = 0; e < table.num_elements(); ++e) E += element_value(bending, table, e, X);
     err.push_back(std::abs(E / (8 * std::numbers::pi * kappa) - 1));
     std::printf("level %d  E/(8 pi kappa) - 1 = %.3e\n", level, err.back());
   }

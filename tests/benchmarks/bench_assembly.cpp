@@ -1,0 +1,73 @@
+// Assembly throughput (residual and Jacobian, one core) and KLU factorisation time of the
+// single-cell mechanics system on fitted spheres.
+// Usage: bench_assembly [min_level max_level [max_factor_level]]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+
+#include "assembly/cell_factory.hpp"
+#include "assembly/flow_solve.hpp"
+
+using namespace activesurf;
+using Clock = std::chrono::steady_clock;
+
+static double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Runs f repeatedly for at least `budget` seconds; returns seconds per call.
+template <typename F>
+double time_per_call(F&& f, double budget = 1.0) {
+  int calls = 0;
+  const auto t0 = Clock::now();
+  double elapsed = 0;
+  do {
+    f();
+    ++calls;
+    elapsed = seconds_since(t0);
+  } while (elapsed < budget);
+  return elapsed / calls;
+}
+
+int main(int argc, char** argv) {
+  const int lo = argc > 2 ? std::atoi(argv[1]) : 3, hi = argc > 2 ? std::atoi(argv[2]) : 6;
+  const int max_factor = argc > 3 ? std::atoi(argv[3]) : 5;
+  SundialsContext ctx;
+  std::printf("%5s %8s %9s %10s %12s %12s %14s %14s %12s %10s\n", "level", "N_v", "dofs", "nnz", "residual[s]",
+              "jacobian[s]", "res qp/s", "jac qp/s", "KLU fact[s]", "solve[s]");
+  for (int level = lo; level <= hi; ++level) {
+    CellParameters p;
+    p.tension_pattern = {{0, 0, 2 * std::sqrt(std::numbers::pi)}, {2, 1, 0.25}, {3, -2, 0.44}};
+    p.kappa = 0.1;
+    p.spontaneous_curvature = 1.0;
+    p.friction = 4.0;
+    const SphereCell cell = make_sphere_cell(level, 1.0, Eigen::Vector3d::Zero(), p);
+    const MechanicsSystem sys({cell.model});
+    const int n = sys.size();
+    std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());
+    y.push_back(1.5);
+    std::vector<double> yp(n, 0.01), F(n), values(sys.pattern().nnz());
+    const double qp = static_cast<double>(cell.model.table->num_elements()) * cell.model.table->num_points();
+    const double t_res = time_per_call([&] { sys.residual(0.0, y.data(), yp.data(), F.data()); });
+    const double t_jac = time_per_call([&] { sys.matrix(0.0, y.data(), yp.data(), 1.0, 10.0, values.data()); });
+    std::printf("%5d %8d %9d %10ld %12.4f %12.4f %14.3e %14.3e", level, cell.model.num_vertices(), n,
+                static_cast<long>(sys.pattern().nnz()), t_res, t_jac, qp / t_res, qp / t_jac);
+    if (level <= max_factor) {
+      VectorHandle x(n, ctx), b(n, ctx);
+      MatrixHandle A(make_sparse_matrix(sys.pattern(), ctx));
+      std::copy(values.begin(), values.end(), SUNSparseMatrix_Data(A.m));
+      LinearSolverHandle ls(SUNLinSol_KLU(x.v, A.m, ctx));
+      SUNLinSolInitialize(ls.s);
+      auto t0 = Clock::now();
+      check_sundials(SUNLinSolSetup(ls.s, A.m), "SUNLinSolSetup");
+      const double t_fact = seconds_since(t0);
+      std::fill(b.data(), b.data() + n, 1.0);
+      t0 = Clock::now();
+      check_sundials(SUNLinSolSolve(ls.s, A.m, x.v, b.v, 0.0), "SUNLinSolSolve");
+      std::printf(" %12.3f %10.4f\n", t_fact, seconds_since(t0));
+    } else {
+      std::printf(" %12s %10s\n", "skipped", "-");
+    }
+    std::fflush(stdout);
+  }
+  return 0;
+}

@@ -83,33 +83,71 @@ ElementDerivatives element_derivatives_impl(const Term& term, const BasisTable& 
   if constexpr (Hessian) out.hessian = Eigen::MatrixXd::Zero(3 * K * groups, 3 * K * groups);
   auto dof = [K](int slot, int a) { return (slot < 6 ? 0 : 3 * K) + 3 * a; };
 
+  // Hessian in Kronecker form: H[(a,k),(b,l)] = sum_ij B_i(a) h[(i,k),(j,l)] B_j(b), with B_i
+  // the shape row of slot i. Per group pair (positions, velocities) and component pair
+  // (k, l) it is the K x K product B_g^T h_kl B_g', accumulated over points, scattered once.
+  // For velocity-dependent terms the (positions, positions) block is not formed: the DAE
+  // Jacobian needs only d2R/dV2 = M and d2R/dVdX (DESIGN.md §2); it stays zero.
+  constexpr int G = velocity_dependent<Term>() ? 2 : 1;
+  constexpr auto group_slots = [] {
+    std::array<std::array<int, S>, 2> idx{};
+    std::array<int, 2> count{};
+    for (int i = 0; i < S; ++i) {
+      const int g = Term::active_slots[i] < 6 ? 0 : 1;
+      idx[g][count[g]++] = i;
+    }
+    return std::pair{idx, count};
+  }();
+  const auto& [gidx, gcount] = group_slots;
+  std::array<std::array<Eigen::MatrixXd, 9>, 4> blocks;
+  std::array<Eigen::MatrixXd, 2> Bg;
+  for (int g = 0; g < G; ++g) Bg[g].resize(gcount[g], K);
+  auto needed = [&](int gi, int gj) { return G == 1 || !(gi == 0 && gj == 0); };
+  if constexpr (Hessian)
+    for (int gi = 0; gi < G; ++gi)
+      for (int gj = 0; gj < G; ++gj)
+        if (needed(gi, gj))
+          for (auto& m : blocks[2 * gi + gj]) m = Eigen::MatrixXd::Zero(K, K);
+
   for (int q = 0; q < table.num_points(); ++q) {
     const auto shape = table.shape_matrix(e, q);
     const double w = 0.5 * table.rule().weights[q];
     const auto z = detail::point_variables<T>(shape, controls, slots, X, V, true);
     const T f = term.density(z, e, q);
     out.value += w * f.v;
-    // z_{3i+k} = sum_a shape(row(slot i), a) * dof(slot i, a)_k: the chain rule is a sum over slots.
+    // z_{3i+k} = sum_a B_i(a) * dof(slot i, a)_k: the chain rule is a sum over slots.
     for (int i = 0; i < S; ++i) {
-      const int row = shape_row_of_slot(slots[i]);
       const Eigen::Vector3d gi = w * f.g.template segment<3>(3 * i);
+      const int row = shape_row_of_slot(slots[i]);
       for (int a = 0; a < K; ++a) out.gradient.template segment<3>(dof(slots[i], a)) += shape(row, a) * gi;
     }
     if constexpr (Hessian) {
-      for (int i = 0; i < S; ++i)
-        for (int j = 0; j < S; ++j) {
-          const Eigen::Matrix3d block = w * f.h.template block<3, 3>(3 * i, 3 * j);
-          if (block.cwiseAbs().maxCoeff() == 0.0) continue;
-          const int ri = shape_row_of_slot(slots[i]), rj = shape_row_of_slot(slots[j]);
-          for (int a = 0; a < K; ++a) {
-            const double sa = shape(ri, a);
-            if (sa == 0.0) continue;
-            for (int b = 0; b < K; ++b)
-              out.hessian.template block<3, 3>(dof(slots[i], a), dof(slots[j], b)) += sa * shape(rj, b) * block;
-          }
+      for (int g = 0; g < G; ++g)
+        for (int m = 0; m < gcount[g]; ++m) Bg[g].row(m) = shape.row(shape_row_of_slot(slots[gidx[g][m]]));
+      for (int gi = 0; gi < G; ++gi)
+        for (int gj = 0; gj < G; ++gj) {
+          if (!needed(gi, gj)) continue;
+          Eigen::MatrixXd hkl(gcount[gi], gcount[gj]);
+          for (int k = 0; k < 3; ++k)
+            for (int l = 0; l < 3; ++l) {
+              for (int m = 0; m < gcount[gi]; ++m)
+                for (int n = 0; n < gcount[gj]; ++n) hkl(m, n) = w * f.h(3 * gidx[gi][m] + k, 3 * gidx[gj][n] + l);
+              blocks[2 * gi + gj][3 * k + l].noalias() += Bg[gi].transpose() * (hkl * Bg[gj]);
+            }
         }
     }
   }
+  if constexpr (Hessian)
+    for (int gi = 0; gi < G; ++gi)
+      for (int gj = 0; gj < G; ++gj) {
+        if (!needed(gi, gj)) continue;
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) {
+            const Eigen::MatrixXd& m = blocks[2 * gi + gj][3 * k + l];
+            for (int a = 0; a < K; ++a)
+              for (int b = 0; b < K; ++b) out.hessian(3 * K * gi + 3 * a + k, 3 * K * gj + 3 * b + l) = m(a, b);
+          }
+      }
   return out;
 }
 

@@ -15,12 +15,14 @@ struct Jet {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = std::conditional_t<Second, Eigen::Matrix<double, N, N>, Eigen::Matrix<double, 1, 1>>;
   static constexpr bool second = Second;
-  double v = 0;
-  Vector g = Vector::Zero();
-  Matrix h = Matrix::Zero();
+  double v;
+  Vector g;
+  Matrix h;
 
-  Jet() = default;
-  Jet(double value) : v(value) {}  // NOLINT: constants mix freely with variables
+  // Uninitialised on purpose: every operation below assigns all members, and the densities'
+  // unused point variables would otherwise cost a zeroed Hessian each.
+  Jet() {}  // NOLINT
+  Jet(double value) : v(value), g(Vector::Zero()), h(Matrix::Zero()) {}  // NOLINT: constants mix freely
   static Jet variable(double value, int index) {
     Jet t(value);
     t.g[index] = 1.0;

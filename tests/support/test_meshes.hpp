@@ -32,6 +32,15 @@ inline std::vector<Eigen::Vector2d> random_points(int n, unsigned seed = 11) {
   return pts;
 }
 
+// The first element whose three corners are all regular (regular = true) or not.
+inline int first_element(const TriangleMesh& m, bool regular) {
+  for (int t = 0; t < m.num_triangles(); ++t) {
+    const auto& tri = m.triangle(t);
+    if ((m.is_regular(tri[0]) && m.is_regular(tri[1]) && m.is_regular(tri[2])) == regular) return t;
+  }
+  return -1;
+}
+
 // Element coordinates (s1, s2) of corner k of an element.
 inline Eigen::Vector2d corner_coordinates(int k) {
   return k == 0 ? Eigen::Vector2d(0, 0) : k == 1 ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);

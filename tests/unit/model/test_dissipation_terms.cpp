@@ -10,6 +10,7 @@
 #include "support/test_meshes.hpp"
 
 using namespace activesurf;
+using activesurf::testing::first_element;
 
 namespace {
 
@@ -20,21 +21,13 @@ struct Fixture {
   BasisTable table{ico.mesh, triangle_rule(6)};
 };
 
-int element_of_kind(const TriangleMesh& m, bool regular) {
-  for (int t = 0; t < m.num_triangles(); ++t) {
-    const auto& tri = m.triangle(t);
-    if ((m.is_regular(tri[0]) && m.is_regular(tri[1]) && m.is_regular(tri[2])) == regular) return t;
-  }
-  return -1;
-}
-
 }  // namespace
 
 TEST(DissipationTerm, GradientAndAllHessianBlocksMatchFiniteDifferences) {
   Fixture s;
   const DissipationTerm term(1.3, 0.7);
   for (bool regular : {true, false}) {
-    const int e = element_of_kind(s.ico.mesh, regular);
+    const int e = first_element(s.ico.mesh, regular);
     const auto controls = s.table.controls(e);
     const int K = static_cast<int>(controls.size());
     const ElementDerivatives d = element_derivatives<true>(term, s.table, e, s.X, s.V);
@@ -81,7 +74,7 @@ TEST(DissipationTerm, RigidVelocitiesDissipateOnlyThroughFrictionAndMIsPositiveD
   }
   EXPECT_LT(std::abs(r_visc), 1e-13 * r_ref);
   EXPECT_GT(r_fric, 0);
-  const auto d = element_derivatives<true>(both, s.table, element_of_kind(s.ico.mesh, false), s.X, s.V);
+  const auto d = element_derivatives<true>(both, s.table, first_element(s.ico.mesh, false), s.X, s.V);
   const int n = static_cast<int>(d.gradient.size()) / 2;
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(d.hessian.bottomRightCorner(n, n));
   EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);

@@ -12,16 +12,9 @@
 #include "support/test_meshes.hpp"
 
 using namespace activesurf;
+using activesurf::testing::first_element;
 
 namespace {
-
-int first_element(const TriangleMesh& m, bool regular) {
-  for (int t = 0; t < m.num_triangles(); ++t) {
-    const auto& tri = m.triangle(t);
-    if ((m.is_regular(tri[0]) && m.is_regular(tri[1]) && m.is_regular(tri[2])) == regular) return t;
-  }
-  return -1;
-}
 
 // Moves element dof i (control a = i / 3 in table order, component i % 3) by h.
 Eigen::Matrix3Xd moved(const Eigen::Matrix3Xd& X, const BasisTable& table, int e, int i, double h) {

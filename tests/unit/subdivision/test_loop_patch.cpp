@@ -10,19 +10,11 @@
 #include "support/test_meshes.hpp"
 
 using namespace activesurf;
+using activesurf::testing::first_element;
 using activesurf::testing::random_points;
 using activesurf::testing::corner_coordinates;
 
 namespace {
-
-int first_element(const TriangleMesh& m, bool regular) {
-  for (int t = 0; t < m.num_triangles(); ++t) {
-    const auto& tri = m.triangle(t);
-    const bool r = m.is_regular(tri[0]) && m.is_regular(tri[1]) && m.is_regular(tri[2]);
-    if (r == regular) return t;
-  }
-  return -1;
-}
 
 // Position of the limit surface of element e at s.
 Eigen::Vector3d limit_point(const LoopPatch& p, const Eigen::Matrix3Xd& X, const Eigen::Vector2d& s,

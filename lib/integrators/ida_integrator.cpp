@@ -1,0 +1,142 @@
+#include "integrators/ida_integrator.hpp"
+
+#include <ida/ida.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "assembly/flow_solve.hpp"
+
+namespace activesurf {
+
+std::string SolverStatistics::summary() const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "steps %ld, residual evaluations %ld, Jacobian evaluations %ld, linear setups "
+                "(factorisations) %ld, nonlinear iterations %ld, nonlinear failures %ld, error-test "
+                "failures %ld, last step %.3e",
+                steps, residual_evaluations, jacobian_evaluations, linear_setups, nonlinear_iterations,
+                nonlinear_failures, error_test_failures, last_step);
+  return buf;
+}
+
+void IdaIntegrator::check(int code, const char* call, double t) const {
+  if (code >= 0) return;
+  std::string msg = std::string(call) + " failed at t = " + std::to_string(t) + ": " + IDAGetReturnFlagName(code);
+  if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
+  throw SolverError(msg);
+}
+
+IdaIntegrator::IdaIntegrator(const MechanicsSystem& system, IdaOptions options)
+    : system_(system),
+      options_(options),
+      y_nv_(system.size(), ctx_),
+      yp_nv_(system.size(), ctx_),
+      id_nv_(system.size(), ctx_),
+      matrix_(make_sparse_matrix(system.pattern(), ctx_)),
+      solver_(check_created(SUNLinSol_KLU(y_nv_.v, matrix_.m, ctx_), "SUNLinSol_KLU")) {
+  const auto id = system.differential_mask();
+  std::copy(id.begin(), id.end(), id_nv_.data());
+}
+
+IdaIntegrator::~IdaIntegrator() {
+  if (mem_) IDAFree(&mem_);
+}
+
+int IdaIntegrator::residual(double t, N_Vector y, N_Vector yp, N_Vector r, void* self) {
+  auto* me = static_cast<IdaIntegrator*>(self);
+  try {
+    me->system_.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
+  } catch (const std::exception& e) {
+    me->callback_error_ = e.what();
+    return -1;  // unrecoverable: IDA stops and reports the residual failure
+  }
+  // A trial state with a degenerate surface gives non-finite values: let IDA cut the step.
+  const double* f = N_VGetArrayPointer(r);
+  for (int i = 0; i < me->system_.size(); ++i)
+    if (!std::isfinite(f[i])) return 1;
+  return 0;
+}
+
+int IdaIntegrator::jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J, void* self,
+                            N_Vector, N_Vector, N_Vector) {
+  auto* me = static_cast<IdaIntegrator*>(self);
+  try {
+    fill_pattern(me->system_.pattern(), J);  // IDA zeroes the index arrays before each call
+    me->system_.matrix(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 1.0, cj, SUNSparseMatrix_Data(J));
+    return 0;
+  } catch (const std::exception& e) {
+    me->callback_error_ = e.what();
+    return -1;
+  }
+}
+
+void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
+  // A good initial guess for IDACalcIC: the exact instantaneous flow of the configuration.
+  const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_);
+  std::copy(flow.y.begin(), flow.y.end(), y_nv_.data());
+  std::copy(flow.ydot.begin(), flow.ydot.end(), yp_nv_.data());
+  if (!mem_) {
+    mem_ = check_created(IDACreate(ctx_), "IDACreate");
+    check(IDAInit(mem_, residual, t0, y_nv_.v, yp_nv_.v), "IDAInit", t0);
+    check(IDASetUserData(mem_, this), "IDASetUserData", t0);
+    check(IDASStolerances(mem_, options_.relative_tolerance, options_.absolute_tolerance), "IDASStolerances", t0);
+    check(IDASetId(mem_, id_nv_.v), "IDASetId", t0);
+    check(IDASetLinearSolver(mem_, solver_.s, matrix_.m), "IDASetLinearSolver", t0);
+    check(IDASetJacFn(mem_, jacobian), "IDASetJacFn", t0);
+    check(IDASetMaxOrd(mem_, options_.max_order), "IDASetMaxOrd", t0);
+    check(IDASetMaxNumSteps(mem_, options_.max_steps), "IDASetMaxNumSteps", t0);
+    if (options_.max_step > 0) check(IDASetMaxStep(mem_, options_.max_step), "IDASetMaxStep", t0);
+    if (options_.min_step > 0) check(IDASetMinStep(mem_, options_.min_step), "IDASetMinStep", t0);
+    // Pressures are Lagrange multipliers: exclude them from the local error test.
+    check(IDASetSuppressAlg(mem_, SUNTRUE), "IDASetSuppressAlg", t0);
+  } else {
+    check(IDAReInit(mem_, t0, y_nv_.v, yp_nv_.v), "IDAReInit", t0);
+  }
+  // IDA's own consistent-initial-condition step (DESIGN.md §2): algebraic y and all of ydot.
+  const double first_out = t0 + std::max(1e-6, 1e-3 * std::abs(t0));
+  check(IDACalcIC(mem_, IDA_YA_YDP_INIT, first_out), "IDACalcIC", t0);
+  check(IDAGetConsistentIC(mem_, y_nv_.v, yp_nv_.v), "IDAGetConsistentIC", t0);
+  t_ = t0;
+  pull();
+}
+
+void IdaIntegrator::advance_to(double t_out) {
+  if (!mem_) throw SolverError("IdaIntegrator::advance_to called before initialize");
+  if (!(t_out > t_)) return;
+  check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
+  double t_reached = t_;
+  while (t_reached < t_out) {
+    const int flag = IDASolve(mem_, t_out, &t_reached, y_nv_.v, yp_nv_.v, IDA_NORMAL);
+    check(flag, "IDASolve", t_reached);
+    if (flag == IDA_TSTOP_RETURN) break;
+  }
+  t_ = t_out;
+  pull();
+}
+
+void IdaIntegrator::pull() {
+  y_.assign(y_nv_.data(), y_nv_.data() + system_.size());
+  yp_.assign(yp_nv_.data(), yp_nv_.data() + system_.size());
+}
+
+SolverStatistics IdaIntegrator::statistics() const {
+  SolverStatistics s;
+  if (!mem_) return s;
+  long lin_res = 0;
+  IDAGetNumSteps(mem_, &s.steps);
+  IDAGetNumResEvals(mem_, &s.residual_evaluations);
+  IDAGetNumLinResEvals(mem_, &lin_res);
+  s.residual_evaluations += lin_res;
+  IDAGetNumJacEvals(mem_, &s.jacobian_evaluations);
+  IDAGetNumLinSolvSetups(mem_, &s.linear_setups);
+  IDAGetNumNonlinSolvIters(mem_, &s.nonlinear_iterations);
+  IDAGetNumNonlinSolvConvFails(mem_, &s.nonlinear_failures);
+  IDAGetNumErrTestFails(mem_, &s.error_test_failures);
+  IDAGetLastStep(mem_, &s.last_step);
+  return s;
+}
+
+}  // namespace activesurf

@@ -1,0 +1,36 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace activesurf {
+
+// Counters every integrator reports; not every field applies to every method (zero then).
+struct SolverStatistics {
+  long steps = 0;
+  long residual_evaluations = 0;
+  long jacobian_evaluations = 0;
+  long linear_setups = 0;          // factorisations of the Newton matrix
+  long nonlinear_iterations = 0;
+  long nonlinear_failures = 0;
+  long error_test_failures = 0;
+  double last_step = 0;
+  std::string summary() const;
+};
+
+// Integrates the mechanics DAE from a state to later physical times. The state is the
+// vector of unknowns y of MechanicsSystem (positions, then constrained pressures), and its
+// time derivative.
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // (Re)starts at t0 from y0; computes a consistent ydot (and constrained pressures).
+  virtual void initialize(double t0, const std::vector<double>& y0) = 0;
+  // Advances to exactly t_out (t_out > current time).
+  virtual void advance_to(double t_out) = 0;
+  virtual double time() const = 0;
+  virtual const std::vector<double>& state() const = 0;
+  virtual const std::vector<double>& state_derivative() const = 0;
+  virtual SolverStatistics statistics() const = 0;
+};
+
+}  // namespace activesurf

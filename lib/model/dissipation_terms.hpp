@@ -12,6 +12,8 @@ namespace activesurf {
 class DissipationTerm {
  public:
   DissipationTerm(double viscosity, double friction);
+  double viscosity() const { return eta_; }
+  double friction() const { return xi_; }
 
   static constexpr std::array<int, 5> active_slots = {1, 2, 6, 7, 8};  // e_i, v, d_i v
 

@@ -1,0 +1,57 @@
+#pragma once
+#include <vector>
+
+#include "assembly/mechanics_system.hpp"
+#include "assembly/sundials_support.hpp"
+#include "integrators/incremental_dissipation.hpp"
+#include "integrators/integrator.hpp"
+
+namespace activesurf {
+
+struct EulerOptions {
+  double dt = 0.01;
+  double newton_tolerance = 1e-10;  // max-norm of the step residual
+  long max_newton_iterations = 50;
+};
+
+// The paper's reference scheme (Eqs. 12-15): fixed dt; per step one nonlinear solve for
+// (X^{n+1}, P^{n+1}) of  d(Phi + E)/dX - P grad V = 0,  V(X) = V0(t^{n+1})  (position-level
+// volume constraint), with Phi the incremental dissipation of step n. KINSOL, exact Newton
+// (KINSetMaxSetupCalls 1: a fresh exact Jacobian every iteration), KLU. Output times that
+// are not multiples of dt end with one shorter step.
+class SemiImplicitEuler : public Integrator {
+ public:
+  SemiImplicitEuler(const MechanicsSystem& system, EulerOptions options);
+  ~SemiImplicitEuler() override;
+
+  void initialize(double t0, const std::vector<double>& y0) override;
+  void advance_to(double t_out) override;
+  double time() const override { return t_; }
+  const std::vector<double>& state() const override { return y_; }
+  // Backward difference of the last step (and zero for pressures).
+  const std::vector<double>& state_derivative() const override { return yp_; }
+  SolverStatistics statistics() const override { return stats_; }
+
+  // The step residual and its exact Jacobian (CSR values), exposed for tests.
+  void step_residual(const double* u, double* G) const;
+  void step_jacobian(const double* u, double* values) const;
+
+ private:
+  void step(double dt);
+  static int kin_residual(N_Vector u, N_Vector G, void* self);
+  static int kin_jacobian(N_Vector u, N_Vector G, SUNMatrix J, void* self, N_Vector, N_Vector);
+
+  const MechanicsSystem& system_;
+  EulerOptions options_;
+  SundialsContext ctx_;
+  VectorHandle u_, scale_;
+  MatrixHandle matrix_;
+  LinearSolverHandle solver_;
+  void* kin_ = nullptr;
+  std::vector<IncrementalDissipation> dissipation_;  // one per cell, holds step-n geometry
+  double t_ = 0, t_next_ = 0;
+  std::vector<double> y_, yp_;
+  SolverStatistics stats_;
+};
+
+}  // namespace activesurf

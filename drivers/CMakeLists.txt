@@ -4,3 +4,6 @@ target_link_libraries(activesurf-geometry PRIVATE activesurf_geometry activesurf
 add_executable(activesurf-flow sphere_flow.cpp)
 target_link_libraries(activesurf-flow PRIVATE activesurf_assembly activesurf_io activesurf_warnings)
 target_compile_definitions(activesurf-flow PRIVATE ACTIVESURF_VERSION="${PROJECT_VERSION}")
+
+add_executable(activesurf-run run.cpp)
+target_link_libraries(activesurf-run PRIVATE activesurf_simulation activesurf_warnings)

@@ -112,7 +112,53 @@ void ConfigSection::finish() const {
   }
 }
 
-ConfigSection load_config(const std::string& file) {
+namespace {
+
+void apply_override(YAML::Node root, const std::string& file, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError(file + ": --set " + assignment + ": expected key.path=value");
+  const std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  std::vector<std::string> keys;
+  for (std::size_t start = 0;;) {
+    const auto dot = path.find('.', start);
+    keys.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  YAML::Node node = root;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const bool last = k + 1 == keys.size();
+    YAML::Node next;
+    if (node.IsSequence()) {
+      std::size_t index = 0;
+      try {
+        index = std::stoul(keys[k]);
+      } catch (const std::exception&) {
+        throw ConfigError(file + ": --set " + path + ": '" + keys[k] + "' must be a list index");
+      }
+      if (index >= node.size())
+        throw ConfigError(file + ": --set " + path + ": index " + keys[k] + " is beyond the list");
+      next = node[index];
+    } else {
+      if (!last && !node[keys[k]])
+        throw ConfigError(file + ": --set " + path + ": there is no section '" + keys[k] + "'");
+      next = node[keys[k]];
+    }
+    if (last) next = YAML::Load(value);
+    node.reset(next);
+  }
+}
+
+}  // namespace
+
+std::string resolved_yaml(const ConfigSection& root) {
+  YAML::Emitter out;
+  out << root.node();
+  return out.c_str();
+}
+
+ConfigSection load_config(const std::string& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file);
   if (!in) throw ConfigError(file + ": cannot open file");
   YAML::Node root;
@@ -123,6 +169,7 @@ ConfigSection load_config(const std::string& file) {
                       ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(file + ": expected a mapping of keys to values at the top level");
+  for (const auto& o : overrides) apply_override(root, file, o);
   return ConfigSection(root, "", file);
 }
 

@@ -34,6 +34,7 @@ class ConfigSection {
   double require_positive(const std::string& key);
   void finish() const;
 
+  const YAML::Node& node() const { return node_; }
   std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
@@ -47,8 +48,13 @@ class ConfigSection {
 };
 
 // Parses `file`; throws ConfigError naming the file and line on malformed YAML, and if the
-// document is not a mapping.
-ConfigSection load_config(const std::string& file);
+// document is not a mapping. Each override "key.path=value" (list items by index, e.g.
+// cells.0.tension=2) replaces or adds that value before validation, so an override with a
+// misspelt key is reported as an unknown key like any other.
+ConfigSection load_config(const std::string& file, const std::vector<std::string>& overrides = {});
+
+// The fully resolved document (after overrides) as YAML text, for run metadata.
+std::string resolved_yaml(const ConfigSection& root);
 
 // The closest of `candidates` to `word` by edit distance, or "" when none is close.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);

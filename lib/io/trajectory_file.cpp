@@ -1,0 +1,192 @@
+#include "io/trajectory_file.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace activesurf {
+namespace {
+
+constexpr int kStatistics = 8;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error(path + ": " + what);
+}
+
+hid_t extendible(hid_t file, const std::string& path, const std::string& name, std::vector<hsize_t> frame_dims,
+                 hid_t type) {
+  std::vector<hsize_t> dims{0}, max{H5S_UNLIMITED}, chunk{1};
+  for (auto d : frame_dims) dims.push_back(d), max.push_back(d), chunk.push_back(d);
+  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max.data());
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
+  const hid_t set = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  if (set < 0) fail(path, "cannot create dataset " + name);
+  return set;
+}
+
+void append_row(const std::string& path, hid_t set, int frame, const void* data, hid_t type) {
+  const hid_t space0 = H5Dget_space(set);
+  const int rank = H5Sget_simple_extent_ndims(space0);
+  std::vector<hsize_t> dims(rank);
+  H5Sget_simple_extent_dims(space0, dims.data(), nullptr);
+  H5Sclose(space0);
+  dims[0] = static_cast<hsize_t>(frame) + 1;
+  if (H5Dset_extent(set, dims.data()) < 0) fail(path, "cannot extend a dataset");
+  const hid_t space = H5Dget_space(set);
+  std::vector<hsize_t> start(rank, 0), count = dims;
+  start[0] = static_cast<hsize_t>(frame);
+  count[0] = 1;
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  const hid_t mem = H5Screate_simple(rank, count.data(), nullptr);
+  const herr_t status = H5Dwrite(set, type, mem, space, H5P_DEFAULT, data);
+  H5Sclose(mem);
+  H5Sclose(space);
+  if (status < 0 || H5Dflush(set) < 0) fail(path, "cannot write a frame");
+}
+
+void string_attribute(hid_t file, const std::string& name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, type, value.c_str());
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+}  // namespace
+
+TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<CellTopology>& cells,
+                                   const std::vector<std::pair<std::string, std::string>>& metadata)
+    : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // required by SWMR
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (file_ < 0) fail(path, "cannot create HDF5 file");
+  for (const auto& [name, value] : metadata) string_attribute(file_, name, value);
+  H5Gclose(H5Gcreate2(file_, "/cells", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  datasets_.push_back(extendible(file_, path, "/time", {}, H5T_NATIVE_DOUBLE));
+  datasets_.push_back(extendible(file_, path, "/statistics", {kStatistics}, H5T_NATIVE_DOUBLE));
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const std::string g = "/cells/" + std::to_string(c);
+    H5Gclose(H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    const auto n = static_cast<hsize_t>(cells[c].num_vertices);
+    const hsize_t dims[2] = {cells[c].triangles.size() / 3, 3};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t tri = H5Dcreate2(file_, (g + "/triangles").c_str(), H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT,
+                                 H5P_DEFAULT);
+    H5Dwrite(tri, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, cells[c].triangles.data());
+    H5Dclose(tri);
+    H5Sclose(space);
+    datasets_.push_back(extendible(file_, path, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE));
+    datasets_.push_back(extendible(file_, path, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE));
+    datasets_.push_back(extendible(file_, path, g + "/scalars", {4}, H5T_NATIVE_DOUBLE));
+    vertices_.push_back(cells[c].num_vertices);
+  }
+  if (H5Fstart_swmr_write(file_) < 0) fail(path, "cannot start SWMR writing");
+}
+
+TrajectoryWriter::~TrajectoryWriter() {
+  for (hid_t d : datasets_) H5Dclose(d);
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<double>& statistics) {
+  if (frame.cells.size() != vertices_.size()) fail(path_, "frame has the wrong number of cells");
+  std::vector<double> stats(kStatistics, 0.0);
+  std::copy_n(statistics.begin(), std::min<std::size_t>(kStatistics, statistics.size()), stats.begin());
+  // Cell data first, time last: a reader that sees a time sees its whole frame.
+  for (std::size_t c = 0; c < frame.cells.size(); ++c) {
+    const CellFrame& cf = frame.cells[c];
+    if (static_cast<int>(cf.positions.size()) != 3 * vertices_[c]) fail(path_, "frame has the wrong vertex count");
+    append_row(path_, datasets_[2 + 3 * c], frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
+    append_row(path_, datasets_[3 + 3 * c], frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
+    const double scalars[4] = {cf.pressure, cf.volume, cf.area, cf.energy};
+    append_row(path_, datasets_[4 + 3 * c], frames_, scalars, H5T_NATIVE_DOUBLE);
+  }
+  append_row(path_, datasets_[1], frames_, stats.data(), H5T_NATIVE_DOUBLE);
+  append_row(path_, datasets_[0], frames_, &frame.time, H5T_NATIVE_DOUBLE);
+  ++frames_;
+}
+
+namespace {
+
+struct ReadFile {
+  hid_t id;
+  explicit ReadFile(const std::string& path) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+    if (id < 0) id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0) fail(path, "cannot open as an HDF5 file");
+  }
+  ~ReadFile() { H5Fclose(id); }
+};
+
+std::vector<hsize_t> dims_of(hid_t set) {
+  const hid_t space = H5Dget_space(set);
+  std::vector<hsize_t> d(H5Sget_simple_extent_ndims(space));
+  H5Sget_simple_extent_dims(space, d.data(), nullptr);
+  H5Sclose(space);
+  return d;
+}
+
+std::vector<double> read_row(const std::string& path, hid_t file, const std::string& name, int frame) {
+  const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+  if (set < 0) fail(path, "not an activesurf trajectory (no dataset " + name + ")");
+  auto dims = dims_of(set);
+  std::vector<hsize_t> start(dims.size(), 0), count = dims;
+  start[0] = static_cast<hsize_t>(frame);
+  count[0] = 1;
+  hsize_t n = 1;
+  for (std::size_t k = 1; k < dims.size(); ++k) n *= dims[k];
+  std::vector<double> out(n);
+  const hid_t space = H5Dget_space(set);
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  const hid_t mem = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
+  const herr_t status = H5Dread(set, H5T_NATIVE_DOUBLE, mem, space, H5P_DEFAULT, out.data());
+  H5Sclose(mem);
+  H5Sclose(space);
+  H5Dclose(set);
+  if (status < 0) fail(path, "cannot read " + name);
+  return out;
+}
+
+}  // namespace
+
+int trajectory_frame_count(const std::string& path) {
+  const ReadFile f(path);
+  const hid_t set = H5Dopen2(f.id, "/time", H5P_DEFAULT);
+  if (set < 0) fail(path, "not an activesurf trajectory (no /time dataset)");
+  const auto d = dims_of(set);
+  H5Dclose(set);
+  return static_cast<int>(d.at(0));
+}
+
+TrajectoryFrame read_trajectory_frame(const std::string& path, int frame) {
+  const int count = trajectory_frame_count(path);
+  if (frame < 0) frame += count;
+  if (frame < 0 || frame >= count)
+    fail(path, "has " + std::to_string(count) + " frames; frame " + std::to_string(frame) + " does not exist");
+  const ReadFile f(path);
+  TrajectoryFrame out;
+  out.time = read_row(path, f.id, "/time", frame).at(0);
+  for (int c = 0;; ++c) {
+    const std::string g = "/cells/" + std::to_string(c);
+    if (H5Lexists(f.id, g.c_str(), H5P_DEFAULT) <= 0) break;
+    CellFrame cf;
+    cf.positions = read_row(path, f.id, g + "/positions", frame);
+    cf.velocities = read_row(path, f.id, g + "/velocities", frame);
+    const auto s = read_row(path, f.id, g + "/scalars", frame);
+    cf.pressure = s.at(0), cf.volume = s.at(1), cf.area = s.at(2), cf.energy = s.at(3);
+    out.cells.push_back(std::move(cf));
+  }
+  if (out.cells.empty()) fail(path, "not an activesurf trajectory (no cells)");
+  return out;
+}
+
+}  // namespace activesurf

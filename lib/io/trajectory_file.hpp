@@ -1,0 +1,54 @@
+#pragma once
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace activesurf {
+
+// Per-cell data of one output frame.
+struct CellFrame {
+  std::vector<double> positions;   // 3 N_v, vertex-major (x, y, z of vertex 0, then 1, ...)
+  std::vector<double> velocities;  // 3 N_v
+  double pressure = 0, volume = 0, area = 0, energy = 0;
+};
+
+struct TrajectoryFrame {
+  double time = 0;
+  std::vector<CellFrame> cells;
+};
+
+// HDF5 trajectory written in SWMR mode (single writer, multiple readers): every dataset is
+// created up front and frames are appended to extendible datasets, each append flushed, so
+// a run killed at any moment leaves a file that opens with every completed frame (HDF5's
+// SWMR guarantee). Layout in docs/output-format.md.
+class TrajectoryWriter {
+ public:
+  struct CellTopology {
+    int num_vertices;
+    std::vector<int> triangles;  // 3 per triangle
+  };
+  TrajectoryWriter(const std::string& path, const std::vector<CellTopology>& cells,
+                   const std::vector<std::pair<std::string, std::string>>& metadata);
+  ~TrajectoryWriter();
+  TrajectoryWriter(const TrajectoryWriter&) = delete;
+  TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
+
+  void append(const TrajectoryFrame& frame, const std::vector<double>& statistics);
+  int frames() const { return frames_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  hid_t file_ = -1;
+  std::string path_;
+  int frames_ = 0;
+  std::vector<int> vertices_;
+  std::vector<hid_t> datasets_;  // time, statistics, then per cell positions, velocities, scalars
+};
+
+// Reads frame `frame` (negative counts from the end: -1 is the last); throws
+// std::runtime_error naming the file when it is missing, unreadable or not a trajectory.
+TrajectoryFrame read_trajectory_frame(const std::string& path, int frame);
+int trajectory_frame_count(const std::string& path);
+
+}  // namespace activesurf

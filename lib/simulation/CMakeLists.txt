@@ -1,0 +1,9 @@
+# The top layer: scenarios, the run loop and its output.
+add_library(activesurf_simulation
+  scenario.cpp
+  simulation.cpp
+  xdmf_writer.cpp)
+target_link_libraries(activesurf_simulation
+  PUBLIC activesurf_integrators activesurf_io
+  PRIVATE activesurf_warnings)
+target_compile_definitions(activesurf_simulation PRIVATE ACTIVESURF_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,125 @@
+#include "simulation/scenario.hpp"
+
+namespace activesurf {
+namespace {
+
+Eigen::Vector3d vec3(ConfigSection& c, const std::string& key, const Eigen::Vector3d& fallback) {
+  if (!c.has(key)) return fallback;
+  const auto v = c.require<std::vector<double>>(key);
+  if (v.size() != 3) c.fail(key, "expected three numbers [x, y, z]");
+  return {v[0], v[1], v[2]};
+}
+
+double non_negative(ConfigSection& c, const std::string& key, double fallback) {
+  const double v = c.get<double>(key, fallback);
+  if (!(v >= 0)) c.fail(key, "must be >= 0, got " + std::to_string(v));
+  return v;
+}
+
+CellSpec read_cell(ConfigSection& c, int default_points) {
+  CellSpec s;
+  s.center = vec3(c, "center", Eigen::Vector3d::Zero());
+  if (c.has("radius") && c.has("semi_axes")) c.fail("semi_axes", "give either radius or semi_axes, not both");
+  if (c.has("semi_axes")) {
+    s.semi_axes = vec3(c, "semi_axes", Eigen::Vector3d::Ones());
+    for (int k = 0; k < 3; ++k)
+      if (!(s.semi_axes[k] > 0)) c.fail("semi_axes", "must be positive");
+  } else {
+    s.semi_axes = Eigen::Vector3d::Constant(c.require_positive("radius"));
+  }
+  s.level = c.get<int>("level", 2);
+  if (s.level < 1 || s.level > 6) c.fail("level", "must be in [1, 6], got " + std::to_string(s.level));
+  auto& p = s.parameters;
+  p.tension = c.require_positive("tension");
+  p.kappa = non_negative(c, "bending_modulus", 0.0);
+  p.spontaneous_curvature = c.get<double>("spontaneous_curvature", 0.0);
+  p.viscosity = c.require_positive("viscosity");
+  p.friction = non_negative(c, "friction", 0.0);
+  p.quadrature_points = default_points;
+  const std::string pressure = c.get<std::string>("pressure", "constrained");
+  if (pressure == "constrained") {
+    p.pressure.constrained = true;
+    p.pressure.tau_volume = c.get<double>("volume_relaxation_time", 0.05);
+    if (!(p.pressure.tau_volume > 0)) c.fail("volume_relaxation_time", "must be positive");
+  } else {
+    try {
+      p.pressure.imposed = std::stod(pressure);
+    } catch (const std::exception&) {
+      c.fail("pressure", "expected 'constrained' or a number, got '" + pressure + "'");
+    }
+    p.pressure.constrained = false;
+    if (c.has("volume_relaxation_time"))
+      c.fail("volume_relaxation_time", "applies only to pressure: constrained");
+  }
+  c.finish();
+  return s;
+}
+
+}  // namespace
+
+Scenario read_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  ConfigSection cfg = load_config(file, overrides);
+  Scenario s;
+  s.resolved = resolved_yaml(cfg);
+  {
+    auto t = cfg.section("time");
+    s.t_end = t.require<double>("end");
+    if (!(s.t_end >= 0)) t.fail("end", "must be >= 0, got " + std::to_string(s.t_end));
+    s.output_interval = t.require_positive("output_interval");
+    s.equilibrium_speed = non_negative(t, "equilibrium_speed", 0.0);
+    t.finish();
+  }
+  {
+    auto in = cfg.section("integrator");
+    s.method = in.get<std::string>("method", "ida");
+    if (s.method != "ida" && s.method != "euler") in.fail("method", "must be 'ida' or 'euler', got '" + s.method + "'");
+    s.ida.relative_tolerance = in.get<double>("relative_tolerance", 1e-6);
+    s.ida.absolute_tolerance = in.get<double>("absolute_tolerance", 1e-8);
+    if (!(s.ida.relative_tolerance > 0)) in.fail("relative_tolerance", "must be positive");
+    if (!(s.ida.absolute_tolerance > 0)) in.fail("absolute_tolerance", "must be positive");
+    s.ida.max_order = in.get<int>("max_order", 5);
+    if (s.ida.max_order < 1 || s.ida.max_order > 5) in.fail("max_order", "must be in [1, 5]");
+    s.ida.max_step = non_negative(in, "max_step", 0.0);
+    s.ida.min_step = non_negative(in, "min_step", 0.0);
+    s.ida.max_steps = in.get<int>("max_steps", 100000);
+    if (s.ida.max_steps <= 0) in.fail("max_steps", "must be positive");
+    s.euler.dt = in.get<double>("dt", 0.01);
+    if (!(s.euler.dt > 0)) in.fail("dt", "must be positive");
+    s.euler.newton_tolerance = in.get<double>("newton_tolerance", 1e-10);
+    if (!(s.euler.newton_tolerance > 0)) in.fail("newton_tolerance", "must be positive");
+    in.finish();
+  }
+  const int points = cfg.get<int>("quadrature_points", 6);
+  try {
+    triangle_rule(points);
+  } catch (const std::invalid_argument& e) {
+    cfg.fail("quadrature_points", e.what());
+  }
+  for (auto& cell : cfg.list("cells")) s.cells.push_back(read_cell(cell, points));
+  if (s.cells.empty()) cfg.fail("cells", "at least one cell is required");
+  s.output = cfg.get<std::string>("output", "run.h5");
+  cfg.finish();
+  return s;
+}
+
+BuiltSystem build_system(const Scenario& s) {
+  std::vector<CellModel> models;
+  BuiltSystem out;
+  for (const auto& spec : s.cells) {
+    // An ellipsoid is the affine image of the unit sphere; the limit surface follows the
+    // control points exactly under affine maps.
+    SphereCell cell = make_sphere_cell(spec.level, 1.0, Eigen::Vector3d::Zero(), spec.parameters);
+    cell.positions = (spec.semi_axes.asDiagonal() * cell.positions).colwise() + spec.center;
+    std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());
+    if (cell.model.pressure.constrained) {
+      y.push_back(0.0);
+      cell.model.pressure.target_volume = MechanicsSystem({cell.model}).volume(0, y.data());
+    }
+    out.y0.insert(out.y0.end(), y.begin(), y.end());
+    models.push_back(std::move(cell.model));
+  }
+  out.system = std::make_unique<MechanicsSystem>(std::move(models));
+  return out;
+}
+
+}  // namespace activesurf

@@ -1,0 +1,41 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "assembly/cell_factory.hpp"
+#include "integrators/ida_integrator.hpp"
+#include "integrators/semi_implicit_euler.hpp"
+#include "io/config_reader.hpp"
+
+namespace activesurf {
+
+// One cell of a scenario: a fitted sphere or ellipsoid with its own parameters.
+struct CellSpec {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Ones();  // a sphere of radius r has (r, r, r)
+  int level = 2;
+  CellParameters parameters;
+};
+
+// A validated run description (docs/yaml-reference.md lists every key, unit and default).
+struct Scenario {
+  std::vector<CellSpec> cells;
+  double t_end = 0, output_interval = 0, equilibrium_speed = 0;
+  std::string method = "ida";
+  IdaOptions ida;
+  EulerOptions euler;
+  std::string output = "run.h5";
+  std::string resolved;  // the configuration after overrides, as YAML text
+};
+
+// Reads and validates a scenario; throws ConfigError with a one-line message naming the key.
+Scenario read_scenario(const std::string& file, const std::vector<std::string>& overrides = {});
+
+// The cells of a scenario as a mechanics system and its initial state (pressures 0).
+struct BuiltSystem {
+  std::unique_ptr<MechanicsSystem> system;
+  std::vector<double> y0;
+};
+BuiltSystem build_system(const Scenario& s);
+
+}  // namespace activesurf

@@ -1,0 +1,113 @@
+#include "simulation/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "simulation/xdmf_writer.hpp"
+
+namespace activesurf {
+
+Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), built_(build_system(scenario_)) {
+  if (scenario_.method == "ida")
+    integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
+  else
+    integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
+}
+
+void Simulation::restart_from(const std::string& h5_path, int frame) {
+  const TrajectoryFrame f = read_trajectory_frame(h5_path, frame);
+  const MechanicsSystem& sys = *built_.system;
+  if (static_cast<int>(f.cells.size()) != sys.num_cells())
+    throw std::runtime_error(h5_path + ": restart file has " + std::to_string(f.cells.size()) +
+                             " cells, the scenario " + std::to_string(sys.num_cells()));
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const int n = sys.cell(c).num_vertices();
+    if (static_cast<int>(f.cells[c].positions.size()) != 3 * n)
+      throw std::runtime_error(h5_path + ": cell " + std::to_string(c) + " has " +
+                               std::to_string(f.cells[c].positions.size() / 3) + " vertices in the restart file, " +
+                               std::to_string(n) + " in the scenario");
+    std::copy(f.cells[c].positions.begin(), f.cells[c].positions.end(), built_.y0.begin() + sys.first_dof(c));
+    if (sys.pressure_dof(c) >= 0) built_.y0[sys.pressure_dof(c)] = f.cells[c].pressure;
+  }
+  t0_ = f.time;
+}
+
+TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const {
+  const MechanicsSystem& sys = *built_.system;
+  TrajectoryFrame f;
+  f.time = t;
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const int off = sys.first_dof(c), n = sys.cell(c).num_vertices();
+    CellFrame cf;
+    cf.positions.assign(y.begin() + off, y.begin() + off + 3 * n);
+    cf.velocities.assign(yp.begin() + off, yp.begin() + off + 3 * n);
+    cf.pressure = sys.pressure_dof(c) >= 0 ? y[sys.pressure_dof(c)] : sys.cell(c).pressure.imposed;
+    cf.volume = sys.volume(c, y.data());
+    cf.area = sys.area(c, y.data());
+    cf.energy = sys.energy(c, y.data());
+    f.cells.push_back(std::move(cf));
+  }
+  return f;
+}
+
+std::string Simulation::run(const std::function<void(const Progress&)>& progress) {
+  const MechanicsSystem& sys = *built_.system;
+  std::vector<TrajectoryWriter::CellTopology> topo;
+  std::vector<int> nv, nt;
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    std::vector<int> tris;
+    for (const auto& t : sys.cell(c).mesh->triangles()) tris.insert(tris.end(), t.begin(), t.end());
+    topo.push_back({sys.cell(c).num_vertices(), std::move(tris)});
+    nv.push_back(sys.cell(c).num_vertices());
+    nt.push_back(sys.cell(c).mesh->num_triangles());
+  }
+  TrajectoryWriter writer(scenario_.output, topo,
+                          {{"configuration", scenario_.resolved},
+                           {"code", "activesurf " ACTIVESURF_VERSION},
+                           {"units", "lengths in l, tensions in gamma_bar, times in tau = eta / gamma_bar "
+                                     "(the scenario's numbers are used as given)"},
+                           {"layout", "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions "
+                                      "(F x N x 3), velocities (F x N x 3), scalars (F x 4: pressure, volume, "
+                                      "area, energy)}"}});
+  std::string xdmf = scenario_.output;
+  xdmf = (xdmf.size() > 3 && xdmf.substr(xdmf.size() - 3) == ".h5" ? xdmf.substr(0, xdmf.size() - 3) : xdmf) + ".xdmf";
+  std::vector<double> times;
+  auto stats_row = [&] {
+    const SolverStatistics s = integrator_->statistics();
+    return std::vector<double>{double(s.steps), double(s.residual_evaluations), double(s.jacobian_evaluations),
+                               double(s.linear_setups), double(s.nonlinear_iterations), double(s.nonlinear_failures),
+                               double(s.error_test_failures), s.last_step};
+  };
+  auto output = [&](double t) {
+    writer.append(frame_at(t, integrator_->state(), integrator_->state_derivative()), stats_row());
+    times.push_back(t);
+    write_xdmf(xdmf, scenario_.output, times, nv, nt);
+  };
+
+  integrator_->initialize(t0_, built_.y0);
+  output(t0_);
+  const double dt_out = scenario_.output_interval;
+  for (int k = 1;; ++k) {
+    const double t_out = std::min(t0_ + k * dt_out, scenario_.t_end);
+    if (t_out <= integrator_->time() + 1e-12 * std::max(1.0, std::abs(t_out))) break;
+    try {
+      integrator_->advance_to(t_out);
+    } catch (const SolverError& e) {
+      return std::string("solver failure: ") + e.what() + "; the last good state is frame " +
+             std::to_string(writer.frames() - 1) + " (t = " + std::to_string(times.back()) + ") in " + scenario_.output;
+    }
+    output(t_out);
+    if (progress) progress({t_out, scenario_.t_end, integrator_->statistics().steps});
+    if (scenario_.equilibrium_speed > 0) {
+      double vmax = 0;
+      for (int c = 0; c < sys.num_cells(); ++c)
+        for (int i = 0; i < 3 * sys.cell(c).num_vertices(); ++i)
+          vmax = std::max(vmax, std::abs(integrator_->state_derivative()[sys.first_dof(c) + i]));
+      if (vmax < scenario_.equilibrium_speed)
+        return "equilibrium at t = " + std::to_string(t_out) + " (max vertex speed " + std::to_string(vmax) + ")";
+    }
+  }
+  return "reached t_end = " + std::to_string(scenario_.t_end);
+}
+
+}  // namespace activesurf

@@ -18,7 +18,7 @@ activesurf_test(test_subdivision
 activesurf_test(test_geometry
   unit/geometry/test_surface_point.cpp
   verification/test_sphere_convergence.cpp)
-activesurf_test(test_io unit/io/test_config_reader.cpp)
+activesurf_test(test_io unit/io/test_config_reader.cpp unit/io/test_trajectory_file.cpp)
 activesurf_test(test_model unit/model/test_energy_terms.cpp unit/model/test_dissipation_terms.cpp
   unit/model/test_spherical_harmonics.cpp)
 target_link_libraries(test_model PRIVATE activesurf_model)
@@ -54,3 +54,8 @@ activesurf_test(test_sphere_flow verification/test_sphere_flow.cpp)
 target_link_libraries(test_sphere_flow PRIVATE activesurf_assembly)
 activesurf_test(test_integrators unit/integrators/test_ida_relaxation.cpp unit/integrators/test_euler.cpp)
 target_link_libraries(test_integrators PRIVATE activesurf_integrators)
+activesurf_test(test_simulation unit/simulation/test_restart.cpp)
+target_link_libraries(test_simulation PRIVATE activesurf_simulation)
+add_test(NAME driver_run_end_to_end
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_run_driver.py
+          $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc)

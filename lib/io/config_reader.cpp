@@ -63,7 +63,13 @@ template <typename T>
 T ConfigSection::require(const std::string& key) {
   read_.insert(key);
   const YAML::Node v = node_[key];
-  if (!v) fail(key, "required value is missing");
+  if (!v) {
+    // A misspelt key is the usual cause: name it.
+    std::vector<std::string> present;
+    for (const auto& kv : node_) present.push_back(kv.first.as<std::string>());
+    const std::string near = closest_match(key, present);
+    fail(key, "required value is missing" + (near.empty() ? std::string() : " (found '" + key_path(near) + "': misspelt?)"));
+  }
   return convert<T>(key, v);
 }
 

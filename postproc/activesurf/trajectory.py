@@ -1,0 +1,44 @@
+"""Reader for activesurf-run trajectories (docs/output-format.md)."""
+import h5py
+import numpy as np
+
+
+class Trajectory:
+    """Frames of a run: times, and per cell positions/velocities (F x N x 3), triangles
+    (T x 3) and scalars (pressure, volume, area, energy; F x 4). Opens files that are still
+    being written (HDF5 SWMR) or were cut short by a killed run."""
+
+    def __init__(self, path):
+        self.path = str(path)
+        with h5py.File(self.path, "r", swmr=True) as f:
+            if "time" not in f or "cells" not in f:
+                raise ValueError(f"{self.path}: not an activesurf trajectory (no /time or /cells)")
+            self.time = np.asarray(f["time"])
+            self.configuration = _text(f.attrs.get("configuration", b""))
+            self.statistics = np.asarray(f["statistics"])[: len(self.time)]
+            self.cells = []
+            for name in sorted(f["cells"].keys(), key=int):
+                g = f["cells"][name]
+                n = len(self.time)  # cell data is written before the time: trim to complete frames
+                self.cells.append({
+                    "triangles": np.asarray(g["triangles"]),
+                    "positions": np.asarray(g["positions"])[:n],
+                    "velocities": np.asarray(g["velocities"])[:n],
+                    "pressure": np.asarray(g["scalars"])[:n, 0],
+                    "volume": np.asarray(g["scalars"])[:n, 1],
+                    "area": np.asarray(g["scalars"])[:n, 2],
+                    "energy": np.asarray(g["scalars"])[:n, 3],
+                })
+
+    @property
+    def frames(self):
+        return len(self.time)
+
+
+def reduced_volume(volume, area):
+    """v = 6 sqrt(pi) V / A^(3/2): 1 for a sphere, smaller otherwise."""
+    return 6 * np.sqrt(np.pi) * np.asarray(volume) / np.asarray(area) ** 1.5
+
+
+def _text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)

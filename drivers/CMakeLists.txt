@@ -7,3 +7,6 @@ target_compile_definitions(activesurf-flow PRIVATE ACTIVESURF_VERSION="${PROJECT
 
 add_executable(activesurf-run run.cpp)
 target_link_libraries(activesurf-run PRIVATE activesurf_simulation activesurf_warnings)
+
+add_executable(activesurf-workprecision work_precision.cpp)
+target_link_libraries(activesurf-workprecision PRIVATE activesurf_simulation activesurf_warnings)

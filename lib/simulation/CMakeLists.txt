@@ -2,7 +2,8 @@
 add_library(activesurf_simulation
   scenario.cpp
   simulation.cpp
-  xdmf_writer.cpp)
+  xdmf_writer.cpp
+  work_precision.cpp)
 target_link_libraries(activesurf_simulation
   PUBLIC activesurf_integrators activesurf_io
   PRIVATE activesurf_warnings)

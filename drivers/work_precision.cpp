@@ -1,0 +1,84 @@
+// Adaptive (IDA) against fixed-step (semi-implicit Euler) integration of one scenario:
+// errors against a tight-tolerance IDA reference, and what each costs.
+// Usage: activesurf-workprecision SCENARIO.yaml [--set key=value ...]
+//          [--tolerances 1e-3,1e-4,...] [--time-steps 0.1,0.05,...] [--reference 1e-10] [--output FILE.h5]
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/hdf5_file.hpp"
+#include "simulation/work_precision.hpp"
+
+using namespace activesurf;
+
+namespace {
+
+std::vector<double> number_list(const std::string& option, const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    try {
+      std::size_t used = 0;
+      out.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw std::runtime_error(option + ": '" + item + "' is not a number");
+    }
+    if (!(out.back() > 0)) throw std::runtime_error(option + ": values must be positive");
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    std::string file, output = "work_precision.h5";
+    std::vector<std::string> overrides;
+    std::vector<double> tols = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7}, dts = {0.2, 0.1, 0.05, 0.025, 0.0125};
+    double reference = 1e-10;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (i + 1 >= argc && a.rfind("--", 0) == 0) throw std::runtime_error(a + " needs a value");
+      if (a == "--set") overrides.push_back(argv[++i]);
+      else if (a == "--tolerances") tols = number_list(a, argv[++i]);
+      else if (a == "--time-steps") dts = number_list(a, argv[++i]);
+      else if (a == "--reference") reference = number_list(a, argv[++i]).at(0);
+      else if (a == "--output") output = argv[++i];
+      else if (a.rfind("--", 0) == 0) throw std::runtime_error("unknown option " + a);
+      else file = a;
+    }
+    if (file.empty()) throw std::runtime_error("usage: activesurf-workprecision SCENARIO.yaml [options]");
+    const Scenario scenario = read_scenario(file, overrides);
+    const WorkPrecisionStudy study = run_work_precision(scenario, tols, dts, reference);
+
+    std::printf("reference: IDA rtol %.0e; errors are max |X - X_ref| over control points\n", reference);
+    std::printf("%-6s %10s %12s %12s %12s %9s %7s %8s %8s %8s\n", "method", "rtol/dt", "final err", "traj err",
+                "P err", "wall [s]", "steps", "res ev", "jac ev", "factor");
+    std::vector<double> table;
+    for (const auto& p : study.points) {
+      std::printf("%-6s %10.3g %12.3e %12.3e %12.3e %9.3f %7ld %8ld %8ld %8ld\n", p.method.c_str(), p.parameter,
+                  p.final_error, p.trajectory_error, p.pressure_error, p.wall_seconds, p.stats.steps,
+                  p.stats.residual_evaluations, p.stats.jacobian_evaluations, p.stats.linear_setups);
+      table.insert(table.end(), {p.method == "ida" ? 0.0 : 1.0, p.parameter, p.final_error, p.trajectory_error,
+                                 p.pressure_error, p.wall_seconds, double(p.stats.steps),
+                                 double(p.stats.residual_evaluations), double(p.stats.jacobian_evaluations),
+                                 double(p.stats.linear_setups)});
+    }
+    Hdf5File out = Hdf5File::create(output);
+    out.write("/work_precision", table, {static_cast<hsize_t>(study.points.size()), 10});
+    out.attribute("/work_precision", "columns",
+                  "method (0 ida, 1 euler), rtol or dt, final error, trajectory error, pressure error, wall seconds, "
+                  "steps, residual evaluations, Jacobian evaluations, factorisations");
+    out.attribute("/", "scenario", scenario.resolved);
+    out.attribute("/", "reference_tolerance", reference);
+    std::printf("wrote %s\n", output.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "activesurf-workprecision: %s\n", e.what());
+    return 1;
+  }
+}

@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "\rt = %-10.4g of %-10.4g steps %-8ld ETA %6.0f s", p.time, p.t_end, p.steps, eta);
     });
     if (tty) std::fprintf(stderr, "\n");
+    for (const auto& e : sim.events()) std::printf("%s\n", e.c_str());
     std::printf("%s\n%s\nwrote %s\n", reason.c_str(), sim.statistics().summary().c_str(), scenario.output.c_str());
     return reason.rfind("solver failure", 0) == 0 ? 3 : 0;
   } catch (const std::exception& e) {

@@ -134,6 +134,10 @@ void MechanicsSystem::assemble_cell(int c, double t, const double* y, const doub
   }
 }
 
+void MechanicsSystem::set_tension(int c, std::vector<double> gamma_at_points) {
+  cells_[c].tension = TensionTerm(*cells_[c].table, std::move(gamma_at_points));
+}
+
 double MechanicsSystem::volume(int c, const double* y) const {
   const CellModel& m = cells_[c];
   const ConstMap X(y + offsets_[c], 3, m.num_vertices());

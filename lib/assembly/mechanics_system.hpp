@@ -34,6 +34,10 @@ class MechanicsSystem {
   //                                               alpha = 0, beta = 1.
   void matrix(double t, const double* y, const double* ydot, double alpha, double beta, double* values) const;
 
+  // Replaces a cell's tension field (one value per quadrature point), e.g. after a
+  // reparametrisation moved the mesh relative to the material.
+  void set_tension(int c, std::vector<double> gamma_at_points);
+
   // Per-cell observables of a state.
   double volume(int c, const double* y) const;
   double energy(int c, const double* y) const;  // tension + bending

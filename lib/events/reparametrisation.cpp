@@ -82,6 +82,9 @@ ReparametrisationReport reparametrise(const TriangleMesh& mesh, const BasisTable
   r.energy_before = mesh_energy(mesh, X, o.mu, o.lambda, mean_area).value;
   r.max_I_before = mesh_quality(mesh, X).max_I;
   double first_speed = 0;
+  // The saddle matrix keeps its pattern: analyse it once, factorise it per evaluation.
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  bool analysed = false;
   // One evaluation of the mesh velocity (and the scalar mass matrix, for the advection).
   auto velocity = [&](const Eigen::Matrix3Xd& Y, Eigen::SparseMatrix<double>* scalar_mass) {
     const MeshEnergy f = mesh_energy(mesh, Y, o.mu, o.lambda, mean_area);
@@ -89,7 +92,8 @@ ReparametrisationReport reparametrise(const TriangleMesh& mesh, const BasisTable
     Eigen::VectorXd b = Eigen::VectorXd::Zero(4 * n);
     for (int a = 0; a < n; ++a) b.segment<3>(3 * a) = -f.gradient.col(a);
     A.makeCompressed();
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+    if (!analysed) lu.analyzePattern(A), analysed = true;
+    lu.factorize(A);
     if (lu.info() != Eigen::Success) throw std::runtime_error("reparametrisation: singular mesh-velocity system");
     const Eigen::VectorXd z = lu.solve(b);
     return Eigen::Matrix3Xd(Eigen::Map<const Eigen::Matrix3Xd>(z.data(), 3, n));

@@ -93,6 +93,7 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
     // Pressures are Lagrange multipliers: exclude them from the local error test.
     check(IDASetSuppressAlg(mem_, SUNTRUE), "IDASetSuppressAlg", t0);
   } else {
+    before_reinit_ = statistics();
     check(IDAReInit(mem_, t0, y_nv_.v, yp_nv_.v), "IDAReInit", t0);
   }
   // IDA's own consistent-initial-condition step (DESIGN.md §2): algebraic y and all of ydot.
@@ -136,6 +137,13 @@ SolverStatistics IdaIntegrator::statistics() const {
   IDAGetNumNonlinSolvConvFails(mem_, &s.nonlinear_failures);
   IDAGetNumErrTestFails(mem_, &s.error_test_failures);
   IDAGetLastStep(mem_, &s.last_step);
+  s.steps += before_reinit_.steps;
+  s.residual_evaluations += before_reinit_.residual_evaluations;
+  s.jacobian_evaluations += before_reinit_.jacobian_evaluations;
+  s.linear_setups += before_reinit_.linear_setups;
+  s.nonlinear_iterations += before_reinit_.nonlinear_iterations;
+  s.nonlinear_failures += before_reinit_.nonlinear_failures;
+  s.error_test_failures += before_reinit_.error_test_failures;
   return s;
 }
 

@@ -41,7 +41,8 @@ class IdaIntegrator : public Integrator {
   void pull();
   void check(int code, const char* call, double t) const;
 
-  std::string callback_error_;  // what a throwing callback said, reported after IDA fails
+  std::string callback_error_;
+  SolverStatistics before_reinit_;  // IDAReInit restarts IDA's counters: keep the earlier ones  // what a throwing callback said, reported after IDA fails
   const MechanicsSystem& system_;
   IdaOptions options_;
   SundialsContext ctx_;

@@ -1,5 +1,8 @@
 #include "simulation/scenario.hpp"
 
+#include "geometry/surface_integrals.hpp"
+#include "model/sphere_flow_solution.hpp"
+
 namespace activesurf {
 namespace {
 
@@ -36,6 +39,14 @@ CellSpec read_cell(ConfigSection& c, int default_points) {
   p.viscosity = c.require_positive("viscosity");
   p.friction = non_negative(c, "friction", 0.0);
   p.quadrature_points = default_points;
+  if (c.has("tension_pattern")) {
+    for (auto& term : c.list("tension_pattern")) {
+      HarmonicCoefficient h{term.require<int>("A"), term.require<int>("a"), term.require<double>("value")};
+      if (h.A < 0 || std::abs(h.a) > h.A) term.fail("a", "need 0 <= |a| <= A");
+      term.finish();
+      p.tension_pattern.push_back(h);
+    }
+  }
   const std::string pressure = c.get<std::string>("pressure", "constrained");
   if (pressure == "constrained") {
     p.pressure.constrained = true;
@@ -89,6 +100,23 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
     if (!(s.euler.newton_tolerance > 0)) in.fail("newton_tolerance", "must be positive");
     in.finish();
   }
+  if (cfg.has("reparametrisation")) {
+    auto r = cfg.section("reparametrisation");
+    s.reparametrisation_threshold = non_negative(r, "quality_threshold", 0.0);
+    if (s.reparametrisation_threshold > 0 && s.reparametrisation_threshold <= 6)
+      r.fail("quality_threshold", "I_e is 6 for an equilateral triangle: the threshold must exceed 6");
+    s.reparametrisation_period = non_negative(r, "period", 0.0);
+    s.reparametrisation.mu = r.get<double>("mu", 1.0);
+    s.reparametrisation.lambda = non_negative(r, "lambda", 1.0);
+    if (!(s.reparametrisation.mu > 0)) r.fail("mu", "must be positive");
+    s.reparametrisation.tolerance = r.get<double>("tolerance", 1e-2);
+    if (!(s.reparametrisation.tolerance > 0 && s.reparametrisation.tolerance < 1)) r.fail("tolerance", "must be in (0, 1)");
+    s.reparametrisation.max_iterations = r.get<int>("max_iterations", 100);
+    if (s.reparametrisation.max_iterations <= 0) r.fail("max_iterations", "must be positive");
+    s.reparametrisation.max_move = r.get<double>("max_move", 0.05);
+    if (!(s.reparametrisation.max_move > 0 && s.reparametrisation.max_move <= 0.5)) r.fail("max_move", "must be in (0, 0.5]");
+    r.finish();
+  }
   const int points = cfg.get<int>("quadrature_points", 6);
   try {
     triangle_rule(points);
@@ -102,6 +130,18 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
   return s;
 }
 
+std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisTable& table,
+                                              const Eigen::Matrix3Xd& material) {
+  std::vector<double> gamma(static_cast<std::size_t>(table.num_elements()) * table.num_points(),
+                            spec.parameters.tension);
+  if (spec.parameters.tension_pattern.empty()) return gamma;
+  // The pattern lives on the unit sphere of material coordinates (radius 1).
+  for_each_surface_point(table, material, [&](int e, int q, const SurfacePoint& p, double) {
+    gamma[static_cast<std::size_t>(e) * table.num_points() + q] = pattern_tension(spec.parameters.tension_pattern, 1.0, p.x);
+  });
+  return gamma;
+}
+
 BuiltSystem build_system(const Scenario& s) {
   std::vector<CellModel> models;
   BuiltSystem out;
@@ -109,6 +149,7 @@ BuiltSystem build_system(const Scenario& s) {
     // An ellipsoid is the affine image of the unit sphere; the limit surface follows the
     // control points exactly under affine maps.
     SphereCell cell = make_sphere_cell(spec.level, 1.0, Eigen::Vector3d::Zero(), spec.parameters);
+    out.material.push_back(cell.positions);
     cell.positions = (spec.semi_axes.asDiagonal() * cell.positions).colwise() + spec.center;
     std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());
     if (cell.model.pressure.constrained) {

@@ -4,6 +4,7 @@
 
 #include "assembly/cell_factory.hpp"
 #include "integrators/ida_integrator.hpp"
+#include "events/reparametrisation.hpp"
 #include "integrators/semi_implicit_euler.hpp"
 #include "io/config_reader.hpp"
 
@@ -24,6 +25,10 @@ struct Scenario {
   std::string method = "ida";
   IdaOptions ida;
   EulerOptions euler;
+  // Reparametrisation events: when the worst control triangle's I_e exceeds the threshold
+  // (checked at output times) and/or every `period`; both 0 disables them.
+  double reparametrisation_threshold = 0, reparametrisation_period = 0;
+  ReparametrisationOptions reparametrisation;
   std::string output = "run.h5";
   std::string resolved;  // the configuration after overrides, as YAML text
 };
@@ -35,7 +40,14 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
 struct BuiltSystem {
   std::unique_ptr<MechanicsSystem> system;
   std::vector<double> y0;
+  // Per cell: the material coordinates carried by the control points (the points of the
+  // initial unit sphere), used to re-sample a tension pattern after reparametrisation.
+  std::vector<Eigen::Matrix3Xd> material;
 };
+
+// Tension at every quadrature point of cell c from its pattern and material coordinates.
+std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisTable& table,
+                                              const Eigen::Matrix3Xd& material);
 BuiltSystem build_system(const Scenario& s);
 
 }  // namespace activesurf

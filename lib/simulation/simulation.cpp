@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/surface_integrals.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "simulation/xdmf_writer.hpp"
 
 namespace activesurf {
@@ -50,6 +52,44 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
   return f;
 }
 
+std::string Simulation::maybe_reparametrise(double t) {
+  const double threshold = scenario_.reparametrisation_threshold, period = scenario_.reparametrisation_period;
+  if (threshold <= 0 && period <= 0) return "";
+  MechanicsSystem& sys = *built_.system;
+  std::vector<double> y = integrator_->state();
+  bool due = period > 0 && t - last_reparametrisation_ >= period - 1e-12;
+  for (int c = 0; c < sys.num_cells() && !due; ++c) {
+    const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices());
+    due = threshold > 0 && mesh_quality(*sys.cell(c).mesh, X).max_I > threshold;
+  }
+  if (!due) return "";
+  std::string log = "reparametrisation at t = " + std::to_string(t) + ":";
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const CellModel& m = sys.cell(c);
+    Eigen::Map<Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
+    Eigen::Matrix3Xd moved = X, material = built_.material[c];
+    const auto before = measure_surface(*m.table, moved);
+    const ReparametrisationReport r = reparametrise(*m.mesh, *m.table, moved, scenario_.reparametrisation, &material);
+    const auto after = measure_surface(*m.table, moved);
+    const double dV = after.volume / before.volume - 1, dA = after.area / before.area - 1;
+    // A reparametrisation must not change the shape: refuse one that visibly does.
+    const bool accepted = std::abs(dV) <= 1e-3 && std::abs(dA) <= 1e-3 && r.energy_after < r.energy_before;
+    char buf[320];
+    std::snprintf(buf, sizeof buf, " cell %d max I %.2f -> %.2f in %d steps (volume %+.1e, area %+.1e)%s", c,
+                  r.max_I_before, r.max_I_after, r.iterations, dV, dA,
+                  accepted ? "" : " REJECTED: shape changed by more than 1e-3, mesh kept");
+    log += buf;
+    if (!accepted) continue;
+    X = moved;
+    built_.material[c] = material;
+    sys.set_tension(c, pattern_tension_at_points(scenario_.cells[c], *m.table, built_.material[c]));
+  }
+  // The state changed without changing size: restart IDA (IDAReInit + IDACalcIC).
+  integrator_->initialize(t, y);
+  last_reparametrisation_ = t;
+  return log;
+}
+
 std::string Simulation::run(const std::function<void(const Progress&)>& progress) {
   const MechanicsSystem& sys = *built_.system;
   std::vector<TrajectoryWriter::CellTopology> topo;
@@ -85,6 +125,7 @@ std::string Simulation::run(const std::function<void(const Progress&)>& progress
   };
 
   integrator_->initialize(t0_, built_.y0);
+  last_reparametrisation_ = t0_;
   output(t0_);
   const double dt_out = scenario_.output_interval;
   for (int k = 1;; ++k) {
@@ -98,6 +139,7 @@ std::string Simulation::run(const std::function<void(const Progress&)>& progress
     }
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, integrator_->statistics().steps});
+    if (const std::string log = maybe_reparametrise(t_out); !log.empty()) events_.push_back(log);
     if (scenario_.equilibrium_speed > 0) {
       double vmax = 0;
       for (int c = 0; c < sys.num_cells(); ++c)

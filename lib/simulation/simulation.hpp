@@ -29,14 +29,20 @@ class Simulation {
 
   const MechanicsSystem& system() const { return *built_.system; }
   SolverStatistics statistics() const { return integrator_->statistics(); }
+  // One line per event that changed the state (reparametrisations), in order.
+  const std::vector<std::string>& events() const { return events_; }
 
  private:
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const;
+  // Applies the reparametrisation event if due; returns a log line ("" when not applied).
+  std::string maybe_reparametrise(double t);
 
   Scenario scenario_;
   BuiltSystem built_;
   std::unique_ptr<Integrator> integrator_;
   double t0_ = 0;
+  double last_reparametrisation_ = 0;
+  std::vector<std::string> events_;
 };
 
 }  // namespace activesurf

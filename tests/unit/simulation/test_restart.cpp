@@ -49,3 +49,24 @@ TEST_P(Restart, ContinuingFromAFrameMatchesTheUninterruptedRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Restart, ::testing::Values("ida", "euler"));
+
+TEST(ReparametrisationEvent, PeriodicReparametrisationKeepsVolumeAndRestartsTheIntegrator) {
+  const std::string path = ::testing::TempDir() + "reparam_event.yaml";
+  std::ofstream(path) << "time: {end: 1.0, output_interval: 0.25}\n"
+                      << "integrator: {method: ida, relative_tolerance: 1.0e-7, absolute_tolerance: 1.0e-9}\n"
+                      << "reparametrisation: {period: 0.5, max_iterations: 20}\n"
+                      << "cells:\n  - {semi_axes: [1.3, 0.877, 0.877], level: 1, tension: 1.0, viscosity: 1.0, friction: 0.3,\n"
+                      << "     tension_pattern: [{A: 0, a: 0, value: 3.5449077018110318}, {A: 1, a: 0, value: 1.0}]}\n";
+  Scenario s = read_scenario(path);
+  s.output = ::testing::TempDir() + "reparam_event.h5";
+  Simulation sim(s);
+  sim.run();
+  ASSERT_EQ(sim.events().size(), 2u);  // at t = 0.5 and t = 1.0
+  for (const auto& e : sim.events()) {
+    std::printf("%s\n", e.c_str());
+    EXPECT_EQ(e.find("REJECTED"), std::string::npos);
+  }
+  const auto first = read_trajectory_frame(s.output, 0), last = read_trajectory_frame(s.output, -1);
+  EXPECT_NEAR(last.cells[0].volume / first.cells[0].volume, 1.0, 1e-4);
+  EXPECT_EQ(last.time, 1.0);
+}

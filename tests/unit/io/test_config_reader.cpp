@@ -9,8 +9,10 @@ using namespace activesurf;
 
 namespace {
 std::string write_temp(const std::string& text) {
+  // ctest runs each test case in its own process, possibly in parallel: make names unique.
   static int counter = 0;
-  const std::string path = ::testing::TempDir() + "activesurf_cfg_" + std::to_string(counter++) + ".yaml";
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string path = ::testing::TempDir() + "activesurf_cfg_" + info->name() + "_" + std::to_string(counter++) + ".yaml";
   std::ofstream(path) << text;
   return path;
 }

@@ -9,6 +9,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import report  # noqa: E402
+
 SCENARIO = """radius: 1.0
 viscosity: 1.0
 friction: 4.0
@@ -45,11 +48,7 @@ def main():
         pos, vel, tri = read_level(h5, 0, 3)
         checks["642 vertices"] = pos.shape == (642, 3) and vel.shape == (642, 3)
         checks["1280 triangles"] = tri.shape == (1280, 3) and tri.min() == 0 and tri.max() == 641
-    for name, ok in checks.items():
-        print(("ok   " if ok else "FAIL ") + name)
-    failed = sum(not ok for ok in checks.values())
-    print(f"{len(checks) - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    return report(checks)
 
 
 if __name__ == "__main__":

@@ -10,6 +10,9 @@ import signal
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import report  # noqa: E402
 import time
 import xml.etree.ElementTree as ET
 
@@ -110,11 +113,7 @@ def main():
         checks["killed run: frames are finite and ordered"] = (
             bool((tr.time[1:] > tr.time[:-1]).all()) and bool(abs(tr.cells[0]["positions"]).max() < 10))
 
-    for name, ok in checks.items():
-        print(("ok   " if ok else "FAIL ") + name)
-    failed = sum(not ok for ok in checks.values())
-    print(f"{len(checks) - failed} passed, {failed} failed")
-    return 1 if failed else 0
+    return report(checks)
 
 
 if __name__ == "__main__":

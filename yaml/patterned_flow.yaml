@@ -10,7 +10,7 @@ integrator:
   relative_tolerance: 1.0e-5
   absolute_tolerance: 1.0e-7
 reparametrisation:
-  quality_threshold: 9.0      # max I_e that triggers a reparametrisation
+  quality_threshold: 9.0      # max I_e that triggers a reparametrisation (IDA root finding)
   period: 0.0                 # or every this much time (tau); 0: off
   mu: 1.0                     # weight of I_e in the mesh energy
   lambda: 1.0                 # weight of (J_e - 1)^2

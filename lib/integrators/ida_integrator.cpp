@@ -60,6 +60,12 @@ int IdaIntegrator::residual(double t, N_Vector y, N_Vector yp, N_Vector r, void*
   return 0;
 }
 
+int IdaIntegrator::roots(double, N_Vector y, N_Vector, double* g, void* self) {
+  auto* me = static_cast<IdaIntegrator*>(self);
+  for (std::size_t k = 0; k < me->events_.size(); ++k) g[k] = me->events_[k](N_VGetArrayPointer(y));
+  return 0;
+}
+
 int IdaIntegrator::jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J, void* self,
                             N_Vector, N_Vector, N_Vector) {
   auto* me = static_cast<IdaIntegrator*>(self);
@@ -92,6 +98,11 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
     if (options_.min_step > 0) check(IDASetMinStep(mem_, options_.min_step), "IDASetMinStep", t0);
     // Pressures are Lagrange multipliers: exclude them from the local error test.
     check(IDASetSuppressAlg(mem_, SUNTRUE), "IDASetSuppressAlg", t0);
+    if (!events_.empty()) {
+      check(IDARootInit(mem_, static_cast<int>(events_.size()), roots), "IDARootInit", t0);
+      std::vector<int> falling(events_.size(), -1);  // positive -> negative only
+      check(IDASetRootDirection(mem_, falling.data()), "IDASetRootDirection", t0);
+    }
   } else {
     before_reinit_ = statistics();
     check(IDAReInit(mem_, t0, y_nv_.v, yp_nv_.v), "IDAReInit", t0);
@@ -104,18 +115,24 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
   pull();
 }
 
-void IdaIntegrator::advance_to(double t_out) {
+bool IdaIntegrator::advance_to(double t_out) {
   if (!mem_) throw SolverError("IdaIntegrator::advance_to called before initialize");
-  if (!(t_out > t_)) return;
+  if (!(t_out > t_)) return false;
   check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
   double t_reached = t_;
   while (t_reached < t_out) {
     const int flag = IDASolve(mem_, t_out, &t_reached, y_nv_.v, yp_nv_.v, IDA_NORMAL);
     check(flag, "IDASolve", t_reached);
+    if (flag == IDA_ROOT_RETURN) {
+      t_ = t_reached;
+      pull();
+      return true;
+    }
     if (flag == IDA_TSTOP_RETURN) break;
   }
   t_ = t_out;
   pull();
+  return false;
 }
 
 void IdaIntegrator::pull() {

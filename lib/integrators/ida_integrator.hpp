@@ -28,7 +28,8 @@ class IdaIntegrator : public Integrator {
   ~IdaIntegrator() override;
 
   void initialize(double t0, const std::vector<double>& y0) override;
-  void advance_to(double t_out) override;
+  bool advance_to(double t_out) override;
+  void set_event_functions(std::vector<EventFunction> g) override { events_ = std::move(g); }
   double time() const override { return t_; }
   const std::vector<double>& state() const override { return y_; }
   const std::vector<double>& state_derivative() const override { return yp_; }
@@ -36,13 +37,15 @@ class IdaIntegrator : public Integrator {
 
  private:
   static int residual(double t, N_Vector y, N_Vector yp, N_Vector r, void* self);
+  static int roots(double t, N_Vector y, N_Vector yp, double* g, void* self);
   static int jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void* self,
                       N_Vector, N_Vector, N_Vector);
   void pull();
   void check(int code, const char* call, double t) const;
 
   std::string callback_error_;
-  SolverStatistics before_reinit_;  // IDAReInit restarts IDA's counters: keep the earlier ones  // what a throwing callback said, reported after IDA fails
+  SolverStatistics before_reinit_;
+  std::vector<EventFunction> events_;  // IDAReInit restarts IDA's counters: keep the earlier ones  // what a throwing callback said, reported after IDA fails
   const MechanicsSystem& system_;
   IdaOptions options_;
   SundialsContext ctx_;

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,13 @@ class Integrator {
   virtual ~Integrator() = default;
   // (Re)starts at t0 from y0; computes a consistent ydot (and constrained pressures).
   virtual void initialize(double t0, const std::vector<double>& y0) = 0;
-  // Advances to exactly t_out (t_out > current time).
-  virtual void advance_to(double t_out) = 0;
+  // Advances to exactly t_out (t_out > current time), or stops earlier where an event
+  // function crosses zero from above; returns true then (time() is the event time).
+  virtual bool advance_to(double t_out) = 0;
+  // Event functions g_k(y): an event fires when one of them goes from positive to negative
+  // (IDA root finding; the Euler scheme checks after each step).
+  using EventFunction = std::function<double(const double* y)>;
+  virtual void set_event_functions(std::vector<EventFunction> g) = 0;
   virtual double time() const = 0;
   virtual const std::vector<double>& state() const = 0;
   virtual const std::vector<double>& state_derivative() const = 0;

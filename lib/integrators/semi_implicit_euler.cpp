@@ -57,9 +57,16 @@ void SemiImplicitEuler::initialize(double t0, const std::vector<double>& y0) {
   t_ = t0;
 }
 
-void SemiImplicitEuler::advance_to(double t_out) {
-  while (t_ < t_out - 1e-12 * std::max(1.0, std::abs(t_out))) step(std::min(options_.dt, t_out - t_));
+bool SemiImplicitEuler::advance_to(double t_out) {
+  while (t_ < t_out - 1e-12 * std::max(1.0, std::abs(t_out))) {
+    std::vector<double> before;
+    for (const auto& g : events_) before.push_back(g(y_.data()));
+    step(std::min(options_.dt, t_out - t_));
+    for (std::size_t k = 0; k < events_.size(); ++k)
+      if (before[k] > 0 && events_[k](y_.data()) <= 0) return true;  // event within this step
+  }
   t_ = std::max(t_, t_out);
+  return false;
 }
 
 void SemiImplicitEuler::step(double dt) {

@@ -25,7 +25,8 @@ class SemiImplicitEuler : public Integrator {
   ~SemiImplicitEuler() override;
 
   void initialize(double t0, const std::vector<double>& y0) override;
-  void advance_to(double t_out) override;
+  bool advance_to(double t_out) override;
+  void set_event_functions(std::vector<EventFunction> g) override { events_ = std::move(g); }
   double time() const override { return t_; }
   const std::vector<double>& state() const override { return y_; }
   // Backward difference of the last step (and zero for pressures).
@@ -52,6 +53,7 @@ class SemiImplicitEuler : public Integrator {
   double t_ = 0, t_next_ = 0;
   std::vector<double> y_, yp_;
   SolverStatistics stats_;
+  std::vector<EventFunction> events_;
 };
 
 }  // namespace activesurf

@@ -14,6 +14,19 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), buil
     integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
   else
     integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
+  // Mesh quality as event functions: threshold - max_e I_e of each cell crosses zero when the
+  // worst triangle becomes too distorted (IDA root finding locates the time).
+  if (scenario_.reparametrisation_threshold > 0) {
+    std::vector<Integrator::EventFunction> g;
+    const MechanicsSystem& sys = *built_.system;
+    for (int c = 0; c < sys.num_cells(); ++c)
+      g.push_back([this, c](const double* y) {
+        const MechanicsSystem& s = *built_.system;
+        const Eigen::Map<const Eigen::Matrix3Xd> X(y + s.first_dof(c), 3, s.cell(c).num_vertices());
+        return scenario_.reparametrisation_threshold - mesh_quality(*s.cell(c).mesh, X).max_I;
+      });
+    integrator_->set_event_functions(std::move(g));
+  }
 }
 
 void Simulation::restart_from(const std::string& h5_path, int frame) {
@@ -52,12 +65,12 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
   return f;
 }
 
-std::string Simulation::maybe_reparametrise(double t) {
+std::string Simulation::maybe_reparametrise(double t, bool force) {
   const double threshold = scenario_.reparametrisation_threshold, period = scenario_.reparametrisation_period;
   if (threshold <= 0 && period <= 0) return "";
   MechanicsSystem& sys = *built_.system;
   std::vector<double> y = integrator_->state();
-  bool due = period > 0 && t - last_reparametrisation_ >= period - 1e-12;
+  bool due = force || (period > 0 && t - last_reparametrisation_ >= period - 1e-12);
   for (int c = 0; c < sys.num_cells() && !due; ++c) {
     const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices());
     due = threshold > 0 && mesh_quality(*sys.cell(c).mesh, X).max_I > threshold;
@@ -132,14 +145,17 @@ std::string Simulation::run(const std::function<void(const Progress&)>& progress
     const double t_out = std::min(t0_ + k * dt_out, scenario_.t_end);
     if (t_out <= integrator_->time() + 1e-12 * std::max(1.0, std::abs(t_out))) break;
     try {
-      integrator_->advance_to(t_out);
+      // A mesh-quality event stops the integrator early: reparametrise there and go on.
+      while (integrator_->advance_to(t_out))
+        if (const std::string log = maybe_reparametrise(integrator_->time(), true); !log.empty()) events_.push_back(log);
     } catch (const SolverError& e) {
       return std::string("solver failure: ") + e.what() + "; the last good state is frame " +
              std::to_string(writer.frames() - 1) + " (t = " + std::to_string(times.back()) + ") in " + scenario_.output;
     }
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, integrator_->statistics().steps});
-    if (const std::string log = maybe_reparametrise(t_out); !log.empty()) events_.push_back(log);
+    if (scenario_.reparametrisation_period > 0)
+      if (const std::string log = maybe_reparametrise(t_out); !log.empty()) events_.push_back(log);
     if (scenario_.equilibrium_speed > 0) {
       double vmax = 0;
       for (int c = 0; c < sys.num_cells(); ++c)

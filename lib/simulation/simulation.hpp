@@ -35,7 +35,7 @@ class Simulation {
  private:
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const;
   // Applies the reparametrisation event if due; returns a log line ("" when not applied).
-  std::string maybe_reparametrise(double t);
+  std::string maybe_reparametrise(double t, bool force = false);
 
   Scenario scenario_;
   BuiltSystem built_;

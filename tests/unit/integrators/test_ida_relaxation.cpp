@@ -73,7 +73,9 @@ TEST(IdaRelaxation, ProlateSpheroidRelaxesToTheLaplaceSphereAlongAGradientFlow) 
     // relaxed, IDA's ydot is accurate only to its tolerance relative to earlier rates.
     if (first_dissipation == 0) first_dissipation = twoR;
     worst_rate_mismatch = std::max(worst_rate_mismatch, std::abs(dE + twoR) / std::max(twoR, 1e-4 * first_dissipation));
-    if (twoR > 1e-2 * first_dissipation) EXPECT_LT(std::abs(dE + twoR), 1e-4 * twoR) << "t = " << t;
+    if (twoR > 1e-2 * first_dissipation) {
+      EXPECT_LT(std::abs(dE + twoR), 1e-4 * twoR) << "t = " << t;
+    }
     worst_volume_drift = std::max(worst_volume_drift, std::abs(sys.volume(0, ida.state().data()) / V0 - 1));
   }
   std::printf("%s\nworst |dE/dt + 2R| / 2R = %.2e, worst volume drift %.2e\n", ida.statistics().summary().c_str(),

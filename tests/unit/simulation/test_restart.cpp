@@ -1,6 +1,7 @@
 // Restart: 0 -> T equals 0 -> T/2 followed by a restart from the last frame to T.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "io/trajectory_file.hpp"
@@ -69,4 +70,26 @@ TEST(ReparametrisationEvent, PeriodicReparametrisationKeepsVolumeAndRestartsTheI
   const auto first = read_trajectory_frame(s.output, 0), last = read_trajectory_frame(s.output, -1);
   EXPECT_NEAR(last.cells[0].volume / first.cells[0].volume, 1.0, 1e-4);
   EXPECT_EQ(last.time, 1.0);
+}
+
+TEST(ReparametrisationEvent, MeshQualityThresholdIsLocatedByRootFinding) {
+  // A pattern-driven flow distorts the mesh; the event must fire between output times, at
+  // the time the worst I_e reaches the threshold.
+  const std::string path = ::testing::TempDir() + "reparam_root.yaml";
+  std::ofstream(path) << "time: {end: 3.0, output_interval: 1.0}\n"
+                      << "integrator: {method: ida, relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}\n"
+                      << "reparametrisation: {quality_threshold: 6.3, max_iterations: 20}\n"
+                      << "cells:\n  - {radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.5,\n"
+                      << "     tension_pattern: [{A: 0, a: 0, value: 3.5449077018110318}, {A: 1, a: 0, value: 1.5}]}\n";
+  Scenario s = read_scenario(path);
+  s.output = ::testing::TempDir() + "reparam_root.h5";
+  Simulation sim(s);
+  sim.run();
+  ASSERT_FALSE(sim.events().empty());
+  const std::string& first = sim.events().front();
+  std::printf("%s\n", first.c_str());
+  const double t_event = std::stod(first.substr(first.find("t = ") + 4));
+  EXPECT_GT(t_event, 0.0);
+  EXPECT_NE(std::fmod(t_event, 1.0), 0.0);  // not at an output time
+  EXPECT_NE(first.find("max I 6.30"), std::string::npos);  // located where I_e = threshold
 }

@@ -89,6 +89,15 @@ def main():
                     ok &= tuple(dims) == f[dset].shape
         checks["XDMF parses and references existing datasets"] = ok
 
+        # Stop at equilibrium: the spheroid's vertex speeds fall below the tolerance early.
+        eq = os.path.join(tmp, "eq.h5")
+        r = run(driver, [good, "--set", "time.end=50", "--set", "time.equilibrium_speed=1.0e-3", "--output", eq])
+        t_last = Trajectory(eq).time[-1] if r.returncode == 0 else 1e9
+        checks["equilibrium stop before t_end"] = r.returncode == 0 and "equilibrium at t" in r.stdout and t_last < 50
+        if r.returncode == 0:
+            v = Trajectory(eq).cells[0]["velocities"][-1]
+            checks["at equilibrium every vertex is slower than the tolerance"] = abs(v).max() < 1.0e-3
+
         # Restart from a mismatched mesh.
         r = run(driver, [good, "--set", "cells.0.level=2", "--restart", out, "--output", os.path.join(tmp, "z.h5")])
         checks["restart with another mesh is refused"] = r.returncode != 0 and "vertices in the restart file" in r.stderr

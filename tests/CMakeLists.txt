@@ -20,7 +20,7 @@ activesurf_test(test_geometry
   verification/test_sphere_convergence.cpp)
 activesurf_test(test_io unit/io/test_config_reader.cpp unit/io/test_trajectory_file.cpp)
 activesurf_test(test_model unit/model/test_energy_terms.cpp unit/model/test_dissipation_terms.cpp
-  unit/model/test_spherical_harmonics.cpp)
+  unit/model/test_spherical_harmonics.cpp unit/model/test_adhesion.cpp)
 target_link_libraries(test_model PRIVATE activesurf_model)
 
 

@@ -2,5 +2,7 @@ add_library(activesurf_model
   energy_terms.cpp
   dissipation_terms.cpp
   spherical_harmonics.cpp
-  sphere_flow_solution.cpp)
+  sphere_flow_solution.cpp
+  adhesion_potential.cpp
+  adhesion_term.cpp)
 target_link_libraries(activesurf_model PUBLIC activesurf_geometry PRIVATE activesurf_warnings)

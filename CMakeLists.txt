@@ -22,6 +22,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(GTest REQUIRED)
+find_package(nanoflann REQUIRED)
 # OpenSubdiv is used only as an independent cross-check of our own Loop evaluation.
 # Debian 12's OpenSubdivConfig.cmake references static archives it does not ship, so the
 # library is located directly.

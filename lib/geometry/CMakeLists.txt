@@ -3,5 +3,6 @@ add_library(activesurf_geometry
   surface_integrals.cpp
   limit_positions.cpp
   sphere_fit.cpp
-  sphere_convergence.cpp)
-target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE activesurf_warnings)
+  sphere_convergence.cpp
+  contact_search.cpp)
+target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE nanoflann::nanoflann activesurf_warnings)

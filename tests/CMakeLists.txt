@@ -49,7 +49,7 @@ if(TARGET activesurf_opensubdiv)
   target_link_libraries(test_opensubdiv_crosscheck PRIVATE activesurf_opensubdiv)
 endif()
 
-activesurf_test(test_assembly unit/assembly/test_mechanics_system.cpp)
+activesurf_test(test_assembly unit/assembly/test_mechanics_system.cpp unit/assembly/test_adhesion_system.cpp)
 target_link_libraries(test_assembly PRIVATE activesurf_assembly)
 activesurf_test(test_sphere_flow verification/test_sphere_flow.cpp)
 target_link_libraries(test_sphere_flow PRIVATE activesurf_assembly)

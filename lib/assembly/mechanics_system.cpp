@@ -1,6 +1,8 @@
 #include "assembly/mechanics_system.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 #include "geometry/surface_integrals.hpp"
 
@@ -39,15 +41,111 @@ std::vector<std::vector<int>> cell_rows(const CellModel& m, int offset, int pres
 
 }  // namespace
 
-MechanicsSystem::MechanicsSystem(std::vector<CellModel> cells) : cells_(std::move(cells)) {
-  std::vector<std::vector<int>> rows;
+MechanicsSystem::MechanicsSystem(std::vector<CellModel> cells, std::optional<AdhesionModel> adhesion)
+    : cells_(std::move(cells)), adhesion_(std::move(adhesion)) {
   for (int c = 0; c < num_cells(); ++c) {
     offsets_.push_back(size_);
     size_ += cells_[c].num_dofs();
+  }
+  if (adhesion_ && static_cast<int>(adhesion_->tables.size()) != num_cells())
+    throw std::invalid_argument("AdhesionModel needs one interaction table per cell");
+  build_pattern();
+}
+
+void MechanicsSystem::build_pattern() {
+  std::vector<std::vector<int>> rows;
+  for (int c = 0; c < num_cells(); ++c) {
     auto r = cell_rows(cells_[c], offsets_[c], pressure_dof(c));
     for (auto& row : r) rows.push_back(std::move(row));
   }
+  // Adhesion couples every control of element e of cell I with every control of element f
+  // of cell J, both ways.
+  for (const auto& p : pairs_) {
+    const auto cI = adhesion_->tables[p.cell_i]->controls(p.element_i);
+    const auto cJ = adhesion_->tables[p.cell_j]->controls(p.element_j);
+    for (int a : cI)
+      for (int b : cJ)
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) {
+            rows[offsets_[p.cell_i] + 3 * a + k].push_back(offsets_[p.cell_j] + 3 * b + l);
+            rows[offsets_[p.cell_j] + 3 * b + l].push_back(offsets_[p.cell_i] + 3 * a + k);
+          }
+  }
   pattern_ = pattern_from_rows(std::move(rows));
+  ++pattern_version_;
+}
+
+bool MechanicsSystem::update_contacts(const double* y, bool force) {
+  if (!adhesion_) return false;
+  if (!force && !y_at_contacts_.empty()) {
+    double moved = 0;
+    for (int c = 0; c < num_cells(); ++c)
+      for (int a = 0; a < cells_[c].num_vertices(); ++a) {
+        const int i = offsets_[c] + 3 * a;
+        moved = std::max(moved, std::hypot(y[i] - y_at_contacts_[i], y[i + 1] - y_at_contacts_[i + 1],
+                                           y[i + 2] - y_at_contacts_[i + 2]));
+      }
+    if (moved <= 0.5 * adhesion_->skin) return false;
+  }
+  std::vector<CellSurface> surfaces;
+  for (int c = 0; c < num_cells(); ++c)
+    surfaces.push_back({adhesion_->tables[c].get(), ConstMap(y + offsets_[c], 3, cells_[c].num_vertices())});
+  auto pairs = find_contact_pairs(surfaces, adhesion_->term.potential().cutoff() + adhesion_->skin);
+  y_at_contacts_.assign(y, y + size_);
+  if (pairs == pairs_) return false;
+  const SparsePattern old = pattern_;
+  pairs_ = std::move(pairs);
+  build_pattern();
+  return !(pattern_.row_ptr == old.row_ptr && pattern_.cols == old.cols);
+}
+
+void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, double* values) const {
+  if (!adhesion_) return;
+  CsrFiller J(pattern_, values);
+  for (const auto& p : pairs_) {
+    const BasisTable& tI = *adhesion_->tables[p.cell_i];
+    const BasisTable& tJ = *adhesion_->tables[p.cell_j];
+    const ConstMap XI(y + offsets_[p.cell_i], 3, cells_[p.cell_i].num_vertices());
+    const ConstMap XJ(y + offsets_[p.cell_j], 3, cells_[p.cell_j].num_vertices());
+    const PairDerivatives d = adhesion_->term.pair_derivatives(tI, p.element_i, XI, tJ, p.element_j, XJ, values != nullptr);
+    const auto cI = tI.controls(p.element_i), cJ = tJ.controls(p.element_j);
+    auto dof_i = [&](std::size_t a) { return offsets_[p.cell_i] + 3 * cI[a]; };
+    auto dof_j = [&](std::size_t b) { return offsets_[p.cell_j] + 3 * cJ[b]; };
+    if (F) {
+      for (std::size_t a = 0; a < cI.size(); ++a)
+        for (int k = 0; k < 3; ++k) F[dof_i(a) + k] += d.grad_I[3 * a + k];
+      for (std::size_t b = 0; b < cJ.size(); ++b)
+        for (int k = 0; k < 3; ++k) F[dof_j(b) + k] += d.grad_J[3 * b + k];
+    }
+    if (!values) continue;
+    for (std::size_t a = 0; a < cI.size(); ++a)
+      for (std::size_t b = 0; b < cI.size(); ++b)
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) J.add(dof_i(a) + k, dof_i(b) + l, alpha * d.H_II(3 * a + k, 3 * b + l));
+    for (std::size_t a = 0; a < cJ.size(); ++a)
+      for (std::size_t b = 0; b < cJ.size(); ++b)
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) J.add(dof_j(a) + k, dof_j(b) + l, alpha * d.H_JJ(3 * a + k, 3 * b + l));
+    for (std::size_t a = 0; a < cI.size(); ++a)
+      for (std::size_t b = 0; b < cJ.size(); ++b)
+        for (int k = 0; k < 3; ++k)
+          for (int l = 0; l < 3; ++l) {
+            const double v = alpha * d.H_IJ(3 * a + k, 3 * b + l);
+            J.add(dof_i(a) + k, dof_j(b) + l, v);
+            J.add(dof_j(b) + l, dof_i(a) + k, v);
+          }
+  }
+}
+
+double MechanicsSystem::adhesion_energy(const double* y) const {
+  if (!adhesion_) return 0;
+  double sum = 0;
+  for (const auto& p : pairs_)
+    sum += adhesion_->term.pair_value(*adhesion_->tables[p.cell_i], p.element_i,
+                                      ConstMap(y + offsets_[p.cell_i], 3, cells_[p.cell_i].num_vertices()),
+                                      *adhesion_->tables[p.cell_j], p.element_j,
+                                      ConstMap(y + offsets_[p.cell_j], 3, cells_[p.cell_j].num_vertices()));
+  return sum;
 }
 
 int MechanicsSystem::pressure_dof(int c) const {
@@ -64,12 +162,14 @@ std::vector<double> MechanicsSystem::differential_mask() const {
 void MechanicsSystem::residual(double t, const double* y, const double* ydot, double* F) const {
   std::fill(F, F + size_, 0.0);
   for (int c = 0; c < num_cells(); ++c) assemble_cell(c, t, y, ydot, F, 0, 0, nullptr);
+  add_adhesion(y, F, 0, nullptr);
 }
 
 void MechanicsSystem::matrix(double t, const double* y, const double* ydot, double alpha, double beta,
                              double* values) const {
   std::fill(values, values + pattern_.nnz(), 0.0);
   for (int c = 0; c < num_cells(); ++c) assemble_cell(c, t, y, ydot, nullptr, alpha, beta, values);
+  if (alpha != 0) add_adhesion(y, nullptr, alpha, values);
 }
 
 void MechanicsSystem::assemble_cell(int c, double t, const double* y, const double* ydot, double* F,

@@ -3,6 +3,10 @@
 
 #include "assembly/cell_model.hpp"
 #include "assembly/sparse_pattern.hpp"
+#include "geometry/contact_search.hpp"
+#include "model/adhesion_term.hpp"
+
+#include <optional>
 
 namespace activesurf {
 
@@ -11,9 +15,19 @@ namespace activesurf {
 //   F_P = grad V(X) . Xdot - V0'(t) + (V(X) - V0(t)) / tau_V        (one row per constrained cell)
 // Unknowns y per cell, contiguous: control positions (x, y, z of vertex 0, 1, ...), then the
 // pressure when it is constrained. An imposed pressure enters F_X as a constant.
+// Cell-cell adhesion (paper Eq. 16): the pair term, each cell's interaction basis table (its
+// own quadrature rule, independent of the mechanics rule) and the skin margin of the contact
+// list: element pairs within cut-off + skin are kept, so the list and the sparsity pattern
+// need rebuilding only after a point has moved more than skin / 2.
+struct AdhesionModel {
+  AdhesionTerm term;
+  std::vector<std::shared_ptr<const BasisTable>> tables;
+  double skin;
+};
+
 class MechanicsSystem {
  public:
-  explicit MechanicsSystem(std::vector<CellModel> cells);
+  explicit MechanicsSystem(std::vector<CellModel> cells, std::optional<AdhesionModel> adhesion = std::nullopt);
 
   int size() const { return size_; }
   int num_cells() const { return static_cast<int>(cells_.size()); }
@@ -24,6 +38,8 @@ class MechanicsSystem {
   // Which unknowns are differential (1: positions) or algebraic (0: pressures), for IDASetId.
   std::vector<double> differential_mask() const;
   const SparsePattern& pattern() const { return pattern_; }
+  // Incremented whenever the pattern is rebuilt (contacts changed).
+  int pattern_version() const { return pattern_version_; }
 
   // F(t, y, ydot).
   void residual(double t, const double* y, const double* ydot, double* F) const;
@@ -38,6 +54,13 @@ class MechanicsSystem {
   // reparametrisation moved the mesh relative to the material.
   void set_tension(int c, std::vector<double> gamma_at_points);
 
+  // Rebuilds the contact list at state y when a point has moved more than skin / 2 since the
+  // last build (or always with force); returns true when the sparsity pattern changed, after
+  // which integrators must rebuild their matrix and linear solver.
+  bool update_contacts(const double* y, bool force = false);
+  const std::vector<ElementPair>& contacts() const { return pairs_; }
+  double adhesion_energy(const double* y) const;
+
   // Per-cell observables of a state.
   double volume(int c, const double* y) const;
   double energy(int c, const double* y) const;  // tension + bending
@@ -47,10 +70,17 @@ class MechanicsSystem {
   void assemble_cell(int c, double t, const double* y, const double* ydot, double* F, double alpha,
                      double beta, double* values) const;
 
+  void build_pattern();
+  void add_adhesion(const double* y, double* F, double alpha, double* values) const;
+
   std::vector<CellModel> cells_;
   std::vector<int> offsets_;
   int size_ = 0;
   SparsePattern pattern_;
+  std::optional<AdhesionModel> adhesion_;
+  std::vector<ElementPair> pairs_;
+  std::vector<double> y_at_contacts_;  // state at the last contact-list build
+  int pattern_version_ = 0;
 };
 
 }  // namespace activesurf

@@ -53,6 +53,14 @@ struct MatrixHandle {
   ~MatrixHandle() { if (m) SUNMatDestroy(m); }
   MatrixHandle(const MatrixHandle&) = delete;
   MatrixHandle& operator=(const MatrixHandle&) = delete;
+  MatrixHandle& operator=(MatrixHandle&& o) noexcept {
+    if (this != &o) {
+      if (m) SUNMatDestroy(m);
+      m = o.m;
+      o.m = nullptr;
+    }
+    return *this;
+  }
 };
 struct LinearSolverHandle {
   SUNLinearSolver s = nullptr;
@@ -61,6 +69,14 @@ struct LinearSolverHandle {
   ~LinearSolverHandle() { if (s) SUNLinSolFree(s); }
   LinearSolverHandle(const LinearSolverHandle&) = delete;
   LinearSolverHandle& operator=(const LinearSolverHandle&) = delete;
+  LinearSolverHandle& operator=(LinearSolverHandle&& o) noexcept {
+    if (this != &o) {
+      if (s) SUNLinSolFree(s);
+      s = o.s;
+      o.s = nullptr;
+    }
+    return *this;
+  }
 };
 
 }  // namespace activesurf

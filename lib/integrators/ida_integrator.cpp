@@ -37,6 +37,7 @@ IdaIntegrator::IdaIntegrator(const MechanicsSystem& system, IdaOptions options)
       id_nv_(system.size(), ctx_),
       matrix_(make_sparse_matrix(system.pattern(), ctx_)),
       solver_(check_created(SUNLinSol_KLU(y_nv_.v, matrix_.m, ctx_), "SUNLinSol_KLU")) {
+  pattern_version_ = system.pattern_version();
   const auto id = system.differential_mask();
   std::copy(id.begin(), id.end(), id_nv_.data());
 }
@@ -79,7 +80,22 @@ int IdaIntegrator::jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vect
   }
 }
 
+// Adhesion contacts can change the sparsity pattern between two runs of the integrator: a
+// new pattern needs a new matrix and a new KLU solver (and KLU's symbolic analysis).
+void IdaIntegrator::rebuild_linear_solver_if_needed() {
+  if (pattern_version_ == system_.pattern_version()) return;
+  pattern_version_ = system_.pattern_version();
+  solver_ = LinearSolverHandle();
+  matrix_ = MatrixHandle(make_sparse_matrix(system_.pattern(), ctx_));
+  solver_ = LinearSolverHandle(check_created(SUNLinSol_KLU(y_nv_.v, matrix_.m, ctx_), "SUNLinSol_KLU"));
+  if (mem_) {
+    check(IDASetLinearSolver(mem_, solver_.s, matrix_.m), "IDASetLinearSolver", t_);
+    check(IDASetJacFn(mem_, jacobian), "IDASetJacFn", t_);
+  }
+}
+
 void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
+  rebuild_linear_solver_if_needed();
   // A good initial guess for IDACalcIC: the exact instantaneous flow of the configuration.
   const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_);
   std::copy(flow.y.begin(), flow.y.end(), y_nv_.data());

@@ -49,6 +49,8 @@ class IdaIntegrator : public Integrator {
   const MechanicsSystem& system_;
   IdaOptions options_;
   SundialsContext ctx_;
+  int pattern_version_ = -1;  // of the system pattern the matrix and solver were built for
+  void rebuild_linear_solver_if_needed();
   VectorHandle y_nv_, yp_nv_, id_nv_;
   MatrixHandle matrix_;
   LinearSolverHandle solver_;

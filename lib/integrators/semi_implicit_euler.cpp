@@ -29,6 +29,7 @@ SemiImplicitEuler::SemiImplicitEuler(const MechanicsSystem& system, EulerOptions
       matrix_(make_sparse_matrix(system.pattern(), ctx_)),
       solver_(check_created(SUNLinSol_KLU(u_.v, matrix_.m, ctx_), "SUNLinSol_KLU")) {
   if (!(options.dt > 0)) throw SolverError("Euler time step dt must be positive");
+  pattern_version_ = system.pattern_version();
   for (int c = 0; c < system.num_cells(); ++c) {
     const auto& d = system.cell(c).dissipation;
     dissipation_.emplace_back(d.viscosity(), d.friction());
@@ -49,7 +50,19 @@ SemiImplicitEuler::~SemiImplicitEuler() {
   if (kin_) KINFree(&kin_);
 }
 
+// A changed sparsity pattern (adhesion contacts) needs a new matrix and KLU solver.
+void SemiImplicitEuler::rebuild_linear_solver_if_needed() {
+  if (pattern_version_ == system_.pattern_version()) return;
+  pattern_version_ = system_.pattern_version();
+  solver_ = LinearSolverHandle();
+  matrix_ = MatrixHandle(make_sparse_matrix(system_.pattern(), ctx_));
+  solver_ = LinearSolverHandle(check_created(SUNLinSol_KLU(u_.v, matrix_.m, ctx_), "SUNLinSol_KLU"));
+  check_kin(KINSetLinearSolver(kin_, solver_.s, matrix_.m), "KINSetLinearSolver", t_);
+  check_kin(KINSetJacFn(kin_, kin_jacobian), "KINSetJacFn", t_);
+}
+
 void SemiImplicitEuler::initialize(double t0, const std::vector<double>& y0) {
+  rebuild_linear_solver_if_needed();
   // Start from the consistent pressures of the configuration (the instantaneous flow).
   const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_);
   y_ = flow.y;

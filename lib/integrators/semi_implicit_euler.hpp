@@ -45,6 +45,8 @@ class SemiImplicitEuler : public Integrator {
   const MechanicsSystem& system_;
   EulerOptions options_;
   SundialsContext ctx_;
+  int pattern_version_ = -1;  // of the system pattern the matrix and solver were built for
+  void rebuild_linear_solver_if_needed();
   VectorHandle u_, scale_;
   MatrixHandle matrix_;
   LinearSolverHandle solver_;

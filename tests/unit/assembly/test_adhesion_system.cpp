@@ -1,0 +1,85 @@
+// Two adhering cells in the mechanics system: the global Jacobian with its cell-cell blocks
+// against finite differences of the residual, and cells out of range feel nothing.
+#include <gtest/gtest.h>
+
+#include "assembly/cell_factory.hpp"
+#include "assembly/mechanics_system.hpp"
+
+using namespace activesurf;
+
+namespace {
+
+struct Doublet {
+  std::vector<SphereCell> cells;
+  std::unique_ptr<MechanicsSystem> system;
+  std::vector<double> y;
+};
+
+Doublet doublet(double gap, bool with_adhesion) {
+  Doublet d;
+  CellParameters p;
+  p.kappa = 0.05;
+  p.friction = 0.2;
+  for (int c = 0; c < 2; ++c) {
+    d.cells.push_back(make_sphere_cell(1, 1.0, Eigen::Vector3d((2.0 + gap) * c, 0.0, 0.0), p));
+    d.cells.back().positions += 0.02 * Eigen::Matrix3Xd::Random(3, d.cells.back().positions.cols());
+  }
+  std::optional<AdhesionModel> adhesion;
+  if (with_adhesion)
+    adhesion = AdhesionModel{AdhesionTerm(AdhesionPotential(0.5, 0.1, 0.3)),
+                             {std::make_shared<const BasisTable>(*d.cells[0].model.mesh, triangle_rule(6)),
+                              std::make_shared<const BasisTable>(*d.cells[1].model.mesh, triangle_rule(6))},
+                             0.05};
+  d.system = std::make_unique<MechanicsSystem>(std::vector<CellModel>{d.cells[0].model, d.cells[1].model}, adhesion);
+  for (const auto& c : d.cells) {
+    d.y.insert(d.y.end(), c.positions.data(), c.positions.data() + c.positions.size());
+    d.y.push_back(1.3);
+  }
+  d.system->update_contacts(d.y.data(), true);
+  return d;
+}
+
+}  // namespace
+
+TEST(AdhesionSystem, JacobianWithCellCellBlocksEqualsFiniteDifferences) {
+  Doublet d = doublet(0.25, true);
+  const MechanicsSystem& sys = *d.system;
+  ASSERT_FALSE(sys.contacts().empty());
+  const int n = sys.size();
+  std::vector<double> yp(n);
+  for (int i = 0; i < n; ++i) yp[i] = 0.1 * std::cos(0.7 * i);
+  const double cj = 2.0;
+  std::vector<double> values(sys.pattern().nnz());
+  sys.matrix(0.0, d.y.data(), yp.data(), 1.0, cj, values.data());
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n), fd(n, n);
+  const auto& p = sys.pattern();
+  for (int r = 0; r < n; ++r)
+    for (auto k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) J(r, p.cols[k]) = values[k];
+  std::vector<double> Fp(n), Fm(n), Gp(n), Gm(n);
+  const double h = 1e-6;
+  for (int j = 0; j < n; ++j) {
+    auto y1 = d.y, y2 = d.y, v1 = yp, v2 = yp;
+    y1[j] += h, y2[j] -= h, v1[j] += h, v2[j] -= h;
+    sys.residual(0, y1.data(), yp.data(), Fp.data());
+    sys.residual(0, y2.data(), yp.data(), Fm.data());
+    sys.residual(0, d.y.data(), v1.data(), Gp.data());
+    sys.residual(0, d.y.data(), v2.data(), Gm.data());
+    for (int i = 0; i < n; ++i) fd(i, j) = (Fp[i] - Fm[i] + cj * (Gp[i] - Gm[i])) / (2 * h);
+  }
+  EXPECT_LT((J - fd).norm(), 1e-6 * J.norm());
+  // The off-diagonal cell-cell block is really there.
+  const int n0 = 3 * sys.cell(0).num_vertices() + 1;
+  EXPECT_GT(J.block(0, n0, n0, n - n0).norm(), 1e-3 * J.norm());
+  EXPECT_LT((J.block(0, n0, n0, n - n0) - fd.block(0, n0, n0, n - n0)).norm(), 1e-6 * J.norm());
+}
+
+TEST(AdhesionSystem, CellsOutOfRangeFeelNothing) {
+  Doublet with = doublet(1.0, true), without = doublet(1.0, false);
+  ASSERT_TRUE(with.system->contacts().empty());
+  const int n = with.system->size();
+  std::vector<double> yp(n, 0.01), Fa(n), Fb(n);
+  with.system->residual(0, with.y.data(), yp.data(), Fa.data());
+  without.system->residual(0, with.y.data(), yp.data(), Fb.data());
+  EXPECT_EQ(Fa, Fb);
+  EXPECT_EQ(with.system->pattern().nnz(), without.system->pattern().nnz());
+}

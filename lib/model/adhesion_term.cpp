@@ -60,7 +60,14 @@ double AdhesionTerm::pair_value(const BasisTable& tI, int e, const Positions& XI
 
 PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ,
                                                int f, const Positions& XJ, bool hessian) const {
-  using T = Taylor2<18>;
+  return hessian ? pair_derivatives_impl<true>(tI, e, XI, tJ, f, XJ) : pair_derivatives_impl<false>(tI, e, XI, tJ, f, XJ);
+}
+
+template <bool Hessian>
+PairDerivatives AdhesionTerm::pair_derivatives_impl(const BasisTable& tI, int e, const Positions& XI,
+                                                    const BasisTable& tJ, int f, const Positions& XJ) const {
+  using T = Jet<18, Hessian>;
+  constexpr bool hessian = Hessian;
   const ElementPoints A = points_of(tI, e, XI), B = points_of(tJ, f, XJ);
   const auto cI = tI.controls(e), cJ = tJ.controls(f);
   const int KI = static_cast<int>(cI.size()), KJ = static_cast<int>(cJ.size());
@@ -87,15 +94,16 @@ PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, cons
       const double w = A.w[q] * B.w[p];
       out.value += w * g.v;
       for (int s = 0; s < 3; ++s) {
-        for (int a = 0; a < KI; ++a) out.grad_I.segment<3>(3 * a) += w * sq(s, a) * g.g.segment<3>(3 * s);
-        for (int b = 0; b < KJ; ++b) out.grad_J.segment<3>(3 * b) += w * sp(s, b) * g.g.segment<3>(9 + 3 * s);
+        for (int a = 0; a < KI; ++a) out.grad_I.segment<3>(3 * a) += w * sq(s, a) * g.g.template segment<3>(3 * s);
+        for (int b = 0; b < KJ; ++b) out.grad_J.segment<3>(3 * b) += w * sp(s, b) * g.g.template segment<3>(9 + 3 * s);
       }
-      if (!hessian) continue;
+      if constexpr (!hessian) continue;
+      else
       for (int s = 0; s < 3; ++s)
         for (int t = 0; t < 3; ++t) {
-          const Eigen::Matrix3d hqq = w * g.h.block<3, 3>(3 * s, 3 * t);
-          const Eigen::Matrix3d hqp = w * g.h.block<3, 3>(3 * s, 9 + 3 * t);
-          const Eigen::Matrix3d hpp = w * g.h.block<3, 3>(9 + 3 * s, 9 + 3 * t);
+          const Eigen::Matrix3d hqq = w * g.h.template block<3, 3>(3 * s, 3 * t);
+          const Eigen::Matrix3d hqp = w * g.h.template block<3, 3>(3 * s, 9 + 3 * t);
+          const Eigen::Matrix3d hpp = w * g.h.template block<3, 3>(9 + 3 * s, 9 + 3 * t);
           for (int a = 0; a < KI; ++a) {
             for (int b = 0; b < KI; ++b) out.H_II.block<3, 3>(3 * a, 3 * b) += sq(s, a) * sq(t, b) * hqq;
             for (int b = 0; b < KJ; ++b) out.H_IJ.block<3, 3>(3 * a, 3 * b) += sq(s, a) * sp(t, b) * hqp;

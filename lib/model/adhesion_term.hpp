@@ -29,6 +29,9 @@ class AdhesionTerm {
                                    const Positions& XJ, bool hessian) const;
 
  private:
+  template <bool Hessian>
+  PairDerivatives pair_derivatives_impl(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
+                                        const Positions& XJ) const;
   AdhesionPotential phi_;
 };
 

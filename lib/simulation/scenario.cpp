@@ -117,6 +117,23 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
     if (!(s.reparametrisation.max_move > 0 && s.reparametrisation.max_move <= 0.5)) r.fail("max_move", "must be in (0, 0.5]");
     r.finish();
   }
+  if (cfg.has("adhesion")) {
+    auto a = cfg.section("adhesion");
+    s.adhesion_depth = a.require<double>("depth");
+    if (!(s.adhesion_depth >= 0)) a.fail("depth", "must be >= 0");
+    s.adhesion_width = a.require_positive("width");
+    s.adhesion_r_min = a.get<double>("r_min", 3 * s.adhesion_width);
+    if (!(s.adhesion_r_min > 0)) a.fail("r_min", "must be positive");
+    s.adhesion_skin = a.get<double>("skin", s.adhesion_width);
+    if (!(s.adhesion_skin >= 0)) a.fail("skin", "must be >= 0");
+    s.adhesion_quadrature_points = a.get<int>("quadrature_points", 12);
+    try {
+      triangle_rule(s.adhesion_quadrature_points);
+    } catch (const std::invalid_argument& e) {
+      a.fail("quadrature_points", e.what());
+    }
+    a.finish();
+  }
   const int points = cfg.get<int>("quadrature_points", 6);
   try {
     triangle_rule(points);
@@ -159,7 +176,16 @@ BuiltSystem build_system(const Scenario& s) {
     out.y0.insert(out.y0.end(), y.begin(), y.end());
     models.push_back(std::move(cell.model));
   }
-  out.system = std::make_unique<MechanicsSystem>(std::move(models));
+  std::optional<AdhesionModel> adhesion;
+  if (s.adhesion_depth > 0) {
+    AdhesionModel a{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)), {},
+                    s.adhesion_skin};
+    for (const auto& m : models)
+      a.tables.push_back(std::make_shared<const BasisTable>(*m.mesh, triangle_rule(s.adhesion_quadrature_points)));
+    adhesion = std::move(a);
+  }
+  out.system = std::make_unique<MechanicsSystem>(std::move(models), std::move(adhesion));
+  out.system->update_contacts(out.y0.data(), true);
   return out;
 }
 

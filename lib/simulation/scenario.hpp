@@ -29,6 +29,9 @@ struct Scenario {
   // (checked at output times) and/or every `period`; both 0 disables them.
   double reparametrisation_threshold = 0, reparametrisation_period = 0;
   ReparametrisationOptions reparametrisation;
+  // Cell-cell adhesion (paper Eqs. 16, 25-27); depth 0 disables it.
+  double adhesion_depth = 0, adhesion_width = 0.02, adhesion_r_min = 0.06, adhesion_skin = 0.02;
+  int adhesion_quadrature_points = 12;
   std::string output = "run.h5";
   std::string resolved;  // the configuration after overrides, as YAML text
 };

@@ -137,6 +137,7 @@ std::string Simulation::run(const std::function<void(const Progress&)>& progress
     write_xdmf(xdmf, scenario_.output, times, nv, nt);
   };
 
+  built_.system->update_contacts(built_.y0.data(), true);
   integrator_->initialize(t0_, built_.y0);
   last_reparametrisation_ = t0_;
   output(t0_);
@@ -154,6 +155,9 @@ std::string Simulation::run(const std::function<void(const Progress&)>& progress
     }
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, integrator_->statistics().steps});
+    // Adhesion: rebuild the contact list once a point has moved more than half the skin; a
+    // new sparsity pattern restarts the integrator with a new matrix and KLU analysis.
+    if (built_.system->update_contacts(integrator_->state().data())) integrator_->initialize(t_out, integrator_->state());
     if (scenario_.reparametrisation_period > 0)
       if (const std::string log = maybe_reparametrise(t_out); !log.empty()) events_.push_back(log);
     if (scenario_.equilibrium_speed > 0) {

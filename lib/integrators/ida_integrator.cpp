@@ -95,6 +95,8 @@ void IdaIntegrator::rebuild_linear_solver_if_needed() {
 }
 
 void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
+  // IDAReInit and a new linear solver both restart IDA's counters: keep the totals so far.
+  if (mem_) before_reinit_ = statistics();
   rebuild_linear_solver_if_needed();
   // A good initial guess for IDACalcIC: the exact instantaneous flow of the configuration.
   const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_);
@@ -120,7 +122,6 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
       check(IDASetRootDirection(mem_, falling.data()), "IDASetRootDirection", t0);
     }
   } else {
-    before_reinit_ = statistics();
     check(IDAReInit(mem_, t0, y_nv_.v, yp_nv_.v), "IDAReInit", t0);
   }
   // IDA's own consistent-initial-condition step (DESIGN.md §2): algebraic y and all of ydot.

@@ -16,7 +16,7 @@ using RegularShape = Eigen::Matrix<double, 6, 12>;
 //   0 and 1 complete the ring of 3 (0 next to 2, 1 next to 4);
 //   5 and 9 complete the ring of 6 (5 next to 2, 9 next to 10);
 //   8 and 11 complete the ring of 7 (8 next to 4, 11 next to 10).
-// regular_patch_order() in loop_patch.hpp gathers the 12 vertices from a mesh in this order.
+// LoopPatch (loop_patch.hpp) gathers the 12 vertices of a regular element in this order.
 RegularShape box_spline_shape(const Eigen::Vector2d& s);
 
 }  // namespace activesurf

@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "assembly/cell_model.hpp"
+#include "geometry/surface_point.hpp"
 #include "model/spherical_harmonics.hpp"
 
 namespace activesurf {
@@ -21,6 +22,12 @@ struct SphereCell {
   CellModel model;
   Eigen::Matrix3Xd positions;
 };
+
+// Tension at every quadrature point of `table` on the surface X: the pattern evaluated in
+// the direction of each point from `centre` (harmonics scaled by 1 / radius, see
+// sphere_flow_solution.hpp), or the uniform tension when there is no pattern.
+std::vector<double> sample_tension(const CellParameters& p, const BasisTable& table, const Positions& X,
+                                   const Eigen::Vector3d& centre, double radius);
 
 // A cell whose limit surface is fitted to the sphere |x - centre| = radius on an icosphere
 // of the given level. A tension pattern is sampled at the quadrature points of that initial

@@ -1,7 +1,5 @@
 #include "simulation/scenario.hpp"
 
-#include "geometry/surface_integrals.hpp"
-#include "model/sphere_flow_solution.hpp"
 
 namespace activesurf {
 namespace {
@@ -149,14 +147,8 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
 
 std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisTable& table,
                                               const Eigen::Matrix3Xd& material) {
-  std::vector<double> gamma(static_cast<std::size_t>(table.num_elements()) * table.num_points(),
-                            spec.parameters.tension);
-  if (spec.parameters.tension_pattern.empty()) return gamma;
-  // The pattern lives on the unit sphere of material coordinates (radius 1).
-  for_each_surface_point(table, material, [&](int e, int q, const SurfacePoint& p, double) {
-    gamma[static_cast<std::size_t>(e) * table.num_points() + q] = pattern_tension(spec.parameters.tension_pattern, 1.0, p.x);
-  });
-  return gamma;
+  // The pattern lives on the unit sphere of material coordinates (centre 0, radius 1).
+  return sample_tension(spec.parameters, table, material, Eigen::Vector3d::Zero(), 1.0);
 }
 
 BuiltSystem build_system(const Scenario& s) {

@@ -67,7 +67,9 @@ TEST(MechanicsSystem, SparseJacobianEqualsFiniteDifferencesOfTheResidual) {
   // Every nonzero of the true Jacobian lies in the pattern (no dropped entry).
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      if (std::abs(fd(i, j)) > 1e-8 * J.norm()) EXPECT_GE(sys.pattern().find(i, j), 0) << i << ", " << j;
+      if (std::abs(fd(i, j)) > 1e-8 * J.norm()) {
+        EXPECT_GE(sys.pattern().find(i, j), 0) << i << ", " << j;
+      }
 }
 
 // Uniform tension, volume constrained: P = 2 gamma / R - kappa C0 (2/R - C0) / R

@@ -39,6 +39,19 @@ std::vector<std::vector<int>> cell_rows(const CellModel& m, int offset, int pres
   return rows;
 }
 
+// Adds the 3x3 vertex blocks of M (rows 3a..3a+2, columns 3b..3b+2) at the dofs
+// row_dofs[a], col_dofs[b]: one pattern search per matrix row segment.
+void add_vertex_blocks(CsrFiller& J, const std::vector<int>& row_dofs, const std::vector<int>& col_dofs,
+                       const Eigen::MatrixXd& M) {
+  for (std::size_t a = 0; a < row_dofs.size(); ++a)
+    for (int k = 0; k < 3; ++k)
+      for (std::size_t b = 0; b < col_dofs.size(); ++b) {
+        const auto i = static_cast<Eigen::Index>(3 * a + k), j = static_cast<Eigen::Index>(3 * b);
+        const double run[3] = {M(i, j), M(i, j + 1), M(i, j + 2)};
+        J.add_run(row_dofs[a] + k, col_dofs[b], run, 3);
+      }
+}
+
 }  // namespace
 
 MechanicsSystem::MechanicsSystem(std::vector<CellModel> cells, std::optional<AdhesionModel> adhesion)
@@ -118,22 +131,13 @@ void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, dou
         for (int k = 0; k < 3; ++k) F[dof_j(b) + k] += d.grad_J[3 * b + k];
     }
     if (!values) continue;
-    for (std::size_t a = 0; a < cI.size(); ++a)
-      for (std::size_t b = 0; b < cI.size(); ++b)
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) J.add(dof_i(a) + k, dof_i(b) + l, alpha * d.H_II(3 * a + k, 3 * b + l));
-    for (std::size_t a = 0; a < cJ.size(); ++a)
-      for (std::size_t b = 0; b < cJ.size(); ++b)
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) J.add(dof_j(a) + k, dof_j(b) + l, alpha * d.H_JJ(3 * a + k, 3 * b + l));
-    for (std::size_t a = 0; a < cI.size(); ++a)
-      for (std::size_t b = 0; b < cJ.size(); ++b)
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) {
-            const double v = alpha * d.H_IJ(3 * a + k, 3 * b + l);
-            J.add(dof_i(a) + k, dof_j(b) + l, v);
-            J.add(dof_j(b) + l, dof_i(a) + k, v);
-          }
+    std::vector<int> rows_i(cI.size()), rows_j(cJ.size());
+    for (std::size_t a = 0; a < cI.size(); ++a) rows_i[a] = dof_i(a);
+    for (std::size_t b = 0; b < cJ.size(); ++b) rows_j[b] = dof_j(b);
+    add_vertex_blocks(J, rows_i, rows_i, alpha * d.H_II);
+    add_vertex_blocks(J, rows_j, rows_j, alpha * d.H_JJ);
+    add_vertex_blocks(J, rows_i, rows_j, alpha * d.H_IJ);
+    add_vertex_blocks(J, rows_j, rows_i, alpha * d.H_IJ.transpose());
   }
 }
 
@@ -208,10 +212,9 @@ void MechanicsSystem::assemble_cell(int c, double t, const double* y, const doub
     const Eigen::MatrixXd block =
         alpha * (dR.hessian.bottomLeftCorner(3 * K, 3 * K) + dT.hessian + dB.hessian - P * dV.hessian) +
         beta * dR.hessian.bottomRightCorner(3 * K, 3 * K);
-    for (int a = 0; a < K; ++a)
-      for (int b = 0; b < K; ++b)
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) J.add(dof(a) + k, dof(b) + l, block(3 * a + k, 3 * b + l));
+    std::vector<int> dofs(K);
+    for (int a = 0; a < K; ++a) dofs[a] = dof(a);
+    add_vertex_blocks(J, dofs, dofs, block);
     for (int a = 0; a < K; ++a) grad_volume.segment<3>(3 * controls[a]) += dV.gradient.segment<3>(3 * a);
     if (pdof < 0) continue;
     // Row of F_P: d(grad V . Xdot)/dX = Hess V . Xdot, d/dXdot = grad V; column: dF_X/dP = -grad V.

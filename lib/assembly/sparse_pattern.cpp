@@ -27,12 +27,26 @@ SparsePattern pattern_from_rows(std::vector<std::vector<int>> rows) {
   return p;
 }
 
+namespace {
+[[noreturn]] void outside_pattern(int row, int col) {
+  throw std::logic_error("matrix entry (" + std::to_string(row) + ", " + std::to_string(col) +
+                         ") is outside the sparsity pattern");
+}
+}  // namespace
+
 void CsrFiller::add(int row, int col, double value) {
   const sunindextype k = p_.find(row, col);
-  if (k < 0)
-    throw std::logic_error("matrix entry (" + std::to_string(row) + ", " + std::to_string(col) +
-                           ") is outside the sparsity pattern");
+  if (k < 0) outside_pattern(row, col);
   v_[k] += value;
+}
+
+void CsrFiller::add_run(int row, int col, const double* values, int n) {
+  const sunindextype k = p_.find(row, col);
+  if (k < 0) outside_pattern(row, col);
+  // Sorted unique columns: the run is present iff its last column sits n - 1 places later.
+  const sunindextype last = k + n - 1;
+  if (last >= p_.row_ptr[row + 1] || p_.cols[last] != col + n - 1) outside_pattern(row, col + n - 1);
+  for (int i = 0; i < n; ++i) v_[k + i] += values[i];
 }
 
 }  // namespace activesurf

@@ -25,6 +25,9 @@ class CsrFiller {
  public:
   CsrFiller(const SparsePattern& pattern, double* values) : p_(pattern), v_(values) {}
   void add(int row, int col, double value);
+  // Adds values[0..n) to the n consecutive entries (row, col), ..., (row, col + n - 1): one
+  // search per run instead of per entry (dofs of a vertex are consecutive columns).
+  void add_run(int row, int col, const double* values, int n);
   const SparsePattern& pattern() const { return p_; }
 
  private:

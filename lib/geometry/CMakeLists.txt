@@ -4,5 +4,7 @@ add_library(activesurf_geometry
   limit_positions.cpp
   sphere_fit.cpp
   sphere_convergence.cpp
-  contact_search.cpp)
+  contact_search.cpp
+  limit_tessellation.cpp
+  surface_intersections.cpp)
 target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE nanoflann::nanoflann activesurf_warnings)

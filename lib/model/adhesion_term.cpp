@@ -3,115 +3,169 @@
 #include <cmath>
 #include <vector>
 
-#include "model/point_variables.hpp"
-#include "subdivision/box_spline.hpp"
-
 namespace activesurf {
 namespace {
 
-// x, e_1, e_2 of every quadrature point of one element.
-struct ElementPoints {
-  std::vector<Eigen::Matrix<double, 3, 3>> z;  // columns x, e1, e2
-  std::vector<double> w;                        // w_q / 2
+using Vec9 = Eigen::Matrix<double, 9, 1>;
+using Mat9 = Eigen::Matrix<double, 9, 9>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+// Per quadrature point of one element: the point variables z = (x, e_1, e_2), the Jacobian
+// J = |e_1 x e_2| with its first and second derivatives in (e_1, e_2), and w_q / 2.
+struct PointGeometry {
+  Eigen::Vector3d x;
+  double J, w;
+  Vec6 dJ;   // dJ/d(e_1, e_2)
+  Mat6 d2J;  // d2J/d(e_1, e_2)^2
 };
 
-ElementPoints points_of(const BasisTable& t, int e, const Positions& X) {
-  ElementPoints out;
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+// J = |m|, m = a x b. dm = -[b]x da + [a]x db; d2J = dm^T (I - n n^T) dm / J + 2 n . (da x db).
+PointGeometry geometry_of(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double w,
+                          bool second) {
+  PointGeometry g;
+  g.x = x;
+  g.w = w;
+  const Eigen::Vector3d m = a.cross(b);
+  g.J = m.norm();
+  const Eigen::Vector3d n = m / g.J;
+  g.dJ << b.cross(n), n.cross(a);
+  if (second) {
+    Eigen::Matrix<double, 3, 6> M;
+    M << -skew(b), skew(a);
+    g.d2J = M.transpose() * (Eigen::Matrix3d::Identity() - n * n.transpose()) * M / g.J;
+    g.d2J.block<3, 3>(0, 3) -= skew(n);
+    g.d2J.block<3, 3>(3, 0) += skew(n);
+  }
+  return g;
+}
+
+std::vector<PointGeometry> points_of(const BasisTable& t, int e, const Positions& X, bool second) {
+  std::vector<PointGeometry> out;
   const auto c = t.controls(e);
   for (int q = 0; q < t.num_points(); ++q) {
     const auto s = t.shape_matrix(e, q);
-    Eigen::Matrix<double, 3, 3> z = Eigen::Matrix<double, 3, 3>::Zero();
+    Eigen::Matrix3d z = Eigen::Matrix3d::Zero();  // columns x, e1, e2
     for (std::size_t a = 0; a < c.size(); ++a)
       for (int r = 0; r < 3; ++r) z.col(r) += s(r, static_cast<Eigen::Index>(a)) * X.col(c[a]);
-    out.z.push_back(z);
-    out.w.push_back(0.5 * t.rule().weights[q]);
+    out.push_back(geometry_of(z.col(0), z.col(1), z.col(2), 0.5 * t.rule().weights[q], second));
   }
   return out;
 }
 
-// phi(|x_q - x_p|) J_q J_p as a function of the 18 point variables (x, e1, e2 of q, then of p).
-template <typename T>
-T pair_density(const AdhesionPotential& phi, const std::array<Vec3<T>, 6>& v) {
-  using std::sqrt;
-  const Vec3<T> d = {v[0][0] - v[3][0], v[0][1] - v[3][1], v[0][2] - v[3][2]};
-  const T r = sqrt(dot(d, d));
-  const auto value = phi(r.v);
-  // phi(r) through its Taylor data at r (exact to second order).
-  const T f = apply(r, value.phi, value.dphi, value.d2phi);
-  const Vec3<T> mq = cross(v[1], v[2]), mp = cross(v[4], v[5]);
-  return f * sqrt(dot(mq, mq)) * sqrt(dot(mp, mp));
+// The point-pair density g = phi(|x_q - x_p|) J_q J_p: its gradient in (z_q, z_p) and, when
+// asked, its Hessian blocks (qq, qp, pp), each 9 x 9 in the order (x, e_1, e_2).
+struct PointPair {
+  double g;
+  Vec9 gq, gp;
+  Mat9 hqq, hqp, hpp;
+};
+
+PointPair point_pair(const AdhesionPotential::Value& phi, const Eigen::Vector3d& u, double r, const PointGeometry& q,
+                     const PointGeometry& p, bool second) {
+  PointPair o;
+  const double JJ = q.J * p.J;
+  o.g = phi.phi * JJ;
+  o.gq << phi.dphi * JJ * u, phi.phi * p.J * q.dJ;
+  o.gp << -phi.dphi * JJ * u, phi.phi * q.J * p.dJ;
+  if (!second) return o;
+  const Eigen::Matrix3d uu = u * u.transpose();
+  const Eigen::Matrix3d K = JJ * (phi.d2phi * uu + (phi.dphi / r) * (Eigen::Matrix3d::Identity() - uu));
+  const Eigen::Matrix<double, 3, 6> xq_eq = phi.dphi * p.J * u * q.dJ.transpose();
+  const Eigen::Matrix<double, 3, 6> xq_ep = phi.dphi * q.J * u * p.dJ.transpose();
+  o.hqq << K, xq_eq, xq_eq.transpose(), phi.phi * p.J * q.d2J;
+  o.hpp << K, -xq_ep, -xq_ep.transpose(), phi.phi * q.J * p.d2J;
+  o.hqp << -K, xq_ep, -xq_eq.transpose(), phi.phi * q.dJ * p.dJ.transpose();
+  return o;
+}
+
+// Spreads point-variable derivatives onto the element dofs: P (9 x 3K) with
+// P(3 s + k, 3 a + k) = N_a^(s) (value and the two first derivatives of shape function a).
+Eigen::MatrixXd point_to_dofs(const BasisTable& t, int e, int q) {
+  const auto s = t.shape_matrix(e, q);
+  const int K = static_cast<int>(s.cols());
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(9, 3 * K);
+  for (int r = 0; r < 3; ++r)
+    for (int a = 0; a < K; ++a)
+      for (int k = 0; k < 3; ++k) P(3 * r + k, 3 * a + k) = s(r, a);
+  return P;
 }
 
 }  // namespace
 
 double AdhesionTerm::pair_value(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
                                 const Positions& XJ) const {
-  const ElementPoints A = points_of(tI, e, XI), B = points_of(tJ, f, XJ);
+  const auto A = points_of(tI, e, XI, false), B = points_of(tJ, f, XJ, false);
   double sum = 0;
-  for (std::size_t q = 0; q < A.z.size(); ++q)
-    for (std::size_t p = 0; p < B.z.size(); ++p) {
-      const double r = (A.z[q].col(0) - B.z[p].col(0)).norm();
+  for (const auto& q : A)
+    for (const auto& p : B) {
+      const double r = (q.x - p.x).norm();
       if (r >= phi_.cutoff()) continue;
-      sum += A.w[q] * B.w[p] * phi_(r).phi * A.z[q].col(1).cross(A.z[q].col(2)).norm() *
-             B.z[p].col(1).cross(B.z[p].col(2)).norm();
+      sum += q.w * p.w * phi_(r).phi * q.J * p.J;
     }
   return sum;
 }
 
 PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ,
                                                int f, const Positions& XJ, bool hessian) const {
-  return hessian ? pair_derivatives_impl<true>(tI, e, XI, tJ, f, XJ) : pair_derivatives_impl<false>(tI, e, XI, tJ, f, XJ);
-}
-
-template <bool Hessian>
-PairDerivatives AdhesionTerm::pair_derivatives_impl(const BasisTable& tI, int e, const Positions& XI,
-                                                    const BasisTable& tJ, int f, const Positions& XJ) const {
-  using T = Jet<18, Hessian>;
-  constexpr bool hessian = Hessian;
-  const ElementPoints A = points_of(tI, e, XI), B = points_of(tJ, f, XJ);
-  const auto cI = tI.controls(e), cJ = tJ.controls(f);
-  const int KI = static_cast<int>(cI.size()), KJ = static_cast<int>(cJ.size());
-  PairDerivatives out;
-  out.grad_I = Eigen::VectorXd::Zero(3 * KI);
-  out.grad_J = Eigen::VectorXd::Zero(3 * KJ);
+  const auto A = points_of(tI, e, XI, hessian), B = points_of(tJ, f, XJ, hessian);
+  const int nq = static_cast<int>(A.size()), np = static_cast<int>(B.size());
+  const int nI = 3 * static_cast<int>(tI.controls(e).size()), nJ = 3 * static_cast<int>(tJ.controls(f).size());
+  // Point-variable sums first, spread onto the dofs once per point:
+  //   grad_I = sum_q P_q^T gq_q,  H_II = sum_q P_q^T (sum_p hqq) P_q,
+  //   H_IJ = sum_q P_q^T (sum_p hqp P_p),  H_JJ = sum_p P_p^T (sum_q hpp) P_p.
+  std::vector<Vec9> gq(nq, Vec9::Zero()), gp(np, Vec9::Zero());
+  std::vector<Mat9> hqq, hpp;
+  std::vector<Eigen::MatrixXd> Pp, hqp_P;
   if (hessian) {
-    out.H_II = Eigen::MatrixXd::Zero(3 * KI, 3 * KI);
-    out.H_IJ = Eigen::MatrixXd::Zero(3 * KI, 3 * KJ);
-    out.H_JJ = Eigen::MatrixXd::Zero(3 * KJ, 3 * KJ);
+    hqq.assign(nq, Mat9::Zero());
+    hpp.assign(np, Mat9::Zero());
+    hqp_P.assign(nq, Eigen::MatrixXd::Zero(9, nJ));
+    for (int p = 0; p < np; ++p) Pp.push_back(point_to_dofs(tJ, f, p));
   }
-  for (std::size_t q = 0; q < A.z.size(); ++q) {
-    const auto sq = tI.shape_matrix(e, static_cast<int>(q));
-    for (std::size_t p = 0; p < B.z.size(); ++p) {
-      if ((A.z[q].col(0) - B.z[p].col(0)).norm() >= phi_.cutoff()) continue;
-      const auto sp = tJ.shape_matrix(f, static_cast<int>(p));
-      std::array<Vec3<T>, 6> v;
-      for (int s = 0; s < 3; ++s)
-        for (int k = 0; k < 3; ++k) {
-          v[s][k] = T::variable(A.z[q](k, s), 3 * s + k);
-          v[3 + s][k] = T::variable(B.z[p](k, s), 9 + 3 * s + k);
-        }
-      const T g = pair_density(phi_, v);
-      const double w = A.w[q] * B.w[p];
-      out.value += w * g.v;
-      for (int s = 0; s < 3; ++s) {
-        for (int a = 0; a < KI; ++a) out.grad_I.segment<3>(3 * a) += w * sq(s, a) * g.g.template segment<3>(3 * s);
-        for (int b = 0; b < KJ; ++b) out.grad_J.segment<3>(3 * b) += w * sp(s, b) * g.g.template segment<3>(9 + 3 * s);
-      }
-      if constexpr (!hessian) continue;
-      else
-      for (int s = 0; s < 3; ++s)
-        for (int t = 0; t < 3; ++t) {
-          const Eigen::Matrix3d hqq = w * g.h.template block<3, 3>(3 * s, 3 * t);
-          const Eigen::Matrix3d hqp = w * g.h.template block<3, 3>(3 * s, 9 + 3 * t);
-          const Eigen::Matrix3d hpp = w * g.h.template block<3, 3>(9 + 3 * s, 9 + 3 * t);
-          for (int a = 0; a < KI; ++a) {
-            for (int b = 0; b < KI; ++b) out.H_II.block<3, 3>(3 * a, 3 * b) += sq(s, a) * sq(t, b) * hqq;
-            for (int b = 0; b < KJ; ++b) out.H_IJ.block<3, 3>(3 * a, 3 * b) += sq(s, a) * sp(t, b) * hqp;
-          }
-          for (int a = 0; a < KJ; ++a)
-            for (int b = 0; b < KJ; ++b) out.H_JJ.block<3, 3>(3 * a, 3 * b) += sp(s, a) * sp(t, b) * hpp;
-        }
+  PairDerivatives out;
+  bool any = false;
+  for (int q = 0; q < nq; ++q)
+    for (int p = 0; p < np; ++p) {
+      const Eigen::Vector3d d = A[q].x - B[p].x;
+      const double r = d.norm();
+      if (r >= phi_.cutoff()) continue;
+      any = true;
+      const double w = A[q].w * B[p].w;
+      const PointPair o = point_pair(phi_(r), d / r, r, A[q], B[p], hessian);
+      out.value += w * o.g;
+      gq[q] += w * o.gq;
+      gp[p] += w * o.gp;
+      if (!hessian) continue;
+      hqq[q] += w * o.hqq;
+      hpp[p] += w * o.hpp;
+      hqp_P[q].noalias() += (w * o.hqp) * Pp[p];
     }
+  out.grad_I = Eigen::VectorXd::Zero(nI);
+  out.grad_J = Eigen::VectorXd::Zero(nJ);
+  if (hessian) {
+    out.H_II = Eigen::MatrixXd::Zero(nI, nI);
+    out.H_IJ = Eigen::MatrixXd::Zero(nI, nJ);
+    out.H_JJ = Eigen::MatrixXd::Zero(nJ, nJ);
+  }
+  if (!any) return out;
+  for (int q = 0; q < nq; ++q) {
+    const Eigen::MatrixXd Pq = point_to_dofs(tI, e, q);
+    out.grad_I.noalias() += Pq.transpose() * gq[q];
+    if (!hessian) continue;
+    out.H_II.noalias() += Pq.transpose() * hqq[q] * Pq;
+    out.H_IJ.noalias() += Pq.transpose() * hqp_P[q];
+  }
+  for (int p = 0; p < np; ++p) {
+    const Eigen::MatrixXd P = hessian ? Pp[p] : point_to_dofs(tJ, f, p);
+    out.grad_J.noalias() += P.transpose() * gp[p];
+    if (hessian) out.H_JJ.noalias() += P.transpose() * hpp[p] * P;
   }
   return out;
 }

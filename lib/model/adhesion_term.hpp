@@ -11,7 +11,8 @@ namespace activesurf {
 //   F_ef = sum_q sum_p (w_q / 2) (w_p / 2) |e_1 x e_2|_q |e_1 x e_2|_p phi(|x_q - x_p|),
 // on the tables' quadrature (the interaction rule, independent of the mechanics rule).
 // Gradients are with respect to the element dofs (3 K_e for I, 3 K_f for J, table order).
-// Its variation is the phi' force density (Eq. 19) and the phi tension (Eq. 20).
+// Its variation is the phi' force density (Eq. 19) and the phi tension (Eq. 20). The
+// derivatives are analytic: phi(r) J_q J_p with J = |e_1 x e_2| (adhesion_term.cpp).
 struct PairDerivatives {
   double value = 0;
   Eigen::VectorXd grad_I, grad_J;
@@ -29,9 +30,6 @@ class AdhesionTerm {
                                    const Positions& XJ, bool hessian) const;
 
  private:
-  template <bool Hessian>
-  PairDerivatives pair_derivatives_impl(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
-                                        const Positions& XJ) const;
   AdhesionPotential phi_;
 };
 

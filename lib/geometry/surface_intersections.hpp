@@ -1,0 +1,25 @@
+#pragma once
+#include <vector>
+
+#include "geometry/limit_tessellation.hpp"
+
+namespace activesurf {
+
+// A triangle of cell a crossing a triangle of cell b (a == b: a self-intersection).
+struct SurfaceIntersection {
+  int cell_a, triangle_a, cell_b, triangle_b;
+};
+
+// Intersecting triangle pairs among the cells' tessellations: between distinct cells, and
+// within a cell between triangles that share no vertex. Candidates come from a uniform
+// spatial hash with the size of the largest triangle (cost linear in the number of
+// triangles); each candidate is decided exactly by segment-triangle tests. Coplanar
+// overlaps (measure zero for curved surfaces) are not reported. Stops after max_reported.
+std::vector<SurfaceIntersection> find_surface_intersections(const std::vector<Tessellation>& cells,
+                                                            std::size_t max_reported = 8);
+
+// Whether two triangles cross (an edge of one passes through the other); coplanar pairs
+// count as not crossing.
+bool triangles_cross(const std::array<Eigen::Vector3d, 3>& a, const std::array<Eigen::Vector3d, 3>& b);
+
+}  // namespace activesurf

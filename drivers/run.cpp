@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     }
     const bool tty = isatty(fileno(stderr));
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string reason = sim.run([&](const Simulation::Progress& p) {
+    const Simulation::Outcome outcome = sim.run([&](const Simulation::Progress& p) {
       if (!tty) return;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double eta = p.time > 0 ? wall * (p.t_end - p.time) / p.time : 0;
@@ -67,8 +67,13 @@ int main(int argc, char** argv) {
     });
     if (tty) std::fprintf(stderr, "\n");
     for (const auto& e : sim.events()) std::printf("%s\n", e.c_str());
-    std::printf("%s\n%s\nwrote %s\n", reason.c_str(), sim.statistics().summary().c_str(), scenario.output.c_str());
-    return reason.rfind("solver failure", 0) == 0 ? 3 : 0;
+    std::printf("%s\n%s\nwrote %s\n", outcome.message.c_str(), sim.statistics().summary().c_str(),
+                scenario.output.c_str());
+    switch (outcome.status) {
+      case Simulation::Outcome::solver_failure: return 3;
+      case Simulation::Outcome::surfaces_intersect: return 4;
+      default: return 0;
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "activesurf-run: %s\n", e.what());
     return 1;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <numeric>
 #include <stdexcept>
 
 #include "geometry/surface_integrals.hpp"
@@ -88,18 +90,21 @@ void MechanicsSystem::build_pattern() {
   ++pattern_version_;
 }
 
+double MechanicsSystem::contact_margin(const double* y) const {
+  if (!adhesion_ || y_at_contacts_.empty()) return 1.0;
+  double moved = 0;
+  for (int c = 0; c < num_cells(); ++c)
+    for (int a = 0; a < cells_[c].num_vertices(); ++a) {
+      const int i = offsets_[c] + 3 * a;
+      moved = std::max(moved, std::hypot(y[i] - y_at_contacts_[i], y[i + 1] - y_at_contacts_[i + 1],
+                                         y[i + 2] - y_at_contacts_[i + 2]));
+    }
+  return 0.45 * adhesion_->skin - moved;
+}
+
 bool MechanicsSystem::update_contacts(const double* y, bool force) {
   if (!adhesion_) return false;
-  if (!force && !y_at_contacts_.empty()) {
-    double moved = 0;
-    for (int c = 0; c < num_cells(); ++c)
-      for (int a = 0; a < cells_[c].num_vertices(); ++a) {
-        const int i = offsets_[c] + 3 * a;
-        moved = std::max(moved, std::hypot(y[i] - y_at_contacts_[i], y[i + 1] - y_at_contacts_[i + 1],
-                                           y[i + 2] - y_at_contacts_[i + 2]));
-      }
-    if (moved <= 0.5 * adhesion_->skin) return false;
-  }
+  if (!force && !y_at_contacts_.empty() && contact_margin(y) > 0.05 * adhesion_->skin) return false;
   std::vector<CellSurface> surfaces;
   for (int c = 0; c < num_cells(); ++c)
     surfaces.push_back({adhesion_->tables[c].get(), ConstMap(y + offsets_[c], 3, cells_[c].num_vertices())});
@@ -141,15 +146,31 @@ void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, dou
   }
 }
 
+std::vector<double> MechanicsSystem::adhesion_energy_shares(const double* y) const {
+  std::vector<double> share(num_cells(), 0.0);
+  if (!adhesion_) return share;
+  for (const auto& p : pairs_) {
+    const double w = adhesion_->term.pair_value(
+        *adhesion_->tables[p.cell_i], p.element_i, ConstMap(y + offsets_[p.cell_i], 3, cells_[p.cell_i].num_vertices()),
+        *adhesion_->tables[p.cell_j], p.element_j, ConstMap(y + offsets_[p.cell_j], 3, cells_[p.cell_j].num_vertices()));
+    share[p.cell_i] += 0.5 * w;
+    share[p.cell_j] += 0.5 * w;
+  }
+  return share;
+}
+
 double MechanicsSystem::adhesion_energy(const double* y) const {
-  if (!adhesion_) return 0;
-  double sum = 0;
-  for (const auto& p : pairs_)
-    sum += adhesion_->term.pair_value(*adhesion_->tables[p.cell_i], p.element_i,
-                                      ConstMap(y + offsets_[p.cell_i], 3, cells_[p.cell_i].num_vertices()),
-                                      *adhesion_->tables[p.cell_j], p.element_j,
-                                      ConstMap(y + offsets_[p.cell_j], 3, cells_[p.cell_j].num_vertices()));
-  return sum;
+  const auto share = adhesion_energy_shares(y);
+  return std::accumulate(share.begin(), share.end(), 0.0);
+}
+
+std::vector<double> MechanicsSystem::contact_areas(const double* y) const {
+  std::vector<double> area = adhesion_energy_shares(y);
+  if (!adhesion_) return area;
+  const AdhesionPotential& phi = adhesion_->term.potential();
+  const double per_area = 2 * std::numbers::pi * phi.zeta(phi.equilibrium_separation());  // < 0
+  for (double& a : area) a = 2 * a / per_area;
+  return area;
 }
 
 int MechanicsSystem::pressure_dof(int c) const {

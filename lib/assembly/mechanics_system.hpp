@@ -54,12 +54,26 @@ class MechanicsSystem {
   // reparametrisation moved the mesh relative to the material.
   void set_tension(int c, std::vector<double> gamma_at_points);
 
-  // Rebuilds the contact list at state y when a point has moved more than skin / 2 since the
-  // last build (or always with force); returns true when the sparsity pattern changed, after
+  // The contact list is valid while no control vertex has moved skin / 2 since it was built
+  // (surface points are convex combinations of control points: they moved no more).
+  // contact_margin(y) = 0.45 skin - that displacement is an event function: integrators stop
+  // before the list expires, and update_contacts rebuilds it once the displacement exceeds
+  // 0.4 skin (or always with force). Returns true when the sparsity pattern changed, after
   // which integrators must rebuild their matrix and linear solver.
   bool update_contacts(const double* y, bool force = false);
+  double contact_margin(const double* y) const;
+  // Adds the adhesion gradient to F and alpha times its Hessian to values (either may be
+  // null), over the current contact list; residual() and matrix() call it, and so does the
+  // Euler step, which has its own conservative part.
+  void add_adhesion(const double* y, double* F, double alpha, double* values) const;
   const std::vector<ElementPair>& contacts() const { return pairs_; }
   double adhesion_energy(const double* y) const;
+  // Each cell's share of the adhesion energy (half of every pair energy it takes part in).
+  std::vector<double> adhesion_energy_shares(const double* y) const;
+  // Energy-equivalent contact area of each cell: sum over partners J of W_IJ / (2 pi zeta_min),
+  // the area a flat patch at the optimal separation d* would need to bind with the same
+  // energy (zeta of paper Eq. 37; docs/output-format.md). Zero without adhesion.
+  std::vector<double> contact_areas(const double* y) const;
 
   // Per-cell observables of a state.
   double volume(int c, const double* y) const;
@@ -71,7 +85,6 @@ class MechanicsSystem {
                      double beta, double* values) const;
 
   void build_pattern();
-  void add_adhesion(const double* y, double* F, double alpha, double* values) const;
 
   std::vector<CellModel> cells_;
   std::vector<int> offsets_;

@@ -89,15 +89,22 @@ void IdaIntegrator::rebuild_linear_solver_if_needed() {
   matrix_ = MatrixHandle(make_sparse_matrix(system_.pattern(), ctx_));
   solver_ = LinearSolverHandle(check_created(SUNLinSol_KLU(y_nv_.v, matrix_.m, ctx_), "SUNLinSol_KLU"));
   if (mem_) {
+    // A new linear solver restarts the linear-solver counters only (not IDA's history).
+    long nje = 0, nre = 0;
+    IDAGetNumJacEvals(mem_, &nje);
+    IDAGetNumLinResEvals(mem_, &nre);
+    before_reinit_.jacobian_evaluations += nje;
+    before_reinit_.residual_evaluations += nre;
     check(IDASetLinearSolver(mem_, solver_.s, matrix_.m), "IDASetLinearSolver", t_);
     check(IDASetJacFn(mem_, jacobian), "IDASetJacFn", t_);
   }
 }
 
 void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
-  // IDAReInit and a new linear solver both restart IDA's counters: keep the totals so far.
-  if (mem_) before_reinit_ = statistics();
+  // IDAReInit restarts IDA's counters: keep the totals so far (after a linear-solver
+  // rebuild, which banks the linear-solver counters itself).
   rebuild_linear_solver_if_needed();
+  if (mem_) before_reinit_ = statistics();
   // A good initial guess for IDACalcIC: the exact instantaneous flow of the configuration.
   const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_);
   std::copy(flow.y.begin(), flow.y.end(), y_nv_.data());
@@ -135,6 +142,8 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
 bool IdaIntegrator::advance_to(double t_out) {
   if (!mem_) throw SolverError("IdaIntegrator::advance_to called before initialize");
   if (!(t_out > t_)) return false;
+  // A changed contact list: new matrix and KLU analysis, IDA's step history kept.
+  rebuild_linear_solver_if_needed();
   check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
   double t_reached = t_;
   while (t_reached < t_out) {

@@ -83,6 +83,7 @@ bool SemiImplicitEuler::advance_to(double t_out) {
 }
 
 void SemiImplicitEuler::step(double dt) {
+  rebuild_linear_solver_if_needed();  // the contact list may have changed the pattern
   t_next_ = t_ + dt;
   for (int c = 0; c < system_.num_cells(); ++c) {
     const auto& m = system_.cell(c);
@@ -112,7 +113,7 @@ void SemiImplicitEuler::step(double dt) {
   t_ = t_next_;
 }
 
-// G_X = d(Phi + E)/dX - P grad V,  G_P = V(X) - V0(t^{n+1}).
+// G_X = d(Phi + E + W_adhesion)/dX - P grad V,  G_P = V(X) - V0(t^{n+1}).
 void SemiImplicitEuler::step_residual(const double* u, double* G) const {
   std::fill(G, G + system_.size(), 0.0);
   const VolumeTerm volume_term;
@@ -135,6 +136,7 @@ void SemiImplicitEuler::step_residual(const double* u, double* G) const {
     }
     if (pdof >= 0) G[pdof] = volume - m.pressure.V0(t_next_);
   }
+  system_.add_adhesion(u, G, 0, nullptr);  // implicit in X^{n+1}, like every conservative force
 }
 
 void SemiImplicitEuler::step_jacobian(const double* u, double* values) const {
@@ -166,6 +168,7 @@ void SemiImplicitEuler::step_jacobian(const double* u, double* values) const {
         }
     }
   }
+  system_.add_adhesion(u, nullptr, 1.0, values);
 }
 
 int SemiImplicitEuler::kin_residual(N_Vector u, N_Vector G, void* self) {

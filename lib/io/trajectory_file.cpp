@@ -85,7 +85,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<Ce
     H5Sclose(space);
     datasets_.push_back(extendible(file_, path, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE));
     datasets_.push_back(extendible(file_, path, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE));
-    datasets_.push_back(extendible(file_, path, g + "/scalars", {4}, H5T_NATIVE_DOUBLE));
+    datasets_.push_back(extendible(file_, path, g + "/scalars", {6}, H5T_NATIVE_DOUBLE));
     vertices_.push_back(cells[c].num_vertices);
   }
   if (H5Fstart_swmr_write(file_) < 0) fail(path, "cannot start SWMR writing");
@@ -106,7 +106,7 @@ void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<do
     if (static_cast<int>(cf.positions.size()) != 3 * vertices_[c]) fail(path_, "frame has the wrong vertex count");
     append_row(path_, datasets_[2 + 3 * c], frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
     append_row(path_, datasets_[3 + 3 * c], frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
-    const double scalars[4] = {cf.pressure, cf.volume, cf.area, cf.energy};
+    const double scalars[6] = {cf.pressure, cf.volume, cf.area, cf.energy, cf.adhesion_energy, cf.contact_area};
     append_row(path_, datasets_[4 + 3 * c], frames_, scalars, H5T_NATIVE_DOUBLE);
   }
   append_row(path_, datasets_[1], frames_, stats.data(), H5T_NATIVE_DOUBLE);
@@ -183,6 +183,7 @@ TrajectoryFrame read_trajectory_frame(const std::string& path, int frame) {
     cf.velocities = read_row(path, f.id, g + "/velocities", frame);
     const auto s = read_row(path, f.id, g + "/scalars", frame);
     cf.pressure = s.at(0), cf.volume = s.at(1), cf.area = s.at(2), cf.energy = s.at(3);
+    cf.adhesion_energy = s.at(4), cf.contact_area = s.at(5);
     out.cells.push_back(std::move(cf));
   }
   if (out.cells.empty()) fail(path, "not an activesurf trajectory (no cells)");

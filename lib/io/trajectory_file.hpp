@@ -11,6 +11,7 @@ struct CellFrame {
   std::vector<double> positions;   // 3 N_v, vertex-major (x, y, z of vertex 0, then 1, ...)
   std::vector<double> velocities;  // 3 N_v
   double pressure = 0, volume = 0, area = 0, energy = 0;
+  double adhesion_energy = 0, contact_area = 0;  // the cell's share; energy-equivalent patch area
 };
 
 struct TrajectoryFrame {

@@ -123,7 +123,7 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
     s.adhesion_r_min = a.get<double>("r_min", 3 * s.adhesion_width);
     if (!(s.adhesion_r_min > 0)) a.fail("r_min", "must be positive");
     s.adhesion_skin = a.get<double>("skin", s.adhesion_width);
-    if (!(s.adhesion_skin >= 0)) a.fail("skin", "must be >= 0");
+    if (!(s.adhesion_skin > 0)) a.fail("skin", "must be positive (the contact list is rebuilt after motions of skin / 2)");
     s.adhesion_quadrature_points = a.get<int>("quadrature_points", 12);
     try {
       triangle_rule(s.adhesion_quadrature_points);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geometry/surface_integrals.hpp"
+#include "geometry/surface_intersections.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "simulation/xdmf_writer.hpp"
 
@@ -14,19 +15,22 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), buil
     integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
   else
     integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
-  // Mesh quality as event functions: threshold - max_e I_e of each cell crosses zero when the
-  // worst triangle becomes too distorted (IDA root finding locates the time).
-  if (scenario_.reparametrisation_threshold > 0) {
-    std::vector<Integrator::EventFunction> g;
-    const MechanicsSystem& sys = *built_.system;
+  // Event functions, falling through zero: threshold - max_e I_e of each cell (the worst
+  // triangle became too distorted), and the contact-list margin (IDA root finding locates
+  // the times).
+  const MechanicsSystem& sys = *built_.system;
+  std::vector<Integrator::EventFunction> g;
+  if (scenario_.reparametrisation_threshold > 0)
     for (int c = 0; c < sys.num_cells(); ++c)
       g.push_back([this, c](const double* y) {
         const MechanicsSystem& s = *built_.system;
         const Eigen::Map<const Eigen::Matrix3Xd> X(y + s.first_dof(c), 3, s.cell(c).num_vertices());
         return scenario_.reparametrisation_threshold - mesh_quality(*s.cell(c).mesh, X).max_I;
       });
-    integrator_->set_event_functions(std::move(g));
-  }
+  if (scenario_.adhesion_depth > 0)
+    g.push_back([this](const double* y) { return built_.system->contact_margin(y); });
+  integrator_->set_event_functions(std::move(g));
+  for (int c = 0; c < sys.num_cells(); ++c) tessellators_.emplace_back(*sys.cell(c).mesh);
 }
 
 void Simulation::restart_from(const std::string& h5_path, int frame) {
@@ -51,6 +55,7 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
   const MechanicsSystem& sys = *built_.system;
   TrajectoryFrame f;
   f.time = t;
+  const std::vector<double> shares = sys.adhesion_energy_shares(y.data()), contact = sys.contact_areas(y.data());
   for (int c = 0; c < sys.num_cells(); ++c) {
     const int off = sys.first_dof(c), n = sys.cell(c).num_vertices();
     CellFrame cf;
@@ -60,20 +65,23 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
     cf.volume = sys.volume(c, y.data());
     cf.area = sys.area(c, y.data());
     cf.energy = sys.energy(c, y.data());
+    cf.adhesion_energy = shares[c];
+    cf.contact_area = contact[c];
     f.cells.push_back(std::move(cf));
   }
   return f;
 }
 
-std::string Simulation::maybe_reparametrise(double t, bool force) {
+std::string Simulation::maybe_reparametrise(double t) {
   const double threshold = scenario_.reparametrisation_threshold, period = scenario_.reparametrisation_period;
   if (threshold <= 0 && period <= 0) return "";
   MechanicsSystem& sys = *built_.system;
   std::vector<double> y = integrator_->state();
-  bool due = force || (period > 0 && t - last_reparametrisation_ >= period - 1e-12);
+  bool due = period > 0 && t - last_reparametrisation_ >= period - 1e-12;
   for (int c = 0; c < sys.num_cells() && !due; ++c) {
     const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices());
-    due = threshold > 0 && mesh_quality(*sys.cell(c).mesh, X).max_I > threshold;
+    // At a located event max I_e equals the threshold to IDA's root tolerance.
+    due = threshold > 0 && mesh_quality(*sys.cell(c).mesh, X).max_I > threshold * (1 - 1e-6);
   }
   if (!due) return "";
   std::string log = "reparametrisation at t = " + std::to_string(t) + ":";
@@ -103,7 +111,29 @@ std::string Simulation::maybe_reparametrise(double t, bool force) {
   return log;
 }
 
-std::string Simulation::run(const std::function<void(const Progress&)>& progress) {
+void Simulation::handle_events(double t) {
+  // A new contact list changes the residual by nothing (pairs enter and leave beyond the
+  // cut-off) and the pattern perhaps: the integrators rebuild their linear solver and go on.
+  built_.system->update_contacts(integrator_->state().data());
+  if (const std::string log = maybe_reparametrise(t); !log.empty()) events_.push_back(log);
+}
+
+std::string Simulation::intersections(const std::vector<double>& y) const {
+  const MechanicsSystem& sys = *built_.system;
+  std::vector<Tessellation> surfaces;
+  for (int c = 0; c < sys.num_cells(); ++c)
+    surfaces.push_back(tessellators_[c].tessellate(
+        Eigen::Map<const Eigen::Matrix3Xd>(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices())));
+  const auto hits = find_surface_intersections(surfaces, 3);
+  std::string out;
+  for (const auto& h : hits)
+    out += (out.empty() ? "" : ", ") + std::string("cell ") + std::to_string(h.cell_a) + " element " +
+           std::to_string(h.triangle_a / 4) + " with " + (h.cell_a == h.cell_b ? "itself" : "cell " + std::to_string(h.cell_b)) +
+           " element " + std::to_string(h.triangle_b / 4);
+  return out;
+}
+
+Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& progress) {
   const MechanicsSystem& sys = *built_.system;
   std::vector<TrajectoryWriter::CellTopology> topo;
   std::vector<int> nv, nt;
@@ -120,8 +150,8 @@ std::string Simulation::run(const std::function<void(const Progress&)>& progress
                            {"units", "lengths in l, tensions in gamma_bar, times in tau = eta / gamma_bar "
                                      "(the scenario's numbers are used as given)"},
                            {"layout", "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions "
-                                      "(F x N x 3), velocities (F x N x 3), scalars (F x 4: pressure, volume, "
-                                      "area, energy)}"}});
+                                      "(F x N x 3), velocities (F x N x 3), scalars (F x 6: pressure, volume, "
+                                      "area, energy, adhesion energy share, contact area)}"}});
   std::string xdmf = scenario_.output;
   xdmf = (xdmf.size() > 3 && xdmf.substr(xdmf.size() - 3) == ".h5" ? xdmf.substr(0, xdmf.size() - 3) : xdmf) + ".xdmf";
   std::vector<double> times;
@@ -141,35 +171,38 @@ std::string Simulation::run(const std::function<void(const Progress&)>& progress
   integrator_->initialize(t0_, built_.y0);
   last_reparametrisation_ = t0_;
   output(t0_);
+  if (const std::string hit = intersections(built_.y0); !hit.empty())
+    return {Outcome::surfaces_intersect, "the initial surfaces intersect (" + hit + "): move the cells apart"};
   const double dt_out = scenario_.output_interval;
   for (int k = 1;; ++k) {
     const double t_out = std::min(t0_ + k * dt_out, scenario_.t_end);
     if (t_out <= integrator_->time() + 1e-12 * std::max(1.0, std::abs(t_out))) break;
     try {
-      // A mesh-quality event stops the integrator early: reparametrise there and go on.
-      while (integrator_->advance_to(t_out))
-        if (const std::string log = maybe_reparametrise(integrator_->time(), true); !log.empty()) events_.push_back(log);
+      // An event stops the integrator early: handle it there and go on.
+      while (integrator_->advance_to(t_out)) handle_events(integrator_->time());
     } catch (const SolverError& e) {
-      return std::string("solver failure: ") + e.what() + "; the last good state is frame " +
-             std::to_string(writer.frames() - 1) + " (t = " + std::to_string(times.back()) + ") in " + scenario_.output;
+      return {Outcome::solver_failure, std::string("solver failure: ") + e.what() + "; the last good state is frame " +
+                                           std::to_string(writer.frames() - 1) + " (t = " + std::to_string(times.back()) +
+                                           ") in " + scenario_.output};
     }
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, integrator_->statistics().steps});
-    // Adhesion: rebuild the contact list once a point has moved more than half the skin; a
-    // new sparsity pattern restarts the integrator with a new matrix and KLU analysis.
-    if (built_.system->update_contacts(integrator_->state().data())) integrator_->initialize(t_out, integrator_->state());
-    if (scenario_.reparametrisation_period > 0)
-      if (const std::string log = maybe_reparametrise(t_out); !log.empty()) events_.push_back(log);
+    if (const std::string hit = intersections(integrator_->state()); !hit.empty())
+      return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
+                                               "); that state is frame " + std::to_string(writer.frames() - 1) + " in " +
+                                               scenario_.output};
+    handle_events(t_out);
     if (scenario_.equilibrium_speed > 0) {
       double vmax = 0;
       for (int c = 0; c < sys.num_cells(); ++c)
         for (int i = 0; i < 3 * sys.cell(c).num_vertices(); ++i)
           vmax = std::max(vmax, std::abs(integrator_->state_derivative()[sys.first_dof(c) + i]));
       if (vmax < scenario_.equilibrium_speed)
-        return "equilibrium at t = " + std::to_string(t_out) + " (max vertex speed " + std::to_string(vmax) + ")";
+        return {Outcome::equilibrium,
+                "equilibrium at t = " + std::to_string(t_out) + " (max vertex speed " + std::to_string(vmax) + ")"};
     }
   }
-  return "reached t_end = " + std::to_string(scenario_.t_end);
+  return {Outcome::reached_end, "reached t_end = " + std::to_string(scenario_.t_end)};
 }
 
 }  // namespace activesurf

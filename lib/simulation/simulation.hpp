@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "geometry/limit_tessellation.hpp"
 #include "integrators/integrator.hpp"
 #include "io/trajectory_file.hpp"
 #include "simulation/scenario.hpp"
@@ -11,8 +12,11 @@ namespace activesurf {
 
 // Runs a scenario: integrates to every output time (IDA stop times or Euler steps), writes
 // a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (max
-// control-vertex speed below the scenario's tolerance). A solver failure leaves every frame
-// written so far in the file and is reported with the time reached.
+// control-vertex speed below the scenario's tolerance). Events stop the integrator in
+// between: a distorted mesh (reparametrisation) and an expiring contact list (adhesion).
+// After every frame the limit surfaces are checked for intersections (with themselves or
+// another cell): a run that intersects stops there, the offending frame saved. A solver
+// failure leaves every frame written so far in the file and is reported with the time reached.
 class Simulation {
  public:
   explicit Simulation(Scenario scenario);
@@ -24,8 +28,11 @@ class Simulation {
     double time, t_end;
     long steps;
   };
-  // Returns a one-line reason for stopping.
-  std::string run(const std::function<void(const Progress&)>& progress = {});
+  struct Outcome {
+    enum Status { reached_end, equilibrium, solver_failure, surfaces_intersect } status;
+    std::string message;  // one line
+  };
+  Outcome run(const std::function<void(const Progress&)>& progress = {});
 
   const MechanicsSystem& system() const { return *built_.system; }
   SolverStatistics statistics() const { return integrator_->statistics(); }
@@ -35,7 +42,11 @@ class Simulation {
  private:
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const;
   // Applies the reparametrisation event if due; returns a log line ("" when not applied).
-  std::string maybe_reparametrise(double t, bool force = false);
+  std::string maybe_reparametrise(double t);
+  // After an integrator event: refresh the contact list, reparametrise if due.
+  void handle_events(double t);
+  // "" when the limit surfaces do not intersect, else a description of the first crossings.
+  std::string intersections(const std::vector<double>& y) const;
 
   Scenario scenario_;
   BuiltSystem built_;
@@ -43,6 +54,7 @@ class Simulation {
   double t0_ = 0;
   double last_reparametrisation_ = 0;
   std::vector<std::string> events_;
+  std::vector<LimitTessellator> tessellators_;
 };
 
 }  // namespace activesurf

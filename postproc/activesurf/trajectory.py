@@ -5,7 +5,8 @@ import numpy as np
 
 class Trajectory:
     """Frames of a run: times, and per cell positions/velocities (F x N x 3), triangles
-    (T x 3) and scalars (pressure, volume, area, energy; F x 4). Opens files that are still
+    (T x 3) and scalars (pressure, volume, area, energy, adhesion energy share and
+    energy-equivalent contact area; F each). Opens files that are still
     being written (HDF5 SWMR) or were cut short by a killed run."""
 
     def __init__(self, path):
@@ -20,14 +21,17 @@ class Trajectory:
             for name in sorted(f["cells"].keys(), key=int):
                 g = f["cells"][name]
                 n = len(self.time)  # cell data is written before the time: trim to complete frames
+                scalars = np.asarray(g["scalars"])[:n]
                 self.cells.append({
                     "triangles": np.asarray(g["triangles"]),
                     "positions": np.asarray(g["positions"])[:n],
                     "velocities": np.asarray(g["velocities"])[:n],
-                    "pressure": np.asarray(g["scalars"])[:n, 0],
-                    "volume": np.asarray(g["scalars"])[:n, 1],
-                    "area": np.asarray(g["scalars"])[:n, 2],
-                    "energy": np.asarray(g["scalars"])[:n, 3],
+                    "pressure": scalars[:, 0],
+                    "volume": scalars[:, 1],
+                    "area": scalars[:, 2],
+                    "energy": scalars[:, 3],
+                    "adhesion_energy": scalars[:, 4],
+                    "contact_area": scalars[:, 5],
                 })
 
     @property

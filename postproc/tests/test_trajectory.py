@@ -15,7 +15,7 @@ def write(path, frames=3, n=4, cut_time=False):
         g["triangles"] = np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int32)
         g["positions"] = np.arange(frames * n * 3, dtype=float).reshape(frames, n, 3)
         g["velocities"] = np.zeros((frames, n, 3))
-        g["scalars"] = np.tile([2.0, 4.0, 12.0, 13.0], (frames, 1))
+        g["scalars"] = np.tile([2.0, 4.0, 12.0, 13.0, -0.5, 0.25], (frames, 1))
 
 
 def test_reads_frames_and_scalars(tmp_path):
@@ -24,6 +24,7 @@ def test_reads_frames_and_scalars(tmp_path):
     assert tr.frames == 3
     assert tr.cells[0]["positions"].shape == (3, 4, 3)
     assert np.all(tr.cells[0]["pressure"] == 2.0)
+    assert np.all(tr.cells[0]["contact_area"] == 0.25)
     assert tr.configuration.startswith("time:")
 
 

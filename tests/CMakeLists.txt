@@ -58,6 +58,8 @@ activesurf_test(test_integrators unit/integrators/test_ida_relaxation.cpp unit/i
 target_link_libraries(test_integrators PRIVATE activesurf_integrators)
 activesurf_test(test_simulation unit/simulation/test_restart.cpp)
 target_link_libraries(test_simulation PRIVATE activesurf_simulation)
+activesurf_test(test_doublet verification/test_doublet.cpp)
+target_link_libraries(test_doublet PRIVATE activesurf_simulation)
 add_test(NAME driver_run_end_to_end
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_run_driver.py
           $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc)

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "geometry/surface_integrals.hpp"
 
@@ -74,17 +75,25 @@ void MechanicsSystem::build_pattern() {
     for (auto& row : r) rows.push_back(std::move(row));
   }
   // Adhesion couples every control of element e of cell I with every control of element f
-  // of cell J, both ways.
+  // of cell J, both ways: collected per vertex (first dof of each), then expanded to dofs.
+  std::vector<std::vector<int>> partners(size_);
   for (const auto& p : pairs_) {
     const auto cI = adhesion_->tables[p.cell_i]->controls(p.element_i);
     const auto cJ = adhesion_->tables[p.cell_j]->controls(p.element_j);
     for (int a : cI)
-      for (int b : cJ)
-        for (int k = 0; k < 3; ++k)
-          for (int l = 0; l < 3; ++l) {
-            rows[offsets_[p.cell_i] + 3 * a + k].push_back(offsets_[p.cell_j] + 3 * b + l);
-            rows[offsets_[p.cell_j] + 3 * b + l].push_back(offsets_[p.cell_i] + 3 * a + k);
-          }
+      for (int b : cJ) {
+        partners[offsets_[p.cell_i] + 3 * a].push_back(offsets_[p.cell_j] + 3 * b);
+        partners[offsets_[p.cell_j] + 3 * b].push_back(offsets_[p.cell_i] + 3 * a);
+      }
+  }
+  for (int v = 0; v < size_; ++v) {
+    auto& list = partners[v];
+    if (list.empty()) continue;
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    for (int k = 0; k < 3; ++k)
+      for (int w : list)
+        for (int l = 0; l < 3; ++l) rows[v + k].push_back(w + l);
   }
   pattern_ = pattern_from_rows(std::move(rows));
   ++pattern_version_;
@@ -118,32 +127,57 @@ bool MechanicsSystem::update_contacts(const double* y, bool force) {
 }
 
 void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, double* values) const {
-  if (!adhesion_) return;
+  if (!adhesion_ || pairs_.empty()) return;
+  const bool hessian = values != nullptr;
+  // Per element taking part in a pair: its interaction points (computed once), and the sums
+  // of its diagonal blocks over all its partners (scattered once).
+  struct ElementData {
+    InteractionPoints points;
+    Eigen::VectorXd grad;
+    Eigen::MatrixXd H;
+  };
+  std::vector<std::unordered_map<int, ElementData>> data(num_cells());
+  auto element = [&](int c, int e) -> ElementData& {
+    auto [it, inserted] = data[c].try_emplace(e);
+    if (inserted) {
+      const ConstMap X(y + offsets_[c], 3, cells_[c].num_vertices());
+      const int n = 3 * static_cast<int>(adhesion_->tables[c]->controls(e).size());
+      it->second.points = adhesion_->term.element_points(*adhesion_->tables[c], e, X, hessian);
+      it->second.grad = Eigen::VectorXd::Zero(n);
+      if (hessian) it->second.H = Eigen::MatrixXd::Zero(n, n);
+    }
+    return it->second;
+  };
+  auto dofs_of = [&](int c, int e) {
+    const auto controls = adhesion_->tables[c]->controls(e);
+    std::vector<int> d(controls.size());
+    for (std::size_t a = 0; a < controls.size(); ++a) d[a] = offsets_[c] + 3 * controls[a];
+    return d;
+  };
   CsrFiller J(pattern_, values);
   for (const auto& p : pairs_) {
-    const BasisTable& tI = *adhesion_->tables[p.cell_i];
-    const BasisTable& tJ = *adhesion_->tables[p.cell_j];
-    const ConstMap XI(y + offsets_[p.cell_i], 3, cells_[p.cell_i].num_vertices());
-    const ConstMap XJ(y + offsets_[p.cell_j], 3, cells_[p.cell_j].num_vertices());
-    const PairDerivatives d = adhesion_->term.pair_derivatives(tI, p.element_i, XI, tJ, p.element_j, XJ, values != nullptr);
-    const auto cI = tI.controls(p.element_i), cJ = tJ.controls(p.element_j);
-    auto dof_i = [&](std::size_t a) { return offsets_[p.cell_i] + 3 * cI[a]; };
-    auto dof_j = [&](std::size_t b) { return offsets_[p.cell_j] + 3 * cJ[b]; };
-    if (F) {
-      for (std::size_t a = 0; a < cI.size(); ++a)
-        for (int k = 0; k < 3; ++k) F[dof_i(a) + k] += d.grad_I[3 * a + k];
-      for (std::size_t b = 0; b < cJ.size(); ++b)
-        for (int k = 0; k < 3; ++k) F[dof_j(b) + k] += d.grad_J[3 * b + k];
-    }
-    if (!values) continue;
-    std::vector<int> rows_i(cI.size()), rows_j(cJ.size());
-    for (std::size_t a = 0; a < cI.size(); ++a) rows_i[a] = dof_i(a);
-    for (std::size_t b = 0; b < cJ.size(); ++b) rows_j[b] = dof_j(b);
-    add_vertex_blocks(J, rows_i, rows_i, alpha * d.H_II);
-    add_vertex_blocks(J, rows_j, rows_j, alpha * d.H_JJ);
+    ElementData& A = element(p.cell_i, p.element_i);
+    ElementData& B = element(p.cell_j, p.element_j);
+    const PairDerivatives d = adhesion_->term.pair_derivatives(*adhesion_->tables[p.cell_i], p.element_i, A.points,
+                                                               *adhesion_->tables[p.cell_j], p.element_j, B.points, hessian);
+    A.grad += d.grad_I;
+    B.grad += d.grad_J;
+    if (!hessian) continue;
+    A.H += d.H_II;
+    B.H += d.H_JJ;
+    if (d.value == 0 && d.H_IJ.isZero(0)) continue;  // beyond the cut-off (within the skin)
+    const auto rows_i = dofs_of(p.cell_i, p.element_i), rows_j = dofs_of(p.cell_j, p.element_j);
     add_vertex_blocks(J, rows_i, rows_j, alpha * d.H_IJ);
     add_vertex_blocks(J, rows_j, rows_i, alpha * d.H_IJ.transpose());
   }
+  for (int c = 0; c < num_cells(); ++c)
+    for (const auto& [e, D] : data[c]) {
+      const auto dofs = dofs_of(c, e);
+      if (F)
+        for (std::size_t a = 0; a < dofs.size(); ++a)
+          for (int k = 0; k < 3; ++k) F[dofs[a] + k] += D.grad[3 * a + k];
+      if (hessian) add_vertex_blocks(J, dofs, dofs, alpha * D.H);
+    }
 }
 
 std::vector<double> MechanicsSystem::adhesion_energy_shares(const double* y) const {

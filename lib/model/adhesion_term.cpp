@@ -10,15 +10,7 @@ using Vec9 = Eigen::Matrix<double, 9, 1>;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
-
-// Per quadrature point of one element: the point variables z = (x, e_1, e_2), the Jacobian
-// J = |e_1 x e_2| with its first and second derivatives in (e_1, e_2), and w_q / 2.
-struct PointGeometry {
-  Eigen::Vector3d x;
-  double J, w;
-  Vec6 dJ;   // dJ/d(e_1, e_2)
-  Mat6 d2J;  // d2J/d(e_1, e_2)^2
-};
+using PointGeometry = InteractionPoint;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
@@ -52,8 +44,7 @@ std::vector<PointGeometry> points_of(const BasisTable& t, int e, const Positions
   for (int q = 0; q < t.num_points(); ++q) {
     const auto s = t.shape_matrix(e, q);
     Eigen::Matrix3d z = Eigen::Matrix3d::Zero();  // columns x, e1, e2
-    for (std::size_t a = 0; a < c.size(); ++a)
-      for (int r = 0; r < 3; ++r) z.col(r) += s(r, static_cast<Eigen::Index>(a)) * X.col(c[a]);
+    for (std::size_t a = 0; a < c.size(); ++a) z += X.col(c[a]) * s.block<3, 1>(0, static_cast<Eigen::Index>(a)).transpose();
     out.push_back(geometry_of(z.col(0), z.col(1), z.col(2), 0.5 * t.rule().weights[q], second));
   }
   return out;
@@ -85,23 +76,37 @@ PointPair point_pair(const AdhesionPotential::Value& phi, const Eigen::Vector3d&
   return o;
 }
 
-// Spreads point-variable derivatives onto the element dofs: P (9 x 3K) with
-// P(3 s + k, 3 a + k) = N_a^(s) (value and the two first derivatives of shape function a).
-Eigen::MatrixXd point_to_dofs(const BasisTable& t, int e, int q) {
-  const auto s = t.shape_matrix(e, q);
-  const int K = static_cast<int>(s.cols());
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(9, 3 * K);
-  for (int r = 0; r < 3; ++r)
-    for (int a = 0; a < K; ++a)
-      for (int k = 0; k < 3; ++k) P(3 * r + k, 3 * a + k) = s(r, a);
-  return P;
+// Point variables z = (x, e_1, e_2) depend on the element dofs through P = S (x) I_3, with S
+// the 3 x K rows (N_a, N_a,1, N_a,2) of the shape matrix: P(3 s + k, 3 b + k) = S(s, b).
+// The products below use that structure instead of forming P.
+
+// M P for a 9-row M: column 3 b + k is sum_t S(t, b) M(:, 3 t + k).
+Eigen::Matrix<double, 9, Eigen::Dynamic> times_P(const Mat9& M, const ShapeView& S) {
+  const auto K = S.cols();
+  Eigen::Matrix<double, 9, Eigen::Dynamic> out(9, 3 * K);
+  for (Eigen::Index b = 0; b < K; ++b)
+    out.middleCols<3>(3 * b) = S(0, b) * M.middleCols<3>(0) + S(1, b) * M.middleCols<3>(3) + S(2, b) * M.middleCols<3>(6);
+  return out;
+}
+
+// out += P^T M for M with 9 rows: row 3 a + k gets sum_s S(s, a) M(3 s + k, :).
+void add_Pt_times(Eigen::MatrixXd& out, const ShapeView& S, const Eigen::Matrix<double, 9, Eigen::Dynamic>& M) {
+  for (Eigen::Index a = 0; a < S.cols(); ++a)
+    out.middleRows<3>(3 * a) += S(0, a) * M.middleRows<3>(0) + S(1, a) * M.middleRows<3>(3) + S(2, a) * M.middleRows<3>(6);
+}
+
+void add_Pt_times(Eigen::VectorXd& out, const ShapeView& S, const Vec9& g) {
+  for (Eigen::Index a = 0; a < S.cols(); ++a)
+    out.segment<3>(3 * a) += S(0, a) * g.segment<3>(0) + S(1, a) * g.segment<3>(3) + S(2, a) * g.segment<3>(6);
 }
 
 }  // namespace
 
-double AdhesionTerm::pair_value(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
-                                const Positions& XJ) const {
-  const auto A = points_of(tI, e, XI, false), B = points_of(tJ, f, XJ, false);
+InteractionPoints AdhesionTerm::element_points(const BasisTable& t, int e, const Positions& X, bool second) const {
+  return points_of(t, e, X, second);
+}
+
+double AdhesionTerm::pair_value(const InteractionPoints& A, const InteractionPoints& B) const {
   double sum = 0;
   for (const auto& q : A)
     for (const auto& p : B) {
@@ -112,9 +117,19 @@ double AdhesionTerm::pair_value(const BasisTable& tI, int e, const Positions& XI
   return sum;
 }
 
+double AdhesionTerm::pair_value(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
+                                const Positions& XJ) const {
+  return pair_value(points_of(tI, e, XI, false), points_of(tJ, f, XJ, false));
+}
+
 PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ,
                                                int f, const Positions& XJ, bool hessian) const {
-  const auto A = points_of(tI, e, XI, hessian), B = points_of(tJ, f, XJ, hessian);
+  return pair_derivatives(tI, e, points_of(tI, e, XI, hessian), tJ, f, points_of(tJ, f, XJ, hessian), hessian);
+}
+
+PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, const InteractionPoints& A,
+                                               const BasisTable& tJ, int f, const InteractionPoints& B,
+                                               bool hessian) const {
   const int nq = static_cast<int>(A.size()), np = static_cast<int>(B.size());
   const int nI = 3 * static_cast<int>(tI.controls(e).size()), nJ = 3 * static_cast<int>(tJ.controls(f).size());
   // Point-variable sums first, spread onto the dofs once per point:
@@ -122,12 +137,11 @@ PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, cons
   //   H_IJ = sum_q P_q^T (sum_p hqp P_p),  H_JJ = sum_p P_p^T (sum_q hpp) P_p.
   std::vector<Vec9> gq(nq, Vec9::Zero()), gp(np, Vec9::Zero());
   std::vector<Mat9> hqq, hpp;
-  std::vector<Eigen::MatrixXd> Pp, hqp_P;
+  std::vector<Eigen::Matrix<double, 9, Eigen::Dynamic>> hqp_P;
   if (hessian) {
     hqq.assign(nq, Mat9::Zero());
     hpp.assign(np, Mat9::Zero());
-    hqp_P.assign(nq, Eigen::MatrixXd::Zero(9, nJ));
-    for (int p = 0; p < np; ++p) Pp.push_back(point_to_dofs(tJ, f, p));
+    hqp_P.assign(nq, Eigen::Matrix<double, 9, Eigen::Dynamic>::Zero(9, nJ));
   }
   PairDerivatives out;
   bool any = false;
@@ -145,7 +159,7 @@ PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, cons
       if (!hessian) continue;
       hqq[q] += w * o.hqq;
       hpp[p] += w * o.hpp;
-      hqp_P[q].noalias() += (w * o.hqp) * Pp[p];
+      hqp_P[q] += times_P(w * o.hqp, tJ.shape_matrix(f, p));
     }
   out.grad_I = Eigen::VectorXd::Zero(nI);
   out.grad_J = Eigen::VectorXd::Zero(nJ);
@@ -156,16 +170,16 @@ PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, cons
   }
   if (!any) return out;
   for (int q = 0; q < nq; ++q) {
-    const Eigen::MatrixXd Pq = point_to_dofs(tI, e, q);
-    out.grad_I.noalias() += Pq.transpose() * gq[q];
+    const auto S = tI.shape_matrix(e, q);
+    add_Pt_times(out.grad_I, S, gq[q]);
     if (!hessian) continue;
-    out.H_II.noalias() += Pq.transpose() * hqq[q] * Pq;
-    out.H_IJ.noalias() += Pq.transpose() * hqp_P[q];
+    add_Pt_times(out.H_II, S, times_P(hqq[q], S));
+    add_Pt_times(out.H_IJ, S, hqp_P[q]);
   }
   for (int p = 0; p < np; ++p) {
-    const Eigen::MatrixXd P = hessian ? Pp[p] : point_to_dofs(tJ, f, p);
-    out.grad_J.noalias() += P.transpose() * gp[p];
-    if (hessian) out.H_JJ.noalias() += P.transpose() * hpp[p] * P;
+    const auto S = tJ.shape_matrix(f, p);
+    add_Pt_times(out.grad_J, S, gp[p]);
+    if (hessian) add_Pt_times(out.H_JJ, S, times_P(hpp[p], S));
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Dense>
+#include <vector>
 
 #include "geometry/surface_point.hpp"
 #include "model/adhesion_potential.hpp"
@@ -13,6 +14,16 @@ namespace activesurf {
 // Gradients are with respect to the element dofs (3 K_e for I, 3 K_f for J, table order).
 // Its variation is the phi' force density (Eq. 19) and the phi tension (Eq. 20). The
 // derivatives are analytic: phi(r) J_q J_p with J = |e_1 x e_2| (adhesion_term.cpp).
+// One interaction quadrature point of an element: x, the surface Jacobian J = |e_1 x e_2|
+// with its derivatives in (e_1, e_2) (second ones only when asked for), and w_q / 2.
+struct InteractionPoint {
+  Eigen::Vector3d x;
+  double J = 0, w = 0;
+  Eigen::Matrix<double, 6, 1> dJ;
+  Eigen::Matrix<double, 6, 6> d2J;
+};
+using InteractionPoints = std::vector<InteractionPoint>;
+
 struct PairDerivatives {
   double value = 0;
   Eigen::VectorXd grad_I, grad_J;
@@ -28,6 +39,13 @@ class AdhesionTerm {
                     const Positions& XJ) const;
   PairDerivatives pair_derivatives(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
                                    const Positions& XJ, bool hessian) const;
+
+  // The same from the elements' points, evaluated once per element when an element takes
+  // part in many pairs (second: with the second derivatives of J, needed for Hessians).
+  InteractionPoints element_points(const BasisTable& t, int e, const Positions& X, bool second) const;
+  double pair_value(const InteractionPoints& A, const InteractionPoints& B) const;
+  PairDerivatives pair_derivatives(const BasisTable& tI, int e, const InteractionPoints& A, const BasisTable& tJ,
+                                   int f, const InteractionPoints& B, bool hessian) const;
 
  private:
   AdhesionPotential phi_;

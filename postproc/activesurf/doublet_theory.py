@@ -1,0 +1,85 @@
+"""The spherical-cap theory of an adhering doublet (paper Sec. 3.2, Eqs. 36-39).
+
+Each cell is a sphere of radius R cut by the contact plane: a cap of base radius r_c and
+height h_c (larger than a hemisphere below the threshold), V = pi h_c (3 r_c^2 + h_c^2) / 6.
+The free energy Eq. 36 counts the free caps at tension gamma_bar, the patch's two cortices,
+and the adhesion 2 pi zeta(d) per unit area of two parallel surfaces at distance d
+(zeta of Eq. 37, minimal at d* = r_min - l ln 2):
+    F = 2 gamma_bar pi (r_c^2 + h_c^2) + pi r_c^2 (2 gamma_bar + 2 pi zeta(d*)) - 2 P (V - V0).
+Its minimum has the contact angle cos(theta) = gamma_l / gamma_bar = 1 - beta D~ / 2 (Young-
+Dupre at the rim, Eq. 38), with beta = -2 pi zeta(d*) / (D r_min l) and D~ = D r_min l /
+gamma_bar; beyond D~ = 2 / beta the contact tension is negative (Eq. 39: buckling).
+Lengths in units of ell, with V0 = 4 pi ell^3 / 3 as in the paper.
+"""
+import numpy as np
+
+_GL_X, _GL_W = np.polynomial.legendre.leggauss(8)
+
+
+def potential(r, depth, width, r_min):
+    """phi(r) of Eqs. 25-27: Morse (depth, width, minimum at r_min) times the C2 step that
+    takes it to zero at r_min + 3 width."""
+    r = np.asarray(r, dtype=float)
+    morse = depth * ((1 - np.exp((r_min - r) / width)) ** 2 - 1)
+    s = np.clip((r_min + 3 * width - r) / (3 * width), 0.0, 1.0)
+    step = np.where(r <= r_min, 1.0, s**3 * (6 * s**2 - 15 * s + 10))
+    return morse * step
+
+
+def zeta(d, depth, width, r_min, panels=200):
+    """Eq. 37: zeta(d) = int_0^inf r phi(sqrt(r^2 + d^2)) dr = int_d^r_cut rho phi(rho) d rho."""
+    a, b = float(d), r_min + 3 * width
+    if a >= b:
+        return 0.0
+    edges = np.linspace(a, b, panels + 1)
+    mid, half = 0.5 * (edges[1:] + edges[:-1]), 0.5 * (edges[1:] - edges[:-1])
+    rho = mid[:, None] + half[:, None] * _GL_X[None, :]
+    return float(np.sum(half[:, None] * _GL_W[None, :] * rho * potential(rho, depth, width, r_min)))
+
+
+def beta(r_min_over_l):
+    """beta(r_min / l) = -2 pi min_d zeta(d) / (D r_min l), found by minimising zeta
+    numerically (golden section); it does not depend on D or on l separately."""
+    width, r_min = 1.0, float(r_min_over_l)
+    lo, hi = 0.0, r_min + 3 * width
+    g = (np.sqrt(5) - 1) / 2
+    for _ in range(200):
+        a, b = hi - g * (hi - lo), lo + g * (hi - lo)
+        if zeta(a, 1.0, width, r_min) < zeta(b, 1.0, width, r_min):
+            hi = b
+        else:
+            lo = a
+    return -2 * np.pi * zeta(0.5 * (lo + hi), 1.0, width, r_min) / (r_min * width)
+
+
+def cap_shape(theta, volume=4 * np.pi / 3):
+    """Sphere radius R, base radius r_c and height h_c of a cap with contact angle theta
+    (between the free surface and the contact plane at the rim) and the given volume."""
+    c, s = np.cos(theta), np.sin(theta)
+    unit_volume = np.pi * (1 + c) * (3 * s**2 + (1 + c) ** 2) / 6  # of R = 1
+    R = (volume / unit_volume) ** (1.0 / 3.0)
+    return R, R * s, R * (1 + c)
+
+
+def doublet_equilibrium(d_tilde, beta_value, gamma_bar=1.0, volume=4 * np.pi / 3):
+    """Equilibrium of Eq. 36 at adhesion D~: contact fraction A_contact / A of one cell (A
+    includes its patch), pressure P = 2 gamma_bar / R, r_c, h_c and the contact angle."""
+    cos_theta = 1 - 0.5 * beta_value * d_tilde
+    if not -1 < cos_theta <= 1:
+        raise ValueError(f"D~ = {d_tilde} is outside the range of the cap theory (0 <= D~ < 4 / beta)")
+    theta = np.arccos(cos_theta)
+    R, r_c, h_c = cap_shape(theta, volume)
+    return {
+        "contact_fraction": r_c**2 / (2 * r_c**2 + h_c**2),
+        "pressure": 2 * gamma_bar / R,
+        "r_c": r_c,
+        "h_c": h_c,
+        "theta": theta,
+    }
+
+
+def free_energy(r_c, h_c, d_tilde, beta_value, gamma_bar=1.0):
+    """Eq. 36 at the optimal separation, without the constraint term: the caps and the
+    patch, 2 pi zeta(d*) = -beta D~ gamma_bar."""
+    patch_tension = 2 * gamma_bar - beta_value * d_tilde * gamma_bar
+    return 2 * gamma_bar * np.pi * (r_c**2 + h_c**2) + np.pi * r_c**2 * patch_tension

@@ -1,0 +1,61 @@
+"""The spherical-cap doublet theory: beta of the potential, and the closed-form equilibrium
+against a direct constrained minimisation of Eq. 36."""
+import numpy as np
+import pytest
+
+from activesurf.doublet_theory import beta, cap_shape, doublet_equilibrium, free_energy, potential, zeta
+
+
+def test_beta_matches_the_paper_and_depends_on_r_min_over_l_only():
+    assert beta(3.0) == pytest.approx(10.7, abs=0.05)
+    # zeta scales as D l^2 at fixed r_min / l: beta is the same for another width.
+    D, l = 2.0, 0.04
+    d = np.linspace(0.0, 0.24, 400)
+    z = min(zeta(x, D, l, 3 * l) for x in d)
+    assert -2 * np.pi * z / (D * 3 * l * l) == pytest.approx(beta(3.0), rel=1e-3)
+    assert potential(3 * l, D, l, 3 * l) == pytest.approx(-D)
+    assert potential(6 * l, D, l, 3 * l) == 0.0
+
+
+def _minimum(d_tilde, b, volume):
+    """min over r_c of Eq. 36 with h_c from the volume constraint (golden section)."""
+    def h_of(r):
+        roots = np.roots([1.0, 0.0, 3 * r * r, -6 * volume / np.pi])
+        return max(x.real for x in roots if abs(x.imag) < 1e-9)
+
+    def F(r):
+        return free_energy(r, h_of(r), d_tilde, b)
+
+    lo, hi, g = 1e-6, 1.5, (np.sqrt(5) - 1) / 2
+    for _ in range(200):
+        a, c = hi - g * (hi - lo), lo + g * (hi - lo)
+        lo, hi = (lo, c) if F(a) < F(c) else (a, hi)
+    r = 0.5 * (lo + hi)
+    return r, h_of(r), F(r)
+
+
+@pytest.mark.parametrize("d_tilde", [0.03, 0.1, 0.17])
+def test_closed_form_is_the_constrained_minimum_of_the_free_energy(d_tilde):
+    b = beta(3.0)
+    V0 = 4 * np.pi / 3
+    eq = doublet_equilibrium(d_tilde, b)
+    r, h, F = _minimum(d_tilde, b, V0)
+    assert r == pytest.approx(eq["r_c"], rel=1e-5)
+    assert h == pytest.approx(eq["h_c"], rel=1e-5)
+    # The pressure is the Lagrange multiplier: dF_min / dV0 = 2 P (two cells).
+    dV = 1e-4
+    dF = (_minimum(d_tilde, b, V0 + dV)[2] - _minimum(d_tilde, b, V0 - dV)[2]) / (2 * dV)
+    assert dF / 2 == pytest.approx(eq["pressure"], rel=1e-4)
+
+
+def test_limits_touching_spheres_and_hemispheres_at_the_buckling_threshold():
+    b = beta(3.0)
+    zero = doublet_equilibrium(0.0, b)
+    assert zero["contact_fraction"] == pytest.approx(0.0, abs=1e-12)
+    assert zero["pressure"] == pytest.approx(2.0)
+    half = doublet_equilibrium(2 / b, b)
+    assert half["contact_fraction"] == pytest.approx(1 / 3)
+    R, r_c, h_c = cap_shape(np.pi / 2)
+    assert r_c == pytest.approx(h_c) and r_c == pytest.approx(R)
+    with pytest.raises(ValueError, match="outside the range"):
+        doublet_equilibrium(1.0, b)

@@ -130,6 +130,9 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
     } catch (const std::invalid_argument& e) {
       a.fail("quadrature_points", e.what());
     }
+    s.adhesion_quadrature_subdivisions = a.get<int>("quadrature_subdivisions", 0);
+    if (s.adhesion_quadrature_subdivisions < 0 || s.adhesion_quadrature_subdivisions > 3)
+      a.fail("quadrature_subdivisions", "must be 0, 1, 2 or 3 (4^k sub-triangles per element)");
     a.finish();
   }
   const int points = cfg.get<int>("quadrature_points", 6);
@@ -173,7 +176,8 @@ BuiltSystem build_system(const Scenario& s) {
     AdhesionModel a{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)), {},
                     s.adhesion_skin};
     for (const auto& m : models)
-      a.tables.push_back(std::make_shared<const BasisTable>(*m.mesh, triangle_rule(s.adhesion_quadrature_points)));
+      a.tables.push_back(std::make_shared<const BasisTable>(
+          *m.mesh, subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions)));
     adhesion = std::move(a);
   }
   out.system = std::make_unique<MechanicsSystem>(std::move(models), std::move(adhesion));

@@ -32,6 +32,7 @@ struct Scenario {
   // Cell-cell adhesion (paper Eqs. 16, 25-27); depth 0 disables it.
   double adhesion_depth = 0, adhesion_width = 0.02, adhesion_r_min = 0.06, adhesion_skin = 0.02;
   int adhesion_quadrature_points = 12;
+  int adhesion_quadrature_subdivisions = 0;
   std::string output = "run.h5";
   std::string resolved;  // the configuration after overrides, as YAML text
 };

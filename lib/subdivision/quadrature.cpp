@@ -1,3 +1,4 @@
+#include <array>
 #include "subdivision/quadrature.hpp"
 
 #include <cmath>
@@ -64,6 +65,28 @@ QuadratureRule triangle_rule(int num_points) {
                                   " points; available: 1, 3, 6, 7, 12");
   }
   return r;
+}
+
+QuadratureRule subdivided_rule(const QuadratureRule& rule, int levels) {
+  if (levels < 0) throw std::invalid_argument("subdivided_rule: levels must be >= 0");
+  QuadratureRule out = rule;
+  for (int k = 0; k < levels; ++k) {
+    QuadratureRule next;
+    next.degree = out.degree;
+    // Corners of the four halves: three at the corners, and the inverted middle one.
+    using V = Eigen::Vector2d;
+    const V m01(0.5, 0), m12(0.5, 0.5), m20(0, 0.5);
+    const std::array<std::array<V, 3>, 4> sub = {{{V(0, 0), m01, m20}, {m01, V(1, 0), m12}, {m20, m12, V(0, 1)},
+                                                   {m12, m20, m01}}};
+    for (const auto& t : sub)
+      for (int q = 0; q < out.size(); ++q) {
+        const V& s = out.points[q];
+        next.points.push_back(t[0] + s[0] * (t[1] - t[0]) + s[1] * (t[2] - t[0]));
+        next.weights.push_back(0.25 * out.weights[q]);
+      }
+    out = std::move(next);
+  }
+  return out;
 }
 
 }  // namespace activesurf

@@ -18,4 +18,9 @@ struct QuadratureRule {
 // Throws std::invalid_argument naming the supported sizes for any other request.
 QuadratureRule triangle_rule(int num_points);
 
+// The composite rule: the reference triangle split `levels` times into four (4^levels
+// congruent sub-triangles), `rule` on each. Same degree, points 4^levels times denser: for
+// integrands that vary on scales below the element size (the adhesion potential).
+QuadratureRule subdivided_rule(const QuadratureRule& rule, int levels);
+
 }  // namespace activesurf

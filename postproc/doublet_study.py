@@ -1,0 +1,195 @@
+"""Doublet parameter studies (paper Fig. 4C, 4F, 4H and S2 Fig. B): runs activesurf-run on
+yaml/doublet.yaml or yaml/asymmetric_doublet.yaml with --set overrides, one run per point
+(reused when its file exists), and plots the final states.
+
+  adhesion     contact fraction and pressure vs D~ for several (l~, kappa~, level), with the
+               spherical-cap theory (beta from zeta of Eq. 37) beside them
+  asymmetry    centre positions X_1, X_2 vs alpha = (g1 - g2) / (g1 + g2) at fixed D~
+  convergence  pressure error vs mesh size h against the finest level, for several D~
+
+Usage: /usr/bin/python3 postproc/doublet_study.py STUDY [--driver build/drivers/activesurf-run]
+       [--dir study_runs] [--jobs 2] [--png FILE] [--quick]
+Each run's file is DIR/<study>_<parameters>.h5; the table is printed and written as CSV.
+"""
+import argparse
+import concurrent.futures
+import csv
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+from activesurf.doublet import Doublet  # noqa: E402
+from activesurf.doublet_theory import beta, doublet_equilibrium  # noqa: E402
+
+ROOT = os.path.dirname(here)
+
+
+def overrides(d_tilde, width, kappa, level, alpha=0.0):
+    """--set arguments for a doublet with gamma_bar = 1 and r_min = 3 l; the cells start a
+    gap of 2 r_min / 3 + l apart (within the cut-off r_min + 3 l, not touching)."""
+    r_min = 3 * width
+    gap = r_min + width
+    sets = {
+        "adhesion.depth": d_tilde / (r_min * width),
+        "adhesion.width": width,
+        "adhesion.r_min": r_min,
+        "adhesion.skin": width,
+        "cells.0.center": f"[{-(1 + gap / 2)},0,0]",
+        "cells.1.center": f"[{1 + gap / 2},0,0]",
+        "cells.0.tension": 1 + alpha,
+        "cells.1.tension": 1 - alpha,
+    }
+    for c in (0, 1):
+        sets[f"cells.{c}.level"] = level
+        sets[f"cells.{c}.bending_modulus"] = kappa
+    return [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
+
+
+def run_point(driver, scenario, path, sets):
+    if os.path.exists(path):
+        return path, "reused"
+    r = subprocess.run([driver, os.path.join(ROOT, scenario), "--output", path] + sets, capture_output=True, text=True)
+    status = (r.stdout.strip().splitlines() or [r.stderr.strip()])[0]
+    if r.returncode not in (0, 4):  # 4: stopped at an intersection, the frame is kept
+        raise RuntimeError(f"{path}: activesurf-run failed ({r.returncode}): {r.stderr.strip()}")
+    return path, status
+
+
+def run_all(args, points):
+    """points: list of (name, scenario, sets, parameters); returns rows with the final state."""
+    os.makedirs(args.dir, exist_ok=True)
+    rows = []
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = {pool.submit(run_point, args.driver, sc, os.path.join(args.dir, name + ".h5"), sets): params
+                   for name, sc, sets, params in points}
+        for fut in concurrent.futures.as_completed(futures):
+            path, status = fut.result()
+            f = Doublet(path).final()
+            row = dict(futures[fut], **{k: f[k] for k in ("time", "contact_fraction", "centre_distance")})
+            row["pressure"], row["pressure_2"] = f["pressure"]
+            row["x_1"], row["x_2"] = f["centres_x"]
+            row["status"] = status
+            rows.append(row)
+            print(f"{os.path.basename(path)}: {status}")
+    return rows
+
+
+def write_table(rows, path):
+    keys = list(rows[0].keys())
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, keys)
+        w.writeheader()
+        w.writerows(rows)
+    for r in rows:
+        print("  ".join(f"{k}={v:.5g}" if isinstance(v, float) else f"{k}={v}" for k, v in r.items() if k != "status"))
+    print(f"wrote {path}")
+
+
+def study_adhesion(args):
+    sets = [(0.1, 1e-2, 2)] if args.quick else [(0.1, 1e-2, 2), (0.1, 1e-1, 2), (0.05, 1e-2, 3)]
+    d_values = [0.05, 0.1, 0.15] if args.quick else [0.03, 0.05, 0.08, 0.1, 0.12, 0.15]
+    points = [(f"adhesion_l{w}_k{k}_L{L}_D{D}", "yaml/doublet.yaml", overrides(D, w, k, L),
+               {"d_tilde": D, "width": w, "kappa": k, "level": L}) for (w, k, L) in sets for D in d_values]
+    rows = sorted(run_all(args, points), key=lambda r: (r["width"], r["kappa"], r["level"], r["d_tilde"]))
+    write_table(rows, os.path.splitext(args.png)[0] + ".csv")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    b = beta(3.0)
+    D = np.linspace(0, 2 / b, 100)
+    th = [doublet_equilibrium(x, b) for x in D]
+    ax[0].plot(D, [t["contact_fraction"] for t in th], "k:", label="spherical caps")
+    ax[1].plot(D, [t["pressure"] for t in th], "k:", label="spherical caps")
+    for (w, k, L) in sets:
+        sel = [r for r in rows if (r["width"], r["kappa"], r["level"]) == (w, k, L)]
+        lab = f"l~={w}, kappa~={k}, level {L}"
+        ax[0].plot([r["d_tilde"] for r in sel], [r["contact_fraction"] for r in sel], "o-", label=lab)
+        ax[1].plot([r["d_tilde"] for r in sel], [r["pressure"] for r in sel], "o-", label=lab)
+    for a in ax:
+        a.axvline(2 / b, c="grey", lw=0.8)
+        a.set_xlabel("D~ = D r_min l / gamma_bar")
+        a.legend(fontsize=8)
+    ax[0].set_ylabel("A_contact / A")
+    ax[1].set_ylabel("P [gamma_bar / ell]")
+    fig.tight_layout()
+    fig.savefig(args.png, dpi=120)
+    print(f"wrote {args.png}")
+
+
+def study_asymmetry(args):
+    alphas = [0.0, 0.2, 0.4] if args.quick else [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    points = [(f"asymmetry_a{a}", "yaml/asymmetric_doublet.yaml", overrides(0.072, 0.1, 1e-2, 2, a), {"alpha": a})
+              for a in alphas]
+    rows = sorted(run_all(args, points), key=lambda r: r["alpha"])
+    write_table(rows, os.path.splitext(args.png)[0] + ".csv")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.plot([r["alpha"] for r in rows], [r["x_1"] for r in rows], "o-", label="X_1 (tension 1 + alpha)")
+    ax.plot([r["alpha"] for r in rows], [r["x_2"] for r in rows], "s-", label="X_2 (tension 1 - alpha)")
+    ax.set_xlabel("alpha = (g1 - g2) / (g1 + g2)")
+    ax.set_ylabel("centre x [ell]")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(args.png, dpi=120)
+    print(f"wrote {args.png}")
+
+
+def study_convergence(args):
+    levels = [1, 2, 3] if args.quick else [1, 2, 3, 4]
+    d_values = [0.05, 0.1] if args.quick else [0.05, 0.08, 0.1, 0.12]
+    width = 0.1
+    points = [(f"convergence_L{L}_D{D}", "yaml/doublet.yaml", overrides(D, width, 1e-2, L),
+               {"d_tilde": D, "level": L, "h": 1.1 / 2**L}) for L in levels for D in d_values]
+    rows = sorted(run_all(args, points), key=lambda r: (r["d_tilde"], r["level"]))
+    finest = {r["d_tilde"]: r["pressure"] for r in rows if r["level"] == levels[-1]}
+    for r in rows:
+        r["pressure_error"] = abs(r["pressure"] - finest[r["d_tilde"]]) / finest[r["d_tilde"]]
+    write_table(rows, os.path.splitext(args.png)[0] + ".csv")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for D in d_values:
+        sel = [r for r in rows if r["d_tilde"] == D and r["level"] != levels[-1]]
+        ax.loglog([r["h"] for r in sel], [r["pressure_error"] for r in sel], "o-", label=f"D~={D}")
+    h = np.array([1.1 / 2**L for L in levels[:-1]])
+    ax.loglog(h, 0.5 * (h / h[0]) ** 3 * max(r["pressure_error"] for r in rows), "k--", label="h^3")
+    ax.set_xlabel("h / ell (control edge length)")
+    ax.set_ylabel(f"|P - P(level {levels[-1]})| / P")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(args.png, dpi=120)
+    print(f"wrote {args.png}")
+
+
+def main():
+    studies = {"adhesion": study_adhesion, "asymmetry": study_asymmetry, "convergence": study_convergence}
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("study", choices=sorted(studies))
+    p.add_argument("--driver", default=os.path.join(ROOT, "build", "drivers", "activesurf-run"))
+    p.add_argument("--dir", default="study_runs")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--png", default=None)
+    p.add_argument("--quick", action="store_true", help="fewer, coarser points")
+    args = p.parse_args()
+    args.png = args.png or f"doublet_{args.study}.png"
+    if not os.access(args.driver, os.X_OK):
+        sys.exit(f"doublet_study: {args.driver}: not an executable (build first, or pass --driver)")
+    studies[args.study](args)
+
+
+if __name__ == "__main__":
+    main()

@@ -28,7 +28,7 @@ from activesurf.doublet_theory import beta, doublet_equilibrium  # noqa: E402
 ROOT = os.path.dirname(here)
 
 
-def overrides(d_tilde, width, kappa, level, alpha=0.0):
+def overrides(d_tilde, width, kappa, level, alpha=0.0, subdivisions=0):
     """--set arguments for a doublet with gamma_bar = 1 and r_min = 3 l; the cells start a
     gap of 2 r_min / 3 + l apart (within the cut-off r_min + 3 l, not touching)."""
     r_min = 3 * width
@@ -38,6 +38,7 @@ def overrides(d_tilde, width, kappa, level, alpha=0.0):
         "adhesion.width": width,
         "adhesion.r_min": r_min,
         "adhesion.skin": width,
+        "adhesion.quadrature_subdivisions": subdivisions,
         "cells.0.center": f"[{-(1 + gap / 2)},0,0]",
         "cells.1.center": f"[{1 + gap / 2},0,0]",
         "cells.0.tension": 1 + alpha,
@@ -90,11 +91,20 @@ def write_table(rows, path):
 
 
 def study_adhesion(args):
-    sets = [(0.1, 1e-2, 2)] if args.quick else [(0.1, 1e-2, 2), (0.1, 1e-1, 2), (0.05, 1e-2, 3)]
-    d_values = [0.05, 0.1, 0.15] if args.quick else [0.03, 0.05, 0.08, 0.1, 0.12, 0.15]
-    points = [(f"adhesion_l{w}_k{k}_L{L}_D{D}", "yaml/doublet.yaml", overrides(D, w, k, L),
-               {"d_tilde": D, "width": w, "kappa": k, "level": L}) for (w, k, L) in sets for D in d_values]
+    # (l~, kappa~, level, interaction subdivisions): the interaction points must lie closer
+    # than l (level 2: ~0.06 apart, level 3 with one subdivision: ~0.014).
+    sets = [(0.1, 1e-2, 2, 0), (0.02, 1e-2, 3, 1)]
+    if not args.quick:
+        sets += [(0.1, 1e-1, 2, 0), (0.05, 1e-2, 3, 0)]
+    d_values = [0.05, 0.1, 0.15]
+    points = [(f"adhesion_l{w}_k{k}_L{L}_s{sub}_D{D}", "yaml/doublet.yaml", overrides(D, w, k, L, subdivisions=sub),
+               {"d_tilde": D, "width": w, "kappa": k, "level": L}) for (w, k, L, sub) in sets for D in d_values]
+    sets = [s[:3] for s in sets]
     rows = sorted(run_all(args, points), key=lambda r: (r["width"], r["kappa"], r["level"], r["d_tilde"]))
+    b = beta(3.0)
+    for r in rows:
+        r["cap_theory"] = doublet_equilibrium(r["d_tilde"], b)["contact_fraction"]
+        r["cap_pressure"] = doublet_equilibrium(r["d_tilde"], b)["pressure"]
     write_table(rows, os.path.splitext(args.png)[0] + ".csv")
     import matplotlib
 
@@ -102,7 +112,6 @@ def study_adhesion(args):
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(1, 2, figsize=(10, 4))
-    b = beta(3.0)
     D = np.linspace(0, 2 / b, 100)
     th = [doublet_equilibrium(x, b) for x in D]
     ax[0].plot(D, [t["contact_fraction"] for t in th], "k:", label="spherical caps")
@@ -150,8 +159,10 @@ def study_convergence(args):
     d_values = [0.05, 0.1] if args.quick else [0.05, 0.08, 0.1, 0.12]
     width = 0.1
     points = [(f"convergence_L{L}_D{D}", "yaml/doublet.yaml", overrides(D, width, 1e-2, L),
-               {"d_tilde": D, "level": L, "h": 1.1 / 2**L}) for L in levels for D in d_values]
+               {"d_tilde": D, "level": L}) for L in levels for D in d_values]
     rows = sorted(run_all(args, points), key=lambda r: (r["d_tilde"], r["level"]))
+    for r in rows:
+        r["h"] = Doublet(os.path.join(args.dir, f"convergence_L{r['level']}_D{r['d_tilde']}.h5")).mean_edge_length
     finest = {r["d_tilde"]: r["pressure"] for r in rows if r["level"] == levels[-1]}
     for r in rows:
         r["pressure_error"] = abs(r["pressure"] - finest[r["d_tilde"]]) / finest[r["d_tilde"]]
@@ -165,8 +176,8 @@ def study_convergence(args):
     for D in d_values:
         sel = [r for r in rows if r["d_tilde"] == D and r["level"] != levels[-1]]
         ax.loglog([r["h"] for r in sel], [r["pressure_error"] for r in sel], "o-", label=f"D~={D}")
-    h = np.array([1.1 / 2**L for L in levels[:-1]])
-    ax.loglog(h, 0.5 * (h / h[0]) ** 3 * max(r["pressure_error"] for r in rows), "k--", label="h^3")
+    h = np.array(sorted({r["h"] for r in rows if r["level"] != levels[-1]}, reverse=True))
+    ax.loglog(h, (h / h[0]) ** 3 * max(r["pressure_error"] for r in rows), "k--", label="h^3")
     ax.set_xlabel("h / ell (control edge length)")
     ax.set_ylabel(f"|P - P(level {levels[-1]})| / P")
     ax.legend()

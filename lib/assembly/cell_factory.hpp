@@ -8,7 +8,7 @@
 namespace activesurf {
 
 // Physical parameters of one cell (units: any consistent set; the drivers use the paper's
-// nondimensionalisation, docs/units.md).
+// nondimensionalisation, docs/yaml-reference.md).
 struct CellParameters {
   double tension = 1;                               // uniform gamma, used when the pattern is empty
   std::vector<HarmonicCoefficient> tension_pattern; // gamma = sum c_Aa Y_A^a / radius on the initial sphere

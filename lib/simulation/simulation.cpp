@@ -1,6 +1,8 @@
 #include "simulation/simulation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <set>
 #include <cmath>
 
 #include "geometry/surface_integrals.hpp"
@@ -124,12 +126,17 @@ std::string Simulation::intersections(const std::vector<double>& y) const {
   for (int c = 0; c < sys.num_cells(); ++c)
     surfaces.push_back(tessellators_[c].tessellate(
         Eigen::Map<const Eigen::Matrix3Xd>(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices())));
-  const auto hits = find_surface_intersections(surfaces, 3);
+  // Tessellation triangle t lies in control element t / 4; name each element pair once.
+  std::set<std::array<int, 4>> pairs;
+  for (const auto& h : find_surface_intersections(surfaces, 16))
+    pairs.insert({h.cell_a, h.triangle_a / 4, h.cell_b, h.triangle_b / 4});
   std::string out;
-  for (const auto& h : hits)
-    out += (out.empty() ? "" : ", ") + std::string("cell ") + std::to_string(h.cell_a) + " element " +
-           std::to_string(h.triangle_a / 4) + " with " + (h.cell_a == h.cell_b ? "itself" : "cell " + std::to_string(h.cell_b)) +
-           " element " + std::to_string(h.triangle_b / 4);
+  int shown = 0;
+  for (const auto& [ca, ea, cb, eb] : pairs) {
+    if (++shown > 3) return out + ", ...";
+    out += (out.empty() ? "" : ", ") + std::string("cell ") + std::to_string(ca) + " element " + std::to_string(ea) +
+           " with " + (ca == cb ? "itself" : "cell " + std::to_string(cb)) + " element " + std::to_string(eb);
+  }
   return out;
 }
 

@@ -36,6 +36,10 @@ class Doublet:
         self.reduced_volume = np.array([reduced_volume(c["volume"], c["area"]) for c in t.cells])
         self.centres = np.array([c["positions"].mean(axis=1) for c in t.cells])  # 2 x F x 3
         self.centre_distance = np.linalg.norm(self.centres[1] - self.centres[0], axis=1)
+        # Mean control edge length h of the first frame (both cells share the mesh level here).
+        tri, x = t.cells[0]["triangles"], t.cells[0]["positions"][0]
+        edges = {tuple(sorted((int(a), int(b)))) for f in tri for a, b in ((f[0], f[1]), (f[1], f[2]), (f[2], f[0]))}
+        self.mean_edge_length = float(np.mean([np.linalg.norm(x[a] - x[b]) for a, b in edges]))
 
     @property
     def alpha(self):

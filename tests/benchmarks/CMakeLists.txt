@@ -4,3 +4,6 @@ target_link_libraries(bench_geometry PRIVATE activesurf_geometry activesurf_warn
 
 add_executable(bench_assembly bench_assembly.cpp)
 target_link_libraries(bench_assembly PRIVATE activesurf_assembly activesurf_warnings)
+
+add_executable(bench_adhesion bench_adhesion.cpp)
+target_link_libraries(bench_adhesion PRIVATE activesurf_assembly activesurf_warnings)

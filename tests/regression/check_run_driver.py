@@ -31,7 +31,19 @@ BAD = [
     (GOOD.replace("method: ida", "method: rk4"), "integrator.method: must be 'ida' or 'euler'"),
     (GOOD.replace("level: 1", "level: two"), "cells[0].level: expected an integer"),
     (GOOD.replace("output_interval: 0.25", "output_interval: 0"), "time.output_interval: must be positive"),
+    (GOOD + "adhesion: {depth: 1.0}\n", "adhesion.width: required value is missing"),
+    (GOOD + "adhesion: {depth: 1.0, width: 0.1, skin: 0}\n", "adhesion.skin: must be positive"),
+    (GOOD + "adhesion: {depth: -1.0, width: 0.1}\n", "adhesion.depth: must be >= 0"),
+    (GOOD + "adhesion: {depth: 1.0, width: 0.1, quadrature_subdivisions: 5}\n", "adhesion.quadrature_subdivisions: must be 0, 1, 2 or 3"),
 ]
+
+OVERLAPPING = """time: {end: 1.0, output_interval: 0.25}
+integrator: {method: ida}
+adhesion: {depth: 1.0, width: 0.1}
+cells:
+  - {center: [0, 0, 0], radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.3}
+  - {center: [1.5, 0, 0], radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.3}
+"""
 
 
 def run(driver, args, timeout=120):
@@ -97,6 +109,14 @@ def main():
         if r.returncode == 0:
             v = Trajectory(eq).cells[0]["velocities"][-1]
             checks["at equilibrium every vertex is slower than the tolerance"] = abs(v).max() < 1.0e-3
+
+        # Cells placed through each other: refused with the intersection guard's exit code 4.
+        overlap = os.path.join(tmp, "overlap.yaml")
+        with open(overlap, "w") as f:
+            f.write(OVERLAPPING)
+        r = run(driver, [overlap, "--output", os.path.join(tmp, "o.h5")])
+        checks["overlapping cells: exit 4 naming the intersection"] = (
+            r.returncode == 4 and "initial surfaces intersect (cell 0 element" in r.stdout)
 
         # Restart from a mismatched mesh.
         r = run(driver, [good, "--set", "cells.0.level=2", "--restart", out, "--output", os.path.join(tmp, "z.h5")])

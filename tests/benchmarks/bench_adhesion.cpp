@@ -1,0 +1,110 @@
+// Adhesion cost: (1) one doublet of fitted spheres at the optimal gap d*, per mesh level: the
+// contact search, the adhesion part of a residual and of a Jacobian, and the full residual
+// and Jacobian; (2) clusters of 2, 8 and 27 cells on a cubic lattice at level 2: residual +
+// Jacobian per cell (should stay flat: the cost is linear in the number of cells).
+// Usage: bench_adhesion [max_level]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+
+#include "assembly/cell_factory.hpp"
+#include "assembly/mechanics_system.hpp"
+#include "subdivision/quadrature.hpp"
+
+using namespace activesurf;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+template <typename F>
+double time_per_call(F&& f, double budget = 1.0) {
+  int calls = 0;
+  const auto t0 = Clock::now();
+  double elapsed = 0;
+  do {
+    f();
+    ++calls;
+    elapsed = seconds_since(t0);
+  } while (elapsed < budget);
+  return elapsed / calls;
+}
+
+struct Cluster {
+  std::unique_ptr<MechanicsSystem> system;
+  std::vector<double> y, yp;
+};
+
+// Unit cells (volume-constrained, l~ = width, r_min = 3 l, D~ = 0.1) centred on the lattice
+// points, a distance 2 + d* apart.
+Cluster make_cluster(const std::vector<Eigen::Vector3d>& lattice, int level, double width, int subdivisions) {
+  const double r_min = 3 * width;
+  const AdhesionPotential phi(0.1 / (r_min * width), width, r_min);
+  CellParameters p;
+  p.kappa = 0.01;
+  p.friction = 1e-3;
+  std::vector<CellModel> models;
+  AdhesionModel adhesion{AdhesionTerm(phi), {}, width};
+  Cluster c;
+  for (const auto& x : lattice) {
+    const SphereCell cell = make_sphere_cell(level, 1.0, (2 + phi.equilibrium_separation()) * x, p);
+    models.push_back(cell.model);
+    adhesion.tables.push_back(
+        std::make_shared<const BasisTable>(*cell.model.mesh, subdivided_rule(triangle_rule(12), subdivisions)));
+    c.y.insert(c.y.end(), cell.positions.data(), cell.positions.data() + cell.positions.size());
+    c.y.push_back(2.0);  // pressure
+  }
+  c.system = std::make_unique<MechanicsSystem>(std::move(models), std::move(adhesion));
+  c.yp.assign(c.y.size(), 0.01);
+  return c;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int max_level = argc > 1 ? std::atoi(argv[1]) : 4;
+  std::printf("doublet at d*, D~ = 0.1, r_min = 3 l, 12-point interaction rule\n");
+  std::printf("%5s %6s %4s %8s %9s %10s %11s %11s %11s %11s\n", "level", "l", "sub", "dofs", "el.pairs", "search[s]",
+              "adh.res[s]", "adh.jac[s]", "residual[s]", "jacobian[s]");
+  struct Case {
+    int level;
+    double width;
+    int subdivisions;
+  };
+  std::vector<Case> cases;
+  for (int level = 2; level <= max_level; ++level) cases.push_back({level, 0.1, 0});
+  cases.push_back({3, 0.02, 1});
+  for (const auto& k : cases) {
+    Cluster c = make_cluster({Eigen::Vector3d(-0.5, 0, 0), Eigen::Vector3d(0.5, 0, 0)}, k.level, k.width, k.subdivisions);
+    MechanicsSystem& s = *c.system;
+    const double t_search = time_per_call([&] { s.update_contacts(c.y.data(), true); }, 0.5);
+    std::vector<double> F(s.size()), values(s.pattern().nnz());
+    const double t_adh_res = time_per_call([&] { s.add_adhesion(c.y.data(), F.data(), 0, nullptr); });
+    const double t_adh_jac = time_per_call([&] { s.add_adhesion(c.y.data(), nullptr, 1.0, values.data()); });
+    const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); });
+    const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); });
+    std::printf("%5d %6.2f %4d %8d %9zu %10.4f %11.4f %11.4f %11.4f %11.4f\n", k.level, k.width, k.subdivisions, s.size(),
+                s.contacts().size(), t_search, t_adh_res, t_adh_jac, t_res, t_jac);
+  }
+
+  std::printf("\nclusters on a cubic lattice, level 2, l~ = 0.1\n");
+  std::printf("%6s %9s %10s %11s %11s %16s\n", "cells", "el.pairs", "search[s]", "residual[s]", "jacobian[s]",
+              "(res+jac)/cell[s]");
+  for (int n : {2, 8, 27}) {
+    std::vector<Eigen::Vector3d> lattice;
+    const int side = n == 2 ? 2 : (n == 8 ? 2 : 3);
+    for (int i = 0; i < side; ++i)
+      for (int j = 0; j < (n == 2 ? 1 : side); ++j)
+        for (int k = 0; k < (n == 2 ? 1 : side); ++k) lattice.emplace_back(i, j, k);
+    Cluster c = make_cluster(lattice, 2, 0.1, 0);
+    MechanicsSystem& s = *c.system;
+    const double t_search = time_per_call([&] { s.update_contacts(c.y.data(), true); }, 0.5);
+    std::vector<double> F(s.size()), values(s.pattern().nnz());
+    const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); });
+    const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); });
+    std::printf("%6d %9zu %10.4f %11.4f %11.4f %16.4f\n", n, s.contacts().size(), t_search, t_res, t_jac,
+                (t_res + t_jac) / n);
+  }
+  return 0;
+}

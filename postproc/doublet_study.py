@@ -156,7 +156,7 @@ def study_asymmetry(args):
 
 def study_convergence(args):
     levels = [1, 2, 3] if args.quick else [1, 2, 3, 4]
-    d_values = [0.05, 0.1] if args.quick else [0.05, 0.08, 0.1, 0.12]
+    d_values = [0.1] if args.quick else [0.05, 0.08, 0.1, 0.12]
     width = 0.1
     points = [(f"convergence_L{L}_D{D}", "yaml/doublet.yaml", overrides(D, width, 1e-2, L),
                {"d_tilde": D, "level": L}) for L in levels for D in d_values]

@@ -12,15 +12,20 @@ struct Trajectory {
   SolverStatistics stats;
 };
 
+// Output times as in Simulation::run; with adhesion the contact list is rebuilt at its
+// events, as there.
 Trajectory integrate(const Scenario& s, const BuiltSystem& built, Integrator& integrator) {
   Trajectory tr;
   const auto t0 = std::chrono::steady_clock::now();
+  MechanicsSystem& sys = *built.system;
+  sys.update_contacts(built.y0.data(), true);
+  if (s.adhesion_depth > 0) integrator.set_event_functions({[&sys](const double* y) { return sys.contact_margin(y); }});
   integrator.initialize(0.0, built.y0);
   tr.states.push_back(integrator.state());
   for (int k = 1;; ++k) {
     const double t = std::min(k * s.output_interval, s.t_end);
     if (t <= integrator.time() + 1e-12) break;
-    integrator.advance_to(t);
+    while (integrator.advance_to(t)) sys.update_contacts(integrator.state().data());
     tr.states.push_back(integrator.state());
   }
   tr.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -118,6 +118,18 @@ def main():
         checks["overlapping cells: exit 4 naming the intersection"] = (
             r.returncode == 4 and "initial surfaces intersect (cell 0 element" in r.stdout)
 
+        # Adhesion far past the buckling threshold (D~ = 1) on a level-1 mesh: the surfaces
+        # fold through themselves; the run stops with exit 4 at that frame, which is saved.
+        folded = os.path.join(tmp, "folded.h5")
+        r = run(driver, [os.path.join(os.path.dirname(postproc), "yaml", "doublet.yaml"), "--output", folded,
+                         "--set", "cells.0.level=1", "--set", "cells.1.level=1", "--set", "adhesion.depth=33.3",
+                         "--set", "time.end=2", "--set", "time.output_interval=0.05"])
+        stopped_at = r.stdout.split("intersect at t = ")[1].split()[0] if "intersect at t = " in r.stdout else "nan"
+        saved = Trajectory(folded) if os.path.exists(folded) else None
+        checks["intersection mid-run: exit 4, the frame saved"] = (
+            r.returncode == 4 and saved is not None and abs(saved.time[-1] - float(stopped_at)) < 1e-9
+            and saved.time[-1] < 2)
+
         # Restart from a mismatched mesh.
         r = run(driver, [good, "--set", "cells.0.level=2", "--restart", out, "--output", os.path.join(tmp, "z.h5")])
         checks["restart with another mesh is refused"] = r.returncode != 0 and "vertices in the restart file" in r.stderr

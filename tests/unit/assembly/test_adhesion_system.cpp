@@ -83,3 +83,30 @@ TEST(AdhesionSystem, CellsOutOfRangeFeelNothing) {
   EXPECT_EQ(Fa, Fb);
   EXPECT_EQ(with.system->pattern().nnz(), without.system->pattern().nnz());
 }
+
+TEST(AdhesionSystem, AdhesionForcesAreMinusTheGradientOfTheInteractionEnergyAndSumToZero) {
+  Doublet d = doublet(0.25, true);
+  const MechanicsSystem& sys = *d.system;
+  const int n = sys.size();
+  std::vector<double> F(n, 0.0);
+  sys.add_adhesion(d.y.data(), F.data(), 0, nullptr);
+  const double h = 1e-6;
+  double err = 0, norm = 0;
+  for (int i = 0; i < n; ++i) {
+    if (i == sys.pressure_dof(0) || i == sys.pressure_dof(1)) continue;
+    std::vector<double> yp = d.y, ym = d.y;
+    yp[i] += h;
+    ym[i] -= h;
+    const double fd = (sys.adhesion_energy(yp.data()) - sys.adhesion_energy(ym.data())) / (2 * h);
+    err = std::max(err, std::abs(fd - F[i]));
+    norm = std::max(norm, std::abs(F[i]));
+  }
+  ASSERT_GT(norm, 0);
+  EXPECT_LT(err, 1e-6 * norm);
+  // Newton's third law: the pair energy depends on differences only, so the adhesion forces
+  // on all vertices of both cells sum to zero.
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 2; ++c)
+    for (int a = 0; a < sys.cell(c).num_vertices(); ++a) total += Eigen::Map<const Eigen::Vector3d>(&F[sys.first_dof(c) + 3 * a]);
+  EXPECT_LT(total.norm(), 1e-12 * norm * n);
+}

@@ -36,7 +36,49 @@ PointCloud cloud_of(const CellSurface& c) {
   return p;
 }
 
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3>;
+// Per element: the centre of its quadrature points and the radius of the ball around it
+// that holds them all; the centres are the k-d tree's points.
+struct ElementBalls {
+  std::vector<Eigen::Vector3d> x;  // centres
+  std::vector<double> radius;
+  double max_radius = 0;
+  std::vector<int> first_point;  // points of element e: first_point[e] .. first_point[e + 1]
+  std::size_t kdtree_get_point_count() const { return x.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return x[i][static_cast<Eigen::Index>(d)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
+};
+
+ElementBalls balls_of(const PointCloud& p) {
+  // for_each_surface_point visits elements in order, points of one element together.
+  ElementBalls b;
+  for (std::size_t i = 0; i < p.x.size(); ++i)
+    if (i == 0 || p.element[i] != p.element[i - 1]) b.first_point.push_back(static_cast<int>(i));
+  b.first_point.push_back(static_cast<int>(p.x.size()));
+  for (std::size_t e = 0; e + 1 < b.first_point.size(); ++e) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int i = b.first_point[e]; i < b.first_point[e + 1]; ++i) c += p.x[i];
+    c /= b.first_point[e + 1] - b.first_point[e];
+    double r = 0;
+    for (int i = b.first_point[e]; i < b.first_point[e + 1]; ++i) r = std::max(r, (p.x[i] - c).norm());
+    b.x.push_back(c);
+    b.radius.push_back(r);
+    b.max_radius = std::max(b.max_radius, r);
+  }
+  return b;
+}
+
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, ElementBalls>, ElementBalls, 3>;
+
+// Whether some point of element a (cloud A) and some point of element b (cloud B) are
+// within radius: the exact criterion, decided at the first such pair.
+bool elements_within(const PointCloud& A, const ElementBalls& bA, int a, const PointCloud& B, const ElementBalls& bB,
+                     int b, double radius) {
+  for (int i = bA.first_point[a]; i < bA.first_point[a + 1]; ++i)
+    for (int j = bB.first_point[b]; j < bB.first_point[b + 1]; ++j)
+      if ((A.x[i] - B.x[j]).squaredNorm() <= radius * radius) return true;
+  return false;
+}
 
 void finish(std::vector<ElementPair>& out) {
   std::sort(out.begin(), out.end());
@@ -54,7 +96,12 @@ std::vector<ElementPair> find_contact_pairs(const std::vector<CellSurface>& cell
   for (int i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](int a, int b) { return clouds[a].lo.x() < clouds[b].lo.x(); });
   std::vector<ElementPair> out;
+  std::vector<ElementBalls> balls(n);
   std::vector<std::unique_ptr<Tree>> trees(n);
+  auto ball_of = [&](int c) -> const ElementBalls& {
+    if (balls[c].x.empty()) balls[c] = balls_of(clouds[c]);
+    return balls[c];
+  };
   for (int ia = 0; ia < n; ++ia) {
     const int a = order[ia];
     for (int ib = ia + 1; ib < n; ++ib) {
@@ -64,19 +111,24 @@ std::vector<ElementPair> find_contact_pairs(const std::vector<CellSurface>& cell
           ((clouds[b].lo.array() - radius) > clouds[a].hi.array()).any())
         continue;
       const int I = std::min(a, b), J = std::max(a, b);
+      const ElementBalls &BI = ball_of(I), &BJ = ball_of(J);
       if (!trees[J]) {
-        trees[J] = std::make_unique<Tree>(3, clouds[J], nanoflann::KDTreeSingleIndexAdaptorParams(16));
+        trees[J] = std::make_unique<Tree>(3, balls[J], nanoflann::KDTreeSingleIndexAdaptorParams(16));
         trees[J]->buildIndex();
       }
+      // Element balls first (a superset), then the exact point criterion.
       std::vector<std::pair<unsigned, double>> hits;
       nanoflann::SearchParams params;
       params.sorted = false;
-      for (std::size_t q = 0; q < clouds[I].x.size(); ++q) {
+      for (std::size_t e = 0; e < BI.x.size(); ++e) {
+        const double reach = radius + BI.radius[e] + BJ.max_radius;
         hits.clear();
-        trees[J]->radiusSearch(clouds[I].x[q].data(), radius * radius, hits, params);
-        for (const auto& [p, d2] : hits) {
-          (void)d2;
-          out.push_back({I, clouds[I].element[q], J, clouds[J].element[p]});
+        trees[J]->radiusSearch(BI.x[e].data(), reach * reach, hits, params);
+        for (const auto& [f, d2] : hits) {
+          const double r = radius + BI.radius[e] + BJ.radius[f];
+          if (d2 > r * r) continue;
+          if (elements_within(clouds[I], BI, static_cast<int>(e), clouds[J], BJ, static_cast<int>(f), radius))
+            out.push_back({I, clouds[I].element[BI.first_point[e]], J, clouds[J].element[BJ.first_point[f]]});
         }
       }
     }

@@ -21,7 +21,8 @@ struct CellSurface {
 // All element pairs of distinct cells within `radius` (= cut-off + skin). Cells are first
 // paired by their bounding boxes (sort and sweep along x: O(N log N + pairs), no all-pairs
 // loop over cells), then each candidate pair is searched with a k-d tree (nanoflann) over
-// the quadrature points of one cell. Returned sorted and unique.
+// the elements of one cell (balls around their quadrature points), and each candidate
+// element pair is decided exactly on its points. Returned sorted and unique.
 std::vector<ElementPair> find_contact_pairs(const std::vector<CellSurface>& cells, double radius);
 
 // The same by brute force over all point pairs: the reference for tests.

@@ -1,10 +1,16 @@
 include(GoogleTest)
 
+# activesurf_test(name sources... [COST c]): COST makes ctest start long tests first.
 function(activesurf_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(T "" "COST" "" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE activesurf_geometry activesurf_io GTest::gtest_main activesurf_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(T_COST)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES COST ${T_COST})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 activesurf_test(test_mesh
@@ -58,7 +64,7 @@ activesurf_test(test_integrators unit/integrators/test_ida_relaxation.cpp unit/i
 target_link_libraries(test_integrators PRIVATE activesurf_integrators)
 activesurf_test(test_simulation unit/simulation/test_restart.cpp)
 target_link_libraries(test_simulation PRIVATE activesurf_simulation)
-activesurf_test(test_doublet verification/test_doublet.cpp)
+activesurf_test(test_doublet verification/test_doublet.cpp COST 1000)  # ~2.5 min
 target_link_libraries(test_doublet PRIVATE activesurf_simulation)
 add_test(NAME driver_run_end_to_end
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_run_driver.py

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
       std::printf("%-6s %10.3g %12.3e %12.3e %12.3e %9.3f %7ld %8ld %8ld %8ld\n", p.method.c_str(), p.parameter,
                   p.final_error, p.trajectory_error, p.pressure_error, p.wall_seconds, p.stats.steps,
                   p.stats.residual_evaluations, p.stats.jacobian_evaluations, p.stats.linear_setups);
+      if (!p.failure.empty()) std::printf("       failed: %s\n", p.failure.c_str());
       table.insert(table.end(), {p.method == "ida" ? 0.0 : 1.0, p.parameter, p.final_error, p.trajectory_error,
                                  p.pressure_error, p.wall_seconds, double(p.stats.steps),
                                  double(p.stats.residual_evaluations), double(p.stats.jacobian_evaluations),
@@ -72,7 +73,8 @@ int main(int argc, char** argv) {
     out.write("/work_precision", table, {static_cast<hsize_t>(study.points.size()), 10});
     out.attribute("/work_precision", "columns",
                   "method (0 ida, 1 euler), rtol or dt, final error, trajectory error, pressure error, wall seconds, "
-                  "steps, residual evaluations, Jacobian evaluations, factorisations");
+                  "steps, residual evaluations, Jacobian evaluations, factorisations (errors and wall NaN: the "
+                  "run failed)");
     out.attribute("/", "scenario", scenario.resolved);
     out.attribute("/", "reference_tolerance", reference);
     std::printf("wrote %s\n", output.c_str());

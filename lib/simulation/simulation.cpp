@@ -142,6 +142,8 @@ std::string Simulation::intersections(const std::vector<double>& y) const {
 
 Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& progress) {
   const MechanicsSystem& sys = *built_.system;
+  if (const std::string hit = intersections(built_.y0); !hit.empty())
+    return {Outcome::surfaces_intersect, "the initial surfaces intersect (" + hit + "): move the cells apart"};
   std::vector<TrajectoryWriter::CellTopology> topo;
   std::vector<int> nv, nt;
   for (int c = 0; c < sys.num_cells(); ++c) {
@@ -178,8 +180,6 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   integrator_->initialize(t0_, built_.y0);
   last_reparametrisation_ = t0_;
   output(t0_);
-  if (const std::string hit = intersections(built_.y0); !hit.empty())
-    return {Outcome::surfaces_intersect, "the initial surfaces intersect (" + hit + "): move the cells apart"};
   const double dt_out = scenario_.output_interval;
   for (int k = 1;; ++k) {
     const double t_out = std::min(t0_ + k * dt_out, scenario_.t_end);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace activesurf {
 namespace {
@@ -55,8 +56,15 @@ WorkPrecisionStudy run_work_precision(const Scenario& scenario, const std::vecto
 
   WorkPrecisionStudy study{reference_tolerance, {}};
   auto measure = [&](const std::string& method, double parameter, Integrator& integrator) {
-    const Trajectory tr = integrate(scenario, built, integrator);
-    WorkPrecisionPoint p{method, parameter, 0, 0, 0, tr.wall, tr.stats};
+    Trajectory tr;
+    try {
+      tr = integrate(scenario, built, integrator);
+    } catch (const SolverError& e) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      study.points.push_back({method, parameter, nan, nan, nan, nan, integrator.statistics(), e.what()});
+      return;
+    }
+    WorkPrecisionPoint p{method, parameter, 0, 0, 0, tr.wall, tr.stats, ""};
     p.final_error = max_position_error(sys, tr.states.back(), ref.states.back());
     for (std::size_t k = 0; k < tr.states.size() && k < ref.states.size(); ++k)
       p.trajectory_error = std::max(p.trajectory_error, max_position_error(sys, tr.states[k], ref.states[k]));

@@ -15,6 +15,7 @@ struct WorkPrecisionPoint {
   double trajectory_error;     // max over output times of max |X - X_ref|
   double wall_seconds;
   SolverStatistics stats;
+  std::string failure;  // why the integration failed ("" when it succeeded; errors are NaN then)
 };
 
 struct WorkPrecisionStudy {
@@ -23,7 +24,9 @@ struct WorkPrecisionStudy {
 };
 
 // Runs the scenario with IDA at each tolerance and Euler at each dt, and measures errors
-// against IDA at `reference_tolerance` (positions and pressures at the output times).
+// against IDA at `reference_tolerance` (positions and pressures at the output times). A run
+// that fails (e.g. Euler steps too long for the contact) is recorded with its reason; a
+// failing reference throws.
 WorkPrecisionStudy run_work_precision(const Scenario& scenario, const std::vector<double>& tolerances,
                                       const std::vector<double>& time_steps, double reference_tolerance);
 

@@ -65,8 +65,8 @@ Cluster make_cluster(const std::vector<Eigen::Vector3d>& lattice, int level, dou
 int main(int argc, char** argv) {
   const int max_level = argc > 1 ? std::atoi(argv[1]) : 4;
   std::printf("doublet at d*, D~ = 0.1, r_min = 3 l, 12-point interaction rule\n");
-  std::printf("%5s %6s %4s %8s %9s %10s %11s %11s %11s %11s\n", "level", "l", "sub", "dofs", "el.pairs", "search[s]",
-              "adh.res[s]", "adh.jac[s]", "residual[s]", "jacobian[s]");
+  std::printf("%5s %6s %4s %8s %9s %12s %10s %11s %11s %11s %11s\n", "level", "l", "sub", "dofs", "el.pairs",
+              "+pattern[s]", "search[s]", "adh.res[s]", "adh.jac[s]", "residual[s]", "jacobian[s]");
   struct Case {
     int level;
     double width;
@@ -78,19 +78,24 @@ int main(int argc, char** argv) {
   for (const auto& k : cases) {
     Cluster c = make_cluster({Eigen::Vector3d(-0.5, 0, 0), Eigen::Vector3d(0.5, 0, 0)}, k.level, k.width, k.subdivisions);
     MechanicsSystem& s = *c.system;
+    // The first build includes the sparsity pattern; later forced rebuilds find the same
+    // pairs and only search.
+    const auto t0 = Clock::now();
+    s.update_contacts(c.y.data(), true);
+    const double t_pattern = seconds_since(t0);
     const double t_search = time_per_call([&] { s.update_contacts(c.y.data(), true); }, 0.5);
     std::vector<double> F(s.size()), values(s.pattern().nnz());
     const double t_adh_res = time_per_call([&] { s.add_adhesion(c.y.data(), F.data(), 0, nullptr); });
     const double t_adh_jac = time_per_call([&] { s.add_adhesion(c.y.data(), nullptr, 1.0, values.data()); });
     const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); });
     const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); });
-    std::printf("%5d %6.2f %4d %8d %9zu %10.4f %11.4f %11.4f %11.4f %11.4f\n", k.level, k.width, k.subdivisions, s.size(),
-                s.contacts().size(), t_search, t_adh_res, t_adh_jac, t_res, t_jac);
+    std::printf("%5d %6.2f %4d %8d %9zu %12.4f %10.4f %11.4f %11.4f %11.4f %11.4f\n", k.level, k.width, k.subdivisions,
+                s.size(), s.contacts().size(), t_pattern, t_search, t_adh_res, t_adh_jac, t_res, t_jac);
   }
 
   std::printf("\nclusters on a cubic lattice, level 2, l~ = 0.1\n");
-  std::printf("%6s %9s %10s %11s %11s %16s\n", "cells", "el.pairs", "search[s]", "residual[s]", "jacobian[s]",
-              "(res+jac)/cell[s]");
+  std::printf("%6s %9s %12s %10s %11s %11s %16s\n", "cells", "el.pairs", "+pattern[s]", "search[s]", "residual[s]",
+              "jacobian[s]", "(res+jac)/cell[s]");
   for (int n : {2, 8, 27}) {
     std::vector<Eigen::Vector3d> lattice;
     const int side = n == 2 ? 2 : (n == 8 ? 2 : 3);
@@ -99,12 +104,15 @@ int main(int argc, char** argv) {
         for (int k = 0; k < (n == 2 ? 1 : side); ++k) lattice.emplace_back(i, j, k);
     Cluster c = make_cluster(lattice, 2, 0.1, 0);
     MechanicsSystem& s = *c.system;
+    const auto t0 = Clock::now();
+    s.update_contacts(c.y.data(), true);
+    const double t_pattern = seconds_since(t0);
     const double t_search = time_per_call([&] { s.update_contacts(c.y.data(), true); }, 0.5);
     std::vector<double> F(s.size()), values(s.pattern().nnz());
     const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); });
     const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); });
-    std::printf("%6d %9zu %10.4f %11.4f %11.4f %16.4f\n", n, s.contacts().size(), t_search, t_res, t_jac,
-                (t_res + t_jac) / n);
+    std::printf("%6d %9zu %12.4f %10.4f %11.4f %11.4f %16.4f\n", n, s.contacts().size(), t_pattern, t_search, t_res,
+                t_jac, (t_res + t_jac) / n);
   }
   return 0;
 }

@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     Scenario scenario = read_scenario(scenario_file, overrides);
     if (!output.empty()) scenario.output = output;
     Simulation sim(scenario);
+    for (const auto& w : sim.warnings()) std::fprintf(stderr, "activesurf-run: warning: %s\n", w.c_str());
     if (!restart.empty()) {
       int frame = -1;
       std::string path = restart;

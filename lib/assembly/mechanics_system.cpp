@@ -156,6 +156,7 @@ void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, dou
   };
   CsrFiller J(pattern_, values);
   for (const auto& p : pairs_) {
+    // Distinct cells: A and B live in different maps, so inserting B cannot move A.
     ElementData& A = element(p.cell_i, p.element_i);
     ElementData& B = element(p.cell_j, p.element_j);
     const PairDerivatives d = adhesion_->term.pair_derivatives(*adhesion_->tables[p.cell_i], p.element_i, A.points,

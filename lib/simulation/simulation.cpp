@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <array>
-#include <set>
 #include <cmath>
+#include <cstdio>
+#include <set>
 
 #include "geometry/surface_integrals.hpp"
 #include "geometry/surface_intersections.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "simulation/xdmf_writer.hpp"
+#include "subdivision/quadrature.hpp"
 
 namespace activesurf {
 
@@ -33,6 +35,23 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), buil
     g.push_back([this](const double* y) { return built_.system->contact_margin(y); });
   integrator_->set_event_functions(std::move(g));
   for (int c = 0; c < sys.num_cells(); ++c) tessellators_.emplace_back(*sys.cell(c).mesh);
+  // The interaction double sum resolves the potential only if its points lie closer than l
+  // (docs/user-guide.md): estimate their spacing as sqrt(area / points).
+  if (scenario_.adhesion_depth > 0)
+    for (int c = 0; c < sys.num_cells(); ++c) {
+      const double points = static_cast<double>(sys.cell(c).table->num_elements()) *
+                            triangle_rule(scenario_.adhesion_quadrature_points).size() *
+                            std::pow(4.0, scenario_.adhesion_quadrature_subdivisions);
+      const double spacing = std::sqrt(sys.area(c, built_.y0.data()) / points);
+      if (spacing > scenario_.adhesion_width) {
+        char buf[400];
+        std::snprintf(buf, sizeof buf,
+                      "cell %d: its interaction points lie ~%.3g apart, more than the potential width l = %.3g; "
+                      "the contact may wrinkle and intersect (refine the mesh or raise adhesion.quadrature_subdivisions)",
+                      c, spacing, scenario_.adhesion_width);
+        warnings_.push_back(buf);
+      }
+    }
 }
 
 void Simulation::restart_from(const std::string& h5_path, int frame) {

@@ -38,6 +38,9 @@ class Simulation {
   SolverStatistics statistics() const { return integrator_->statistics(); }
   // One line per event that changed the state (reparametrisations), in order.
   const std::vector<std::string>& events() const { return events_; }
+  // Doubtful settings found at construction (e.g. a potential narrower than the spacing of
+  // the interaction points), one line each; the run goes ahead.
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const;
@@ -53,7 +56,7 @@ class Simulation {
   std::unique_ptr<Integrator> integrator_;
   double t0_ = 0;
   double last_reparametrisation_ = 0;
-  std::vector<std::string> events_;
+  std::vector<std::string> events_, warnings_;
   std::vector<LimitTessellator> tessellators_;
 };
 

@@ -130,6 +130,12 @@ def main():
             r.returncode == 4 and saved is not None and abs(saved.time[-1] - float(stopped_at)) < 1e-9
             and saved.time[-1] < 2)
 
+        # A potential narrower than the interaction points' spacing is run, with a warning.
+        r = run(driver, [os.path.join(os.path.dirname(postproc), "yaml", "doublet.yaml"), "--output",
+                         os.path.join(tmp, "narrow.h5"), "--set", "adhesion.width=0.04", "--set", "time.end=0.001"])
+        checks["under-resolved potential: warned, run"] = (
+            r.returncode == 0 and "warning: cell 0: its interaction points lie ~0.0572 apart" in r.stderr)
+
         # Restart from a mismatched mesh.
         r = run(driver, [good, "--set", "cells.0.level=2", "--restart", out, "--output", os.path.join(tmp, "z.h5")])
         checks["restart with another mesh is refused"] = r.returncode != 0 and "vertices in the restart file" in r.stderr

@@ -8,7 +8,7 @@ yaml/doublet.yaml or yaml/asymmetric_doublet.yaml with --set overrides, one run 
   convergence  pressure error vs mesh size h against the finest level, for several D~
 
 Usage: /usr/bin/python3 postproc/doublet_study.py STUDY [--driver build/drivers/activesurf-run]
-       [--dir study_runs] [--jobs 2] [--png FILE] [--quick]
+       [--dir study_runs] [--jobs 2] [--png FILE] [--quick] [--equilibrium-speed 1e-3]
 Each run's file is DIR/<study>_<parameters>.h5; the table is printed and written as CSV.
 """
 import argparse
@@ -50,9 +50,10 @@ def overrides(d_tilde, width, kappa, level, alpha=0.0, subdivisions=0):
     return [a for k, v in sets.items() for a in ("--set", f"{k}={v}")]
 
 
-def run_point(driver, scenario, path, sets):
+def run_point(driver, scenario, path, sets, equilibrium_speed):
     if os.path.exists(path):
         return path, "reused"
+    sets = sets + ["--set", f"time.equilibrium_speed={equilibrium_speed}"]
     r = subprocess.run([driver, os.path.join(ROOT, scenario), "--output", path] + sets, capture_output=True, text=True)
     status = (r.stdout.strip().splitlines() or [r.stderr.strip()])[0]
     if r.returncode not in (0, 4):  # 4: stopped at an intersection, the frame is kept
@@ -65,7 +66,8 @@ def run_all(args, points):
     os.makedirs(args.dir, exist_ok=True)
     rows = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = {pool.submit(run_point, args.driver, sc, os.path.join(args.dir, name + ".h5"), sets): params
+        futures = {pool.submit(run_point, args.driver, sc, os.path.join(args.dir, name + ".h5"), sets,
+                               args.equilibrium_speed): params
                    for name, sc, sets, params in points}
         for fut in concurrent.futures.as_completed(futures):
             path, status = fut.result()
@@ -195,6 +197,9 @@ def main():
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--png", default=None)
     p.add_argument("--quick", action="store_true", help="fewer, coarser points")
+    p.add_argument("--equilibrium-speed", type=float, default=1e-3,
+                   help="stop a run once every vertex is slower (a slow spin of the cells about their axis keeps "
+                        "speeds near 1e-3; the shape has settled well before)")
     args = p.parse_args()
     args.png = args.png or f"doublet_{args.study}.png"
     if not os.access(args.driver, os.X_OK):

@@ -198,8 +198,8 @@ def main():
     p.add_argument("--png", default=None)
     p.add_argument("--quick", action="store_true", help="fewer, coarser points")
     p.add_argument("--equilibrium-speed", type=float, default=1e-3,
-                   help="stop a run once every vertex is slower (a slow spin of the cells about their axis keeps "
-                        "speeds near 1e-3; the shape has settled well before)")
+                   help="stop a run once every vertex is slower (on coarse meshes a slow tangential creep keeps "
+                        "vertex speeds near 1e-3 after the shape has settled; runs then go to t_end)")
     args = p.parse_args()
     args.png = args.png or f"doublet_{args.study}.png"
     if not os.access(args.driver, os.X_OK):

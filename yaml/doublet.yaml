@@ -17,9 +17,10 @@
 time:
   end: 30.0
   output_interval: 0.5
-  # Rest: every control vertex slower than this. A slow spin of each cell about the doublet
-  # axis (resisted by friction only) keeps vertex speeds near 1e-3 long after the shape has
-  # settled, so the threshold sits above it.
+  # Rest: every control vertex slower than this. On this coarse mesh a slow tangential
+  # creep of the vertices (~1e-3, not a rigid motion; the discrete interaction points
+  # re-registering) persists long after the shape has settled (contact fraction and
+  # pressure then change by < 1e-4 per tau), so the threshold sits above it.
   equilibrium_speed: 3.0e-3
 integrator:
   method: ida

@@ -48,10 +48,10 @@ double point_triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& 
   return (p - (a + ab * vb * denom + ac * vc * denom)).norm();
 }
 
-// Mirror symmetry of the shapes, whatever the parametrisation (the cells may spin about
-// their common axis at no cost but friction): the largest distance from a vertex of the
-// second surface to the first surface reflected through the plane that bisects the centre
-// line.
+// Mirror symmetry of the shapes, whatever the parametrisation (vertices may creep along the
+// surfaces; the cells may turn about their common axis at the cost of friction only): the
+// largest distance from a vertex of the second surface to the first surface reflected
+// through the plane that bisects the centre line.
 double mirror_distance(const Tessellation& A, const Tessellation& B) {
   auto centre = [](const Tessellation& t) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
@@ -134,8 +134,8 @@ TEST(Doublet, AdheresWithoutInterpenetratingToASymmetricEquilibriumThatGrowsWith
     EXPECT_NEAR(r.pressure[0], r.pressure[1], 1e-9 * r.pressure[0]);  // equal pressures
     // Mirror-symmetric shapes, to a small fraction of the element size h ~ 0.3: measured
     // 2e-6, 3e-5, 1.4e-2. At the largest D~ the coarse mesh (h = 3 l) breaks the symmetry
-    // slightly: the two meshes' registration across the patch matters, and the cells turn
-    // about their common axis (resisted by friction only) to improve it.
+    // slightly: how the two meshes' interaction points face each other across the patch
+    // matters, and it is not mirror-symmetric.
     EXPECT_LT(r.mirror_error, 0.1 * 0.3);
     fractions.push_back(r.contact_fraction);
     pressures.push_back(r.pressure[0]);

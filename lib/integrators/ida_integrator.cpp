@@ -7,7 +7,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "assembly/flow_solve.hpp"
+#include "assembly/flow_solve.hpp"  // make_sparse_matrix, fill_pattern
+
 
 namespace activesurf {
 
@@ -105,10 +106,13 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
   // rebuild, which banks the linear-solver counters itself).
   rebuild_linear_solver_if_needed();
   if (mem_) before_reinit_ = statistics();
-  // A good initial guess for IDACalcIC: the exact instantaneous flow of the configuration.
-  const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_);
-  std::copy(flow.y.begin(), flow.y.end(), y_nv_.data());
-  std::copy(flow.ydot.begin(), flow.ydot.end(), yp_nv_.data());
+  // IDACalcIC below finds ydot and the pressures; at fixed positions F is linear in them,
+  // so any guess converges at once: take the last velocities when the size still matches
+  // (a restart after an event), else rest. (A separate instantaneous-flow solve as the
+  // guess would cost one more factorisation per start.)
+  std::copy(y0.begin(), y0.end(), y_nv_.data());
+  if (static_cast<int>(yp_.size()) == system_.size()) std::copy(yp_.begin(), yp_.end(), yp_nv_.data());
+  else std::fill(yp_nv_.data(), yp_nv_.data() + system_.size(), 0.0);
   if (!mem_) {
     mem_ = check_created(IDACreate(ctx_), "IDACreate");
     check(IDAInit(mem_, residual, t0, y_nv_.v, yp_nv_.v), "IDAInit", t0);

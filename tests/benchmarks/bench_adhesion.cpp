@@ -1,35 +1,22 @@
 // Adhesion cost: (1) one doublet of fitted spheres at the optimal gap d*, per mesh level: the
 // contact search, the adhesion part of a residual and of a Jacobian, and the full residual
 // and Jacobian; (2) clusters of 2, 8 and 27 cells on a cubic lattice at level 2: residual +
-// Jacobian per cell (should stay flat: the cost is linear in the number of cells).
+// Jacobian per cell (the cost is linear in the number of contacts, docs/performance.md).
 // Usage: bench_adhesion [max_level]
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
 #include "assembly/cell_factory.hpp"
 #include "assembly/mechanics_system.hpp"
 #include "subdivision/quadrature.hpp"
+#include "bench_timing.hpp"
 
 using namespace activesurf;
-using Clock = std::chrono::steady_clock;
+using bench::Clock;
+using bench::seconds_since;
+using bench::time_per_call;
 
 namespace {
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-template <typename F>
-double time_per_call(F&& f, double budget = 1.0) {
-  int calls = 0;
-  const auto t0 = Clock::now();
-  double elapsed = 0;
-  do {
-    f();
-    ++calls;
-    elapsed = seconds_since(t0);
-  } while (elapsed < budget);
-  return elapsed / calls;
-}
 
 struct Cluster {
   std::unique_ptr<MechanicsSystem> system;

@@ -1,32 +1,18 @@
 // Assembly throughput (residual and Jacobian, one core) and KLU factorisation time of the
 // single-cell mechanics system on fitted spheres.
 // Usage: bench_assembly [min_level max_level [max_factor_level]]
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
 
 #include "assembly/cell_factory.hpp"
 #include "assembly/flow_solve.hpp"
+#include "bench_timing.hpp"
 
 using namespace activesurf;
-using Clock = std::chrono::steady_clock;
-
-static double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// Runs f repeatedly for at least `budget` seconds; returns seconds per call.
-template <typename F>
-double time_per_call(F&& f, double budget = 1.0) {
-  int calls = 0;
-  const auto t0 = Clock::now();
-  double elapsed = 0;
-  do {
-    f();
-    ++calls;
-    elapsed = seconds_since(t0);
-  } while (elapsed < budget);
-  return elapsed / calls;
-}
+using bench::Clock;
+using bench::seconds_since;
+using bench::time_per_call;
 
 int main(int argc, char** argv) {
   const int lo = argc > 2 ? std::atoi(argv[1]) : 3, hi = argc > 2 ? std::atoi(argv[2]) : 6;

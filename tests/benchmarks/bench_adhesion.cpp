@@ -47,6 +47,15 @@ Cluster make_cluster(const std::vector<Eigen::Vector3d>& lattice, int level, dou
   return c;
 }
 
+// Seconds for the first contact build, which includes the sparsity pattern, and for a
+// forced rebuild that finds the same pairs and only searches.
+std::pair<double, double> time_contacts(MechanicsSystem& s, const std::vector<double>& y) {
+  const auto t0 = Clock::now();
+  s.update_contacts(y.data(), true);
+  const double pattern = seconds_since(t0);
+  return {pattern, time_per_call([&] { s.update_contacts(y.data(), true); }, 0.5)};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,12 +74,7 @@ int main(int argc, char** argv) {
   for (const auto& k : cases) {
     Cluster c = make_cluster({Eigen::Vector3d(-0.5, 0, 0), Eigen::Vector3d(0.5, 0, 0)}, k.level, k.width, k.subdivisions);
     MechanicsSystem& s = *c.system;
-    // The first build includes the sparsity pattern; later forced rebuilds find the same
-    // pairs and only search.
-    const auto t0 = Clock::now();
-    s.update_contacts(c.y.data(), true);
-    const double t_pattern = seconds_since(t0);
-    const double t_search = time_per_call([&] { s.update_contacts(c.y.data(), true); }, 0.5);
+    const auto [t_pattern, t_search] = time_contacts(s, c.y);
     std::vector<double> F(s.size()), values(s.pattern().nnz());
     const double t_adh_res = time_per_call([&] { s.add_adhesion(c.y.data(), F.data(), 0, nullptr); });
     const double t_adh_jac = time_per_call([&] { s.add_adhesion(c.y.data(), nullptr, 1.0, values.data()); });
@@ -91,10 +95,7 @@ int main(int argc, char** argv) {
         for (int k = 0; k < (n == 2 ? 1 : side); ++k) lattice.emplace_back(i, j, k);
     Cluster c = make_cluster(lattice, 2, 0.1, 0);
     MechanicsSystem& s = *c.system;
-    const auto t0 = Clock::now();
-    s.update_contacts(c.y.data(), true);
-    const double t_pattern = seconds_since(t0);
-    const double t_search = time_per_call([&] { s.update_contacts(c.y.data(), true); }, 0.5);
+    const auto [t_pattern, t_search] = time_contacts(s, c.y);
     std::vector<double> F(s.size()), values(s.pattern().nnz());
     const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); });
     const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); });

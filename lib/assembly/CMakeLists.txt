@@ -1,5 +1,9 @@
 add_library(activesurf_assembly
   sparse_pattern.cpp
+  layout.cpp
+  cell_pattern.cpp
+  block_pattern.cpp
+  cell_operator.cpp
   mechanics_system.cpp
   flow_solve.cpp
   cell_factory.cpp

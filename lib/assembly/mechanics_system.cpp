@@ -5,106 +5,147 @@
 #include <numbers>
 #include <numeric>
 #include <stdexcept>
-#include <unordered_map>
 
+#include "assembly/cell_operator.hpp"
 #include "geometry/surface_integrals.hpp"
 
 namespace activesurf {
 namespace {
-
 using ConstMap = Eigen::Map<const Eigen::Matrix3Xd>;
-
-// Couplings of one cell: vertex a couples to every vertex sharing an element patch with it
-// (its first three rings), plus the cell pressure.
-std::vector<std::vector<int>> cell_rows(const CellModel& m, int offset, int pressure_dof) {
-  const int n = m.num_vertices();
-  std::vector<std::vector<int>> vertex_adj(n);
-  for (int e = 0; e < m.table->num_elements(); ++e) {
-    const auto c = m.table->controls(e);
-    for (int a : c) vertex_adj[a].insert(vertex_adj[a].end(), c.begin(), c.end());
-  }
-  std::vector<std::vector<int>> rows(m.num_dofs());
-  for (int a = 0; a < n; ++a) {
-    auto& adj = vertex_adj[a];
-    std::sort(adj.begin(), adj.end());
-    adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
-    std::vector<int> cols;
-    cols.reserve(3 * adj.size() + 1);
-    for (int b : adj)
-      for (int l = 0; l < 3; ++l) cols.push_back(offset + 3 * b + l);
-    if (pressure_dof >= 0) cols.push_back(pressure_dof);
-    for (int k = 0; k < 3; ++k) rows[3 * a + k] = cols;
-  }
-  if (pressure_dof >= 0) {
-    auto& prow = rows[3 * n];
-    for (int i = 0; i <= 3 * n; ++i) prow.push_back(offset + i);  // includes the (zero) diagonal
-  }
-  return rows;
-}
-
-// Adds the 3x3 vertex blocks of M (rows 3a..3a+2, columns 3b..3b+2) at the dofs
-// row_dofs[a], col_dofs[b]: one pattern search per matrix row segment.
-void add_vertex_blocks(CsrFiller& J, const std::vector<int>& row_dofs, const std::vector<int>& col_dofs,
-                       const Eigen::MatrixXd& M) {
-  for (std::size_t a = 0; a < row_dofs.size(); ++a)
-    for (int k = 0; k < 3; ++k)
-      for (std::size_t b = 0; b < col_dofs.size(); ++b) {
-        const auto i = static_cast<Eigen::Index>(3 * a + k), j = static_cast<Eigen::Index>(3 * b);
-        const double run[3] = {M(i, j), M(i, j + 1), M(i, j + 2)};
-        J.add_run(row_dofs[a] + k, col_dofs[b], run, 3);
-      }
-}
-
 }  // namespace
 
+// Buffers reused between evaluations, so an evaluation allocates nothing once sizes settle.
+struct MechanicsSystem::Workspace {
+  BlockValues blocks;
+  int blocks_version = -1;
+  // Adhesion: the elements of each cell that take part in a contact, their interaction data,
+  // and for every contact pair the positions of its two elements in those lists.
+  std::vector<std::vector<int>> involved;
+  std::vector<std::pair<int, int>> pair_slots;
+  std::vector<int> pair_coupling;  // coupling block of each pair
+  std::vector<std::vector<InteractionElement>> elements;
+  PairWorkspace pair;
+  Eigen::MatrixXd H;
+  Eigen::VectorXd g;
+};
+
+MechanicsSystem::MechanicsSystem(std::optional<AdhesionModel> adhesion)
+    : adhesion_(std::move(adhesion)), work_(std::make_unique<Workspace>()) {
+  rebuild_layout();
+}
+
 MechanicsSystem::MechanicsSystem(std::vector<CellModel> cells, std::optional<AdhesionModel> adhesion)
-    : cells_(std::move(cells)), adhesion_(std::move(adhesion)) {
-  for (int c = 0; c < num_cells(); ++c) {
-    offsets_.push_back(size_);
-    size_ += cells_[c].num_dofs();
+    : MechanicsSystem(std::move(adhesion)) {
+  for (auto& c : cells) add_cell(std::move(c));
+}
+
+MechanicsSystem::~MechanicsSystem() = default;
+
+CellId MechanicsSystem::add_cell(CellModel model, CellId id) {
+  if (id < 0) id = next_id_;
+  if (id < next_id_)
+    throw std::invalid_argument("cell id " + std::to_string(id) + " was handed out before (ids are never reused; the next free one is " +
+                                std::to_string(next_id_) + ")");
+  if (!model.mesh || !model.table) throw std::invalid_argument("add_cell: the cell has no mesh or basis table");
+  next_id_ = id + 1;
+  auto entry = std::make_unique<CellEntry>(CellEntry{std::move(model), nullptr, nullptr});
+  const TriangleMesh* mesh = entry->model.mesh.get();
+  auto& pattern = pattern_cache_[{mesh, entry->model.has_pressure_dof()}];
+  if (!pattern) pattern = std::make_shared<const CellPattern>(*entry->model.table, entry->model.has_pressure_dof());
+  entry->pattern = pattern;
+  if (adhesion_) {
+    auto& table = table_cache_[mesh];
+    if (!table) table = std::make_shared<const BasisTable>(*entry->model.mesh, adhesion_->rule);
+    entry->interaction_table = table;
   }
-  if (adhesion_ && static_cast<int>(adhesion_->tables.size()) != num_cells())
-    throw std::invalid_argument("AdhesionModel needs one interaction table per cell");
+  cells_.push_back(std::move(entry));
+  layout_.ids.push_back(id);
+  rebuild_layout();
+  return id;
+}
+
+void MechanicsSystem::remove_cell(CellId id) {
+  const int c = layout_.index_of(id);
+  cells_.erase(cells_.begin() + c);
+  layout_.ids.erase(layout_.ids.begin() + c);
+  rebuild_layout();
+}
+
+void MechanicsSystem::rebuild_layout() {
+  layout_.offsets.assign(1, 0);
+  layout_.pressure_dofs.clear();
+  for (const auto& c : cells_) {
+    const int first = layout_.offsets.back();
+    layout_.pressure_dofs.push_back(c->model.has_pressure_dof() ? first + 3 * c->model.num_vertices() : -1);
+    layout_.offsets.push_back(first + c->model.num_dofs());
+  }
+  ++layout_.epoch;
+  // Drop cached patterns and tables no cell uses any more (their meshes may be freed, and a
+  // new mesh could take the same address).
+  std::erase_if(pattern_cache_, [&](const auto& kv) {
+    return std::none_of(cells_.begin(), cells_.end(), [&](const auto& c) { return c->pattern == kv.second; });
+  });
+  std::erase_if(table_cache_, [&](const auto& kv) {
+    return std::none_of(cells_.begin(), cells_.end(), [&](const auto& c) { return c->interaction_table == kv.second; });
+  });
+  pairs_.clear();
+  y_at_contacts_.clear();
   build_pattern();
 }
 
 void MechanicsSystem::build_pattern() {
-  std::vector<std::vector<int>> rows;
-  for (int c = 0; c < num_cells(); ++c) {
-    auto r = cell_rows(cells_[c], offsets_[c], pressure_dof(c));
-    for (auto& row : r) rows.push_back(std::move(row));
+  std::vector<std::shared_ptr<const CellPattern>> patterns;
+  for (const auto& c : cells_) patterns.push_back(c->pattern);
+  // Group the contact pairs by cell pair: one coupling block each.
+  Workspace& w = *work_;
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> groups;
+  for (const auto& p : pairs_) groups[{p.cell_i, p.cell_j}].push_back({p.element_i, p.element_j});
+  std::vector<CouplingBlock> couplings;
+  std::map<std::pair<int, int>, int> coupling_of;
+  for (const auto& [cells, element_pairs] : groups) {
+    const auto [ci, cj] = cells;
+    coupling_of[cells] = static_cast<int>(couplings.size());
+    couplings.push_back(coupling_of_element_pairs(ci, *cells_[ci]->pattern, cj, *cells_[cj]->pattern,
+                                                  *cells_[cj]->interaction_table, element_pairs));
   }
-  // Adhesion couples every control of element e of cell I with every control of element f
-  // of cell J, both ways: collected per vertex (first dof of each), then expanded to dofs.
-  std::vector<std::vector<int>> partners(size_);
+  w.pair_coupling.clear();
+  for (const auto& p : pairs_) w.pair_coupling.push_back(coupling_of.at({p.cell_i, p.cell_j}));
+  blocks_ = std::make_shared<const BlockPattern>(layout_, std::move(patterns), std::move(couplings));
+  ++pattern_version_;
+
+  // Elements taking part in contacts, and each pair's two positions in those lists.
+  w.involved.assign(num_cells(), {});
   for (const auto& p : pairs_) {
-    const auto cI = adhesion_->tables[p.cell_i]->controls(p.element_i);
-    const auto cJ = adhesion_->tables[p.cell_j]->controls(p.element_j);
-    for (int a : cI)
-      for (int b : cJ) {
-        partners[offsets_[p.cell_i] + 3 * a].push_back(offsets_[p.cell_j] + 3 * b);
-        partners[offsets_[p.cell_j] + 3 * b].push_back(offsets_[p.cell_i] + 3 * a);
-      }
+    w.involved[p.cell_i].push_back(p.element_i);
+    w.involved[p.cell_j].push_back(p.element_j);
   }
-  for (int v = 0; v < size_; ++v) {
-    auto& list = partners[v];
-    if (list.empty()) continue;
+  for (auto& list : w.involved) {
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
-    for (int k = 0; k < 3; ++k)
-      for (int w : list)
-        for (int l = 0; l < 3; ++l) rows[v + k].push_back(w + l);
   }
-  pattern_ = pattern_from_rows(std::move(rows));
-  ++pattern_version_;
+  auto slot = [&](int c, int e) {
+    const auto& l = w.involved[c];
+    return static_cast<int>(std::lower_bound(l.begin(), l.end(), e) - l.begin());
+  };
+  w.pair_slots.clear();
+  for (const auto& p : pairs_) w.pair_slots.push_back({slot(p.cell_i, p.element_i), slot(p.cell_j, p.element_j)});
+  w.elements.resize(num_cells());
+  for (int c = 0; c < num_cells(); ++c) w.elements[c].resize(w.involved[c].size());
+}
+
+std::vector<double> MechanicsSystem::differential_mask() const {
+  std::vector<double> id(size(), 1.0);
+  for (int c = 0; c < num_cells(); ++c)
+    if (pressure_dof(c) >= 0) id[pressure_dof(c)] = 0.0;
+  return id;
 }
 
 double MechanicsSystem::contact_margin(const double* y) const {
   if (!adhesion_ || y_at_contacts_.empty()) return 1.0;
   double moved = 0;
   for (int c = 0; c < num_cells(); ++c)
-    for (int a = 0; a < cells_[c].num_vertices(); ++a) {
-      const int i = offsets_[c] + 3 * a;
+    for (int a = 0; a < cell(c).num_vertices(); ++a) {
+      const int i = first_dof(c) + 3 * a;
       moved = std::max(moved, std::hypot(y[i] - y_at_contacts_[i], y[i + 1] - y_at_contacts_[i + 1],
                                          y[i + 2] - y_at_contacts_[i + 2]));
     }
@@ -113,83 +154,152 @@ double MechanicsSystem::contact_margin(const double* y) const {
 
 bool MechanicsSystem::update_contacts(const double* y, bool force) {
   if (!adhesion_) return false;
-  if (!force && !y_at_contacts_.empty() && contact_margin(y) > 0.05 * adhesion_->skin) return false;
+  const bool fresh = y_at_contacts_.size() != static_cast<std::size_t>(size());
+  if (!force && !fresh && contact_margin(y) > 0.05 * adhesion_->skin) return false;
   std::vector<CellSurface> surfaces;
   for (int c = 0; c < num_cells(); ++c)
-    surfaces.push_back({adhesion_->tables[c].get(), ConstMap(y + offsets_[c], 3, cells_[c].num_vertices())});
+    surfaces.push_back({cells_[c]->interaction_table.get(), ConstMap(y + first_dof(c), 3, cell(c).num_vertices())});
   auto pairs = find_contact_pairs(surfaces, adhesion_->term.potential().cutoff() + adhesion_->skin);
-  y_at_contacts_.assign(y, y + size_);
+  y_at_contacts_.assign(y, y + size());
   if (pairs == pairs_) return false;
-  const SparsePattern old = pattern_;
+  const SparsePattern old = pattern();
   pairs_ = std::move(pairs);
   build_pattern();
-  return !(pattern_.row_ptr == old.row_ptr && pattern_.cols == old.cols);
+  return !(pattern().row_ptr == old.row_ptr && pattern().cols == old.cols);
 }
 
-void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, double* values) const {
+void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, BlockValues* blocks) const {
   if (!adhesion_ || pairs_.empty()) return;
-  const bool hessian = values != nullptr;
-  // Per element taking part in a pair: its interaction points (computed once), and the sums
-  // of its diagonal blocks over all its partners (scattered once).
-  struct ElementData {
-    InteractionPoints points;
-    Eigen::VectorXd grad;
-    Eigen::MatrixXd H;
-  };
-  std::vector<std::unordered_map<int, ElementData>> data(num_cells());
-  auto element = [&](int c, int e) -> ElementData& {
-    auto [it, inserted] = data[c].try_emplace(e);
-    if (inserted) {
-      const ConstMap X(y + offsets_[c], 3, cells_[c].num_vertices());
-      const int n = 3 * static_cast<int>(adhesion_->tables[c]->controls(e).size());
-      it->second.points = adhesion_->term.element_points(*adhesion_->tables[c], e, X, hessian);
-      it->second.grad = Eigen::VectorXd::Zero(n);
-      if (hessian) it->second.H = Eigen::MatrixXd::Zero(n, n);
-    }
-    return it->second;
-  };
-  auto dofs_of = [&](int c, int e) {
-    const auto controls = adhesion_->tables[c]->controls(e);
-    std::vector<int> d(controls.size());
-    for (std::size_t a = 0; a < controls.size(); ++a) d[a] = offsets_[c] + 3 * controls[a];
-    return d;
-  };
-  CsrFiller J(pattern_, values);
-  for (const auto& p : pairs_) {
-    // Distinct cells: A and B live in different maps, so inserting B cannot move A.
-    ElementData& A = element(p.cell_i, p.element_i);
-    ElementData& B = element(p.cell_j, p.element_j);
-    const PairDerivatives d = adhesion_->term.pair_derivatives(*adhesion_->tables[p.cell_i], p.element_i, A.points,
-                                                               *adhesion_->tables[p.cell_j], p.element_j, B.points, hessian);
-    A.grad += d.grad_I;
-    B.grad += d.grad_J;
-    if (!hessian) continue;
-    A.H += d.H_II;
-    B.H += d.H_JJ;
-    if (d.value == 0 && d.H_IJ.isZero(0)) continue;  // beyond the cut-off (within the skin)
-    const auto rows_i = dofs_of(p.cell_i, p.element_i), rows_j = dofs_of(p.cell_j, p.element_j);
-    add_vertex_blocks(J, rows_i, rows_j, alpha * d.H_IJ);
-    add_vertex_blocks(J, rows_j, rows_i, alpha * d.H_IJ.transpose());
+  Workspace& w = *work_;
+  const AdhesionTerm& term = adhesion_->term;
+  const bool hessian = blocks != nullptr && alpha != 0;
+  for (int c = 0; c < num_cells(); ++c) {
+    const ConstMap X(y + first_dof(c), 3, cell(c).num_vertices());
+    for (std::size_t i = 0; i < w.involved[c].size(); ++i)
+      term.prepare(*cells_[c]->interaction_table, w.involved[c][i], X, hessian, w.elements[c][i]);
   }
-  for (int c = 0; c < num_cells(); ++c)
-    for (const auto& [e, D] : data[c]) {
-      const auto dofs = dofs_of(c, e);
-      if (F)
-        for (std::size_t a = 0; a < dofs.size(); ++a)
-          for (int k = 0; k < 3; ++k) F[dofs[a] + k] += D.grad[3 * a + k];
-      if (hessian) add_vertex_blocks(J, dofs, dofs, alpha * D.H);
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const ElementPair& p = pairs_[k];
+    InteractionElement& A = w.elements[p.cell_i][w.pair_slots[k].first];
+    InteractionElement& B = w.elements[p.cell_j][w.pair_slots[k].second];
+    if (!hessian) {
+      term.add_pair(A, B, w.pair, nullptr);
+      continue;
     }
+    term.add_pair(A, B, w.pair, &w.H);
+    if (w.H.size() == 0) continue;  // beyond the cut-off (within the skin)
+    const CouplingBlock& cb = blocks_->couplings()[w.pair_coupling[k]];
+    double* v = blocks->couplings[w.pair_coupling[k]].data();
+    const auto cI = cells_[p.cell_i]->interaction_table->controls(p.element_i);
+    const auto cJ = cells_[p.cell_j]->interaction_table->controls(p.element_j);
+    const int KI = static_cast<int>(cI.size()), KJ = static_cast<int>(cJ.size());
+    for (int i = 0; i < KI; ++i)
+      for (int j = 0; j < KJ; ++j) {
+        double* o = v + 9 * cb.find(cI[i], cJ[j]);
+        for (int kk = 0; kk < 3; ++kk)
+          for (int l = 0; l < 3; ++l) o[3 * kk + l] += alpha * w.H(kk * KI + i, l * KJ + j);
+      }
+  }
+  for (int c = 0; c < num_cells(); ++c) {
+    const CellPattern& pat = *cells_[c]->pattern;
+    const BasisTable& table = *cells_[c]->interaction_table;
+    for (std::size_t i = 0; i < w.involved[c].size(); ++i) {
+      const int e = w.involved[c][i];
+      const InteractionElement& E = w.elements[c][i];
+      const auto controls = table.controls(e);
+      const int K = E.num_controls;
+      if (F) {
+        w.g.setZero(3 * K);
+        term.element_gradient(E, w.g);
+        for (int a = 0; a < K; ++a)
+          for (int k = 0; k < 3; ++k) F[first_dof(c) + 3 * controls[a] + k] += w.g[k * K + a];
+      }
+      if (!hessian) continue;
+      w.H.setZero(3 * K, 3 * K);
+      term.element_hessian(table, e, E, w.H);
+      double* block = blocks->cells[c].data();
+      for (int a = 0; a < K; ++a)
+        for (int k = 0; k < 3; ++k) {
+          double* row = block + pat.row_start(3 * controls[a] + k);
+          for (int b = 0; b < K; ++b) {
+            double* o = row + pat.slot(e, a, b);
+            for (int l = 0; l < 3; ++l) o[l] += alpha * w.H(k * K + a, l * K + b);
+          }
+        }
+    }
+  }
+}
+
+void MechanicsSystem::assemble(double t, const double* y, const double* ydot,
+                               const std::vector<IncrementalDissipation>* phi, double* F, double alpha, double beta,
+                               double* values) const {
+  Workspace& w = *work_;
+  BlockValues* blocks = nullptr;
+  if (values) {
+    if (w.blocks_version != pattern_version_) {
+      w.blocks = blocks_->make_values();
+      w.blocks_version = pattern_version_;
+    } else {
+      for (auto& v : w.blocks.cells) std::fill(v.begin(), v.end(), 0.0);
+      for (auto& v : w.blocks.couplings) std::fill(v.begin(), v.end(), 0.0);
+    }
+    blocks = &w.blocks;
+  }
+  if (phi && static_cast<int>(phi->size()) != num_cells())
+    throw std::invalid_argument("step evaluation: one incremental dissipation per cell is required");
+  for (int c = 0; c < num_cells(); ++c) {
+    const CellModel& m = cell(c);
+    const int off = first_dof(c);
+    CellRequest r;
+    r.t = t;
+    r.y = y + off;
+    r.ydot = ydot ? ydot + off : nullptr;
+    r.dissipation = phi ? static_cast<const PointTerm*>(&(*phi)[c]) : &m.dissipation;
+    r.step_form = phi != nullptr;
+    r.F = F ? F + off : nullptr;
+    r.block = blocks ? blocks->cells[c].data() : nullptr;
+    r.alpha = alpha;
+    r.beta = beta;
+    CellOperator(m, *cells_[c]->pattern).evaluate(r);
+  }
+  add_adhesion(y, F, alpha, blocks);
+  if (values) blocks_->scatter(*blocks, values);
+}
+
+void MechanicsSystem::residual(double t, const double* y, const double* ydot, double* F) const {
+  assemble(t, y, ydot, nullptr, F, 0, 0, nullptr);
+}
+
+void MechanicsSystem::matrix(double t, const double* y, const double* ydot, double alpha, double beta,
+                             double* values) const {
+  assemble(t, y, ydot, nullptr, nullptr, alpha, beta, values);
+}
+
+void MechanicsSystem::step_residual(double t, const double* u, const std::vector<IncrementalDissipation>& phi,
+                                    double* G) const {
+  assemble(t, u, nullptr, &phi, G, 0, 0, nullptr);
+}
+
+void MechanicsSystem::step_matrix(double t, const double* u, const std::vector<IncrementalDissipation>& phi,
+                                  double* values) const {
+  assemble(t, u, nullptr, &phi, nullptr, 1, 0, values);
 }
 
 std::vector<double> MechanicsSystem::adhesion_energy_shares(const double* y) const {
   std::vector<double> share(num_cells(), 0.0);
   if (!adhesion_) return share;
-  for (const auto& p : pairs_) {
-    const double w = adhesion_->term.pair_value(
-        *adhesion_->tables[p.cell_i], p.element_i, ConstMap(y + offsets_[p.cell_i], 3, cells_[p.cell_i].num_vertices()),
-        *adhesion_->tables[p.cell_j], p.element_j, ConstMap(y + offsets_[p.cell_j], 3, cells_[p.cell_j].num_vertices()));
-    share[p.cell_i] += 0.5 * w;
-    share[p.cell_j] += 0.5 * w;
+  Workspace& w = *work_;
+  for (int c = 0; c < num_cells(); ++c) {
+    const ConstMap X(y + first_dof(c), 3, cell(c).num_vertices());
+    for (std::size_t i = 0; i < w.involved[c].size(); ++i)
+      adhesion_->term.prepare(*cells_[c]->interaction_table, w.involved[c][i], X, false, w.elements[c][i]);
+  }
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const ElementPair& p = pairs_[k];
+    const double e = adhesion_->term.pair_energy(w.elements[p.cell_i][w.pair_slots[k].first],
+                                                 w.elements[p.cell_j][w.pair_slots[k].second]);
+    share[p.cell_i] += 0.5 * e;
+    share[p.cell_j] += 0.5 * e;
   }
   return share;
 }
@@ -208,116 +318,23 @@ std::vector<double> MechanicsSystem::contact_areas(const double* y) const {
   return area;
 }
 
-int MechanicsSystem::pressure_dof(int c) const {
-  return cells_[c].has_pressure_dof() ? offsets_[c] + 3 * cells_[c].num_vertices() : -1;
-}
-
-std::vector<double> MechanicsSystem::differential_mask() const {
-  std::vector<double> id(size_, 1.0);
-  for (int c = 0; c < num_cells(); ++c)
-    if (pressure_dof(c) >= 0) id[pressure_dof(c)] = 0.0;
-  return id;
-}
-
-void MechanicsSystem::residual(double t, const double* y, const double* ydot, double* F) const {
-  std::fill(F, F + size_, 0.0);
-  for (int c = 0; c < num_cells(); ++c) assemble_cell(c, t, y, ydot, F, 0, 0, nullptr);
-  add_adhesion(y, F, 0, nullptr);
-}
-
-void MechanicsSystem::matrix(double t, const double* y, const double* ydot, double alpha, double beta,
-                             double* values) const {
-  std::fill(values, values + pattern_.nnz(), 0.0);
-  for (int c = 0; c < num_cells(); ++c) assemble_cell(c, t, y, ydot, nullptr, alpha, beta, values);
-  if (alpha != 0) add_adhesion(y, nullptr, alpha, values);
-}
-
-void MechanicsSystem::assemble_cell(int c, double t, const double* y, const double* ydot, double* F,
-                                    double alpha, double beta, double* values) const {
-  const CellModel& m = cells_[c];
-  const int off = offsets_[c], n = m.num_vertices(), pdof = pressure_dof(c);
-  const ConstMap X(y + off, 3, n), V(ydot + off, 3, n);
-  const double P = pdof >= 0 ? y[pdof] : m.pressure.imposed;
-  const VolumeTerm volume_term;
-  const BasisTable& table = *m.table;
-  CsrFiller J(pattern_, values);
-
-  Eigen::VectorXd grad_volume = Eigen::VectorXd::Zero(3 * n);
-  double volume = 0;
-  for (int e = 0; e < table.num_elements(); ++e) {
-    const auto controls = table.controls(e);
-    const int K = static_cast<int>(controls.size());
-    auto dof = [&](int a) { return off + 3 * controls[a]; };
-    if (!values) {
-      const auto dT = element_derivatives<false>(m.tension, table, e, X);
-      const auto dB = element_derivatives<false>(m.bending, table, e, X);
-      const auto dV = element_derivatives<false>(volume_term, table, e, X);
-      const auto dR = element_derivatives<false>(m.dissipation, table, e, X, V);
-      const Eigen::VectorXd r = dR.gradient.tail(3 * K) + dT.gradient + dB.gradient - P * dV.gradient;
-      for (int a = 0; a < K; ++a) {
-        for (int k = 0; k < 3; ++k) F[dof(a) + k] += r[3 * a + k];
-        grad_volume.segment<3>(3 * controls[a]) += dV.gradient.segment<3>(3 * a);
-      }
-      volume += dV.value;
-      continue;
-    }
-    const auto dT = element_derivatives<true>(m.tension, table, e, X);
-    const auto dB = element_derivatives<true>(m.bending, table, e, X);
-    const auto dV = element_derivatives<true>(volume_term, table, e, X);
-    const auto dR = element_derivatives<true>(m.dissipation, table, e, X, V);
-    const Eigen::MatrixXd block =
-        alpha * (dR.hessian.bottomLeftCorner(3 * K, 3 * K) + dT.hessian + dB.hessian - P * dV.hessian) +
-        beta * dR.hessian.bottomRightCorner(3 * K, 3 * K);
-    std::vector<int> dofs(K);
-    for (int a = 0; a < K; ++a) dofs[a] = dof(a);
-    add_vertex_blocks(J, dofs, dofs, block);
-    for (int a = 0; a < K; ++a) grad_volume.segment<3>(3 * controls[a]) += dV.gradient.segment<3>(3 * a);
-    if (pdof < 0) continue;
-    // Row of F_P: d(grad V . Xdot)/dX = Hess V . Xdot, d/dXdot = grad V; column: dF_X/dP = -grad V.
-    Eigen::VectorXd v_local(3 * K);
-    for (int a = 0; a < K; ++a) v_local.segment<3>(3 * a) = V.col(controls[a]);
-    const Eigen::VectorXd prow = alpha * (dV.hessian * v_local) + beta * dV.gradient;
-    for (int a = 0; a < K; ++a)
-      for (int k = 0; k < 3; ++k) {
-        J.add(pdof, dof(a) + k, prow[3 * a + k]);
-        J.add(dof(a) + k, pdof, -dV.gradient[3 * a + k]);
-      }
-  }
-  if (pdof < 0) return;
-  const double tau = m.pressure.tau_volume;
-  if (F) {
-    const Eigen::Map<const Eigen::VectorXd> v(ydot + off, 3 * n);
-    F[pdof] = grad_volume.dot(v) - m.pressure.volume_rate + (volume - m.pressure.V0(t)) / tau;
-  } else {
-    for (int i = 0; i < 3 * n; ++i) J.add(pdof, off + i, alpha * grad_volume[i] / tau);
-  }
-}
-
 void MechanicsSystem::set_tension(int c, std::vector<double> gamma_at_points) {
-  cells_[c].tension = TensionTerm(*cells_[c].table, std::move(gamma_at_points));
+  CellModel& m = cells_[c]->model;
+  m.tension = TensionTerm(*m.table, std::move(gamma_at_points));
 }
 
 double MechanicsSystem::volume(int c, const double* y) const {
-  const CellModel& m = cells_[c];
-  const ConstMap X(y + offsets_[c], 3, m.num_vertices());
-  const VolumeTerm v;
-  double sum = 0;
-  for (int e = 0; e < m.table->num_elements(); ++e) sum += element_value(v, *m.table, e, X);
-  return sum;
+  const CellModel& m = cell(c);
+  return measure_surface(*m.table, ConstMap(y + first_dof(c), 3, m.num_vertices())).volume;
 }
 
 double MechanicsSystem::energy(int c, const double* y) const {
-  const CellModel& m = cells_[c];
-  const ConstMap X(y + offsets_[c], 3, m.num_vertices());
-  double sum = 0;
-  for (int e = 0; e < m.table->num_elements(); ++e)
-    sum += element_value(m.tension, *m.table, e, X) + element_value(m.bending, *m.table, e, X);
-  return sum;
+  return CellOperator(cell(c), *cells_[c]->pattern).energy(y + first_dof(c));
 }
 
 double MechanicsSystem::area(int c, const double* y) const {
-  const CellModel& m = cells_[c];
-  return measure_surface(*m.table, ConstMap(y + offsets_[c], 3, m.num_vertices())).area;
+  const CellModel& m = cell(c);
+  return measure_surface(*m.table, ConstMap(y + first_dof(c), 3, m.num_vertices())).area;
 }
 
 }  // namespace activesurf

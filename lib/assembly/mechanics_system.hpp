@@ -1,54 +1,84 @@
 #pragma once
+#include <map>
+#include <memory>
+#include <optional>
 #include <vector>
 
+#include "assembly/block_pattern.hpp"
 #include "assembly/cell_model.hpp"
-#include "assembly/sparse_pattern.hpp"
+#include "assembly/layout.hpp"
 #include "geometry/contact_search.hpp"
 #include "model/adhesion_term.hpp"
-
-#include <optional>
+#include "model/incremental_dissipation.hpp"
 
 namespace activesurf {
+
+// Cell-cell adhesion (paper Eq. 16): the pair term, the interaction quadrature rule (its own,
+// independent of the mechanics rule) and the skin margin of the contact list: element pairs
+// within cut-off + skin are kept, so the list and the sparsity pattern need rebuilding only
+// after a point has moved more than skin / 2.
+struct AdhesionModel {
+  AdhesionTerm term;
+  QuadratureRule rule;
+  double skin;
+};
 
 // The discrete virtual-work equations of all cells as the residual of a DAE (DESIGN.md §2):
 //   F_X = M(X) Xdot + grad E(X) - P grad V(X)                        (3 rows per vertex)
 //   F_P = grad V(X) . Xdot - V0'(t) + (V(X) - V0(t)) / tau_V        (one row per constrained cell)
-// Unknowns y per cell, contiguous: control positions (x, y, z of vertex 0, 1, ...), then the
-// pressure when it is constrained. An imposed pressure enters F_X as a constant.
-// Cell-cell adhesion (paper Eq. 16): the pair term, each cell's interaction basis table (its
-// own quadrature rule, independent of the mechanics rule) and the skin margin of the contact
-// list: element pairs within cut-off + skin are kept, so the list and the sparsity pattern
-// need rebuilding only after a point has moved more than skin / 2.
-struct AdhesionModel {
-  AdhesionTerm term;
-  std::vector<std::shared_ptr<const BasisTable>> tables;
-  double skin;
-};
-
+// and, for the semi-implicit Euler step, the same energies with the incremental dissipation
+// (step_residual). Cells are the unit: each has a stable id, its own contiguous unknowns
+// (control positions x, y, z of vertex 0, 1, ..., then the pressure when it is constrained;
+// an imposed pressure is a constant), its own Jacobian block (CellOperator); adhesion between
+// cells adds coupling blocks (the pair terms). Cells may be added and removed between
+// integrator runs: the layout epoch changes and every consumer rebuilds from the new layout.
+// Evaluations reuse internal buffers: one integrator at a time per system (not thread-safe).
 class MechanicsSystem {
  public:
+  explicit MechanicsSystem(std::optional<AdhesionModel> adhesion = std::nullopt);
   explicit MechanicsSystem(std::vector<CellModel> cells, std::optional<AdhesionModel> adhesion = std::nullopt);
+  ~MechanicsSystem();
 
-  int size() const { return size_; }
-  int num_cells() const { return static_cast<int>(cells_.size()); }
-  const CellModel& cell(int c) const { return cells_[c]; }
-  int first_dof(int c) const { return offsets_[c]; }
-  // dofs of the pressure of cell c, or -1 when it is imposed
-  int pressure_dof(int c) const;
+  // Adds a cell; returns its id (the next unused one, or `id` when given: it must not be below
+  // any id this system has handed out, so ids are never reused). The new cell's unknowns follow
+  // the existing ones. Adding or removing a cell changes the layout (a new epoch) and clears
+  // the contact list: call update_contacts(y, true) with the new state before evaluating.
+  CellId add_cell(CellModel model, CellId id = -1);
+  void remove_cell(CellId id);
+
+  const Layout& layout() const { return layout_; }
+  std::uint64_t layout_epoch() const { return layout_.epoch; }
+  int size() const { return layout_.size(); }
+  int num_cells() const { return layout_.num_cells(); }
+  // Cells by their position in the layout (0 .. num_cells - 1), or by id.
+  const CellModel& cell(int c) const { return cells_[c]->model; }
+  CellId cell_id(int c) const { return layout_.ids[c]; }
+  int index_of(CellId id) const { return layout_.index_of(id); }
+  int first_dof(int c) const { return layout_.offsets[c]; }
+  // Dof of the pressure of cell c, or -1 when it is imposed.
+  int pressure_dof(int c) const { return layout_.pressure_dofs[c]; }
   // Which unknowns are differential (1: positions) or algebraic (0: pressures), for IDASetId.
   std::vector<double> differential_mask() const;
-  const SparsePattern& pattern() const { return pattern_; }
-  // Incremented whenever the pattern is rebuilt (contacts changed).
+
+  // The Jacobian's structure: per-cell blocks, coupling blocks and the global CSR pattern.
+  const SparsePattern& pattern() const { return blocks_->global(); }
+  std::shared_ptr<const BlockPattern> block_pattern() const { return blocks_; }
+  // Incremented whenever the pattern is rebuilt (cells or contacts changed).
   int pattern_version() const { return pattern_version_; }
 
   // F(t, y, ydot).
   void residual(double t, const double* y, const double* ydot, double* F) const;
-
   // The matrix  alpha dF/dX + beta dF/dXdot + dF/dP  in CSR pattern order (values only).
   //   IDA's Jacobian dF/dy + c_j dF/dydot:        alpha = 1, beta = c_j;
   //   the velocity system of a given X (d/d(Xdot, P) of F, which is linear in them):
   //                                               alpha = 0, beta = 1.
   void matrix(double t, const double* y, const double* ydot, double alpha, double beta, double* values) const;
+
+  // The semi-implicit Euler step in the new state u = (X^{n+1}, P^{n+1}) with one incremental
+  // dissipation per cell (layout order): G_X = d(Phi + E + W)/dX - P grad V, G_P = V - V0(t),
+  // and its Jacobian dG/du. The energies are the same terms as in residual().
+  void step_residual(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* G) const;
+  void step_matrix(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* values) const;
 
   // Replaces a cell's tension field (one value per quadrature point), e.g. after a
   // reparametrisation moved the mesh relative to the material.
@@ -58,15 +88,15 @@ class MechanicsSystem {
   // (surface points are convex combinations of control points: they moved no more).
   // contact_margin(y) = 0.45 skin - that displacement is an event function: integrators stop
   // before the list expires, and update_contacts rebuilds it once the displacement exceeds
-  // 0.4 skin (or always with force). Returns true when the sparsity pattern changed, after
-  // which integrators must rebuild their matrix and linear solver.
+  // 0.4 skin (or always with force, or when the cells changed). Returns true when the sparsity
+  // pattern changed, after which integrators must rebuild their matrix and linear solver.
   bool update_contacts(const double* y, bool force = false);
   double contact_margin(const double* y) const;
-  // Adds the adhesion gradient to F and alpha times its Hessian to values (either may be
-  // null), over the current contact list; residual() and matrix() call it, and so does the
-  // Euler step, which has its own conservative part.
-  void add_adhesion(const double* y, double* F, double alpha, double* values) const;
+  // Adds the adhesion gradient to F and alpha times its Hessian to the blocks (either may be
+  // null), over the current contact list.
+  void add_adhesion(const double* y, double* F, double alpha, BlockValues* blocks) const;
   const std::vector<ElementPair>& contacts() const { return pairs_; }
+  bool has_adhesion() const { return adhesion_.has_value(); }
   double adhesion_energy(const double* y) const;
   // Each cell's share of the adhesion energy (half of every pair energy it takes part in).
   std::vector<double> adhesion_energy_shares(const double* y) const;
@@ -77,23 +107,33 @@ class MechanicsSystem {
 
   // Per-cell observables of a state.
   double volume(int c, const double* y) const;
-  double energy(int c, const double* y) const;  // tension + bending
+  double energy(int c, const double* y) const;  // the energy terms (tension + bending)
   double area(int c, const double* y) const;
 
  private:
-  void assemble_cell(int c, double t, const double* y, const double* ydot, double* F, double alpha,
-                     double beta, double* values) const;
-
+  struct CellEntry {
+    CellModel model;
+    std::shared_ptr<const CellPattern> pattern;
+    std::shared_ptr<const BasisTable> interaction_table;  // with adhesion
+  };
+  void rebuild_layout();
   void build_pattern();
+  void assemble(double t, const double* y, const double* ydot, const std::vector<IncrementalDissipation>* phi,
+                double* F, double alpha, double beta, double* values) const;
 
-  std::vector<CellModel> cells_;
-  std::vector<int> offsets_;
-  int size_ = 0;
-  SparsePattern pattern_;
+  std::vector<std::unique_ptr<CellEntry>> cells_;
+  Layout layout_;
+  CellId next_id_ = 0;
   std::optional<AdhesionModel> adhesion_;
+  // Shared per topology (mesh), so equal cells share patterns and interaction tables.
+  std::map<std::pair<const TriangleMesh*, bool>, std::shared_ptr<const CellPattern>> pattern_cache_;
+  std::map<const TriangleMesh*, std::shared_ptr<const BasisTable>> table_cache_;
+  std::shared_ptr<const BlockPattern> blocks_;
   std::vector<ElementPair> pairs_;
   std::vector<double> y_at_contacts_;  // state at the last contact-list build
   int pattern_version_ = 0;
+  struct Workspace;
+  std::unique_ptr<Workspace> work_;  // buffers reused between evaluations
 };
 
 }  // namespace activesurf

@@ -1,6 +1,5 @@
 add_library(activesurf_integrators
   ida_integrator.cpp
-  incremental_dissipation.cpp
   semi_implicit_euler.cpp)
 target_link_libraries(activesurf_integrators
   PUBLIC activesurf_assembly SUNDIALS::ida SUNDIALS::kinsol

@@ -113,62 +113,14 @@ void SemiImplicitEuler::step(double dt) {
   t_ = t_next_;
 }
 
-// G_X = d(Phi + E + W_adhesion)/dX - P grad V,  G_P = V(X) - V0(t^{n+1}).
+// G_X = d(Phi + E + W_adhesion)/dX - P grad V,  G_P = V(X) - V0(t^{n+1}): the system's step
+// form, with the same energy and pair terms as the IDA residual.
 void SemiImplicitEuler::step_residual(const double* u, double* G) const {
-  std::fill(G, G + system_.size(), 0.0);
-  const VolumeTerm volume_term;
-  for (int c = 0; c < system_.num_cells(); ++c) {
-    const CellModel& m = system_.cell(c);
-    const int off = system_.first_dof(c), pdof = system_.pressure_dof(c);
-    const ConstMap X(u + off, 3, m.num_vertices());
-    const double P = pdof >= 0 ? u[pdof] : m.pressure.imposed;
-    double volume = 0;
-    for (int e = 0; e < m.table->num_elements(); ++e) {
-      const auto controls = m.table->controls(e);
-      const auto dT = element_derivatives<false>(m.tension, *m.table, e, X);
-      const auto dB = element_derivatives<false>(m.bending, *m.table, e, X);
-      const auto dV = element_derivatives<false>(volume_term, *m.table, e, X);
-      const auto dD = element_derivatives<false>(dissipation_[c], *m.table, e, X);
-      const Eigen::VectorXd r = dD.gradient + dT.gradient + dB.gradient - P * dV.gradient;
-      for (std::size_t a = 0; a < controls.size(); ++a)
-        for (int k = 0; k < 3; ++k) G[off + 3 * controls[a] + k] += r[3 * a + k];
-      volume += dV.value;
-    }
-    if (pdof >= 0) G[pdof] = volume - m.pressure.V0(t_next_);
-  }
-  system_.add_adhesion(u, G, 0, nullptr);  // implicit in X^{n+1}, like every conservative force
+  system_.step_residual(t_next_, u, dissipation_, G);
 }
 
 void SemiImplicitEuler::step_jacobian(const double* u, double* values) const {
-  std::fill(values, values + system_.pattern().nnz(), 0.0);
-  CsrFiller J(system_.pattern(), values);
-  const VolumeTerm volume_term;
-  for (int c = 0; c < system_.num_cells(); ++c) {
-    const CellModel& m = system_.cell(c);
-    const int off = system_.first_dof(c), pdof = system_.pressure_dof(c);
-    const ConstMap X(u + off, 3, m.num_vertices());
-    const double P = pdof >= 0 ? u[pdof] : m.pressure.imposed;
-    for (int e = 0; e < m.table->num_elements(); ++e) {
-      const auto controls = m.table->controls(e);
-      const int K = static_cast<int>(controls.size());
-      const auto dT = element_derivatives<true>(m.tension, *m.table, e, X);
-      const auto dB = element_derivatives<true>(m.bending, *m.table, e, X);
-      const auto dV = element_derivatives<true>(volume_term, *m.table, e, X);
-      const auto dD = element_derivatives<true>(dissipation_[c], *m.table, e, X);
-      const Eigen::MatrixXd H = dD.hessian + dT.hessian + dB.hessian - P * dV.hessian;
-      for (int a = 0; a < K; ++a)
-        for (int b = 0; b < K; ++b)
-          for (int k = 0; k < 3; ++k)
-            for (int l = 0; l < 3; ++l) J.add(off + 3 * controls[a] + k, off + 3 * controls[b] + l, H(3 * a + k, 3 * b + l));
-      if (pdof < 0) continue;
-      for (int a = 0; a < K; ++a)
-        for (int k = 0; k < 3; ++k) {
-          J.add(off + 3 * controls[a] + k, pdof, -dV.gradient[3 * a + k]);
-          J.add(pdof, off + 3 * controls[a] + k, dV.gradient[3 * a + k]);
-        }
-    }
-  }
-  system_.add_adhesion(u, nullptr, 1.0, values);
+  system_.step_matrix(t_next_, u, dissipation_, values);
 }
 
 int SemiImplicitEuler::kin_residual(N_Vector u, N_Vector G, void* self) {

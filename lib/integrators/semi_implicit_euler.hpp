@@ -3,7 +3,6 @@
 
 #include "assembly/mechanics_system.hpp"
 #include "assembly/sundials_support.hpp"
-#include "integrators/incremental_dissipation.hpp"
 #include "integrators/integrator.hpp"
 
 namespace activesurf {

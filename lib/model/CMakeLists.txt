@@ -1,6 +1,7 @@
 add_library(activesurf_model
   energy_terms.cpp
   dissipation_terms.cpp
+  incremental_dissipation.cpp
   spherical_harmonics.cpp
   sphere_flow_solution.cpp
   adhesion_potential.cpp

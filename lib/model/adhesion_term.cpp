@@ -1,16 +1,9 @@
 #include "model/adhesion_term.hpp"
 
 #include <cmath>
-#include <vector>
 
 namespace activesurf {
 namespace {
-
-using Vec9 = Eigen::Matrix<double, 9, 1>;
-using Mat9 = Eigen::Matrix<double, 9, 9>;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using PointGeometry = InteractionPoint;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
@@ -19,11 +12,7 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 }
 
 // J = |m|, m = a x b. dm = -[b]x da + [a]x db; d2J = dm^T (I - n n^T) dm / J + 2 n . (da x db).
-PointGeometry geometry_of(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double w,
-                          bool second) {
-  PointGeometry g;
-  g.x = x;
-  g.w = w;
+void geometry_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, bool second, InteractionPoint& g) {
   const Eigen::Vector3d m = a.cross(b);
   g.J = m.norm();
   const Eigen::Vector3d n = m / g.J;
@@ -35,152 +24,203 @@ PointGeometry geometry_of(const Eigen::Vector3d& x, const Eigen::Vector3d& a, co
     g.d2J.block<3, 3>(0, 3) -= skew(n);
     g.d2J.block<3, 3>(3, 0) += skew(n);
   }
-  return g;
 }
 
-std::vector<PointGeometry> points_of(const BasisTable& t, int e, const Positions& X, bool second) {
-  std::vector<PointGeometry> out;
-  const auto c = t.controls(e);
-  for (int q = 0; q < t.num_points(); ++q) {
-    const auto s = t.shape_matrix(e, q);
-    Eigen::Matrix3d z = Eigen::Matrix3d::Zero();  // columns x, e1, e2
-    for (std::size_t a = 0; a < c.size(); ++a) z += X.col(c[a]) * s.block<3, 1>(0, static_cast<Eigen::Index>(a)).transpose();
-    out.push_back(geometry_of(z.col(0), z.col(1), z.col(2), 0.5 * t.rule().weights[q], second));
-  }
+// Component-blocked (k K + a) to table order (3 a + k), for the reference form.
+Eigen::VectorXd interleaved(const Eigen::VectorXd& v, int K) {
+  Eigen::VectorXd out(3 * K);
+  for (int a = 0; a < K; ++a)
+    for (int k = 0; k < 3; ++k) out[3 * a + k] = v[k * K + a];
   return out;
 }
-
-// The point-pair density g = phi(|x_q - x_p|) J_q J_p: its gradient in (z_q, z_p) and, when
-// asked, its Hessian blocks (qq, qp, pp), each 9 x 9 in the order (x, e_1, e_2).
-struct PointPair {
-  double g;
-  Vec9 gq, gp;
-  Mat9 hqq, hqp, hpp;
-};
-
-PointPair point_pair(const AdhesionPotential::Value& phi, const Eigen::Vector3d& u, double r, const PointGeometry& q,
-                     const PointGeometry& p, bool second) {
-  PointPair o;
-  const double JJ = q.J * p.J;
-  o.g = phi.phi * JJ;
-  o.gq << phi.dphi * JJ * u, phi.phi * p.J * q.dJ;
-  o.gp << -phi.dphi * JJ * u, phi.phi * q.J * p.dJ;
-  if (!second) return o;
-  const Eigen::Matrix3d uu = u * u.transpose();
-  const Eigen::Matrix3d K = JJ * (phi.d2phi * uu + (phi.dphi / r) * (Eigen::Matrix3d::Identity() - uu));
-  const Eigen::Matrix<double, 3, 6> xq_eq = phi.dphi * p.J * u * q.dJ.transpose();
-  const Eigen::Matrix<double, 3, 6> xq_ep = phi.dphi * q.J * u * p.dJ.transpose();
-  o.hqq << K, xq_eq, xq_eq.transpose(), phi.phi * p.J * q.d2J;
-  o.hpp << K, -xq_ep, -xq_ep.transpose(), phi.phi * q.J * p.d2J;
-  o.hqp << -K, xq_ep, -xq_eq.transpose(), phi.phi * q.dJ * p.dJ.transpose();
-  return o;
-}
-
-// Point variables z = (x, e_1, e_2) depend on the element dofs through P = S (x) I_3, with S
-// the 3 x K rows (N_a, N_a,1, N_a,2) of the shape matrix: P(3 s + k, 3 b + k) = S(s, b).
-// The products below use that structure instead of forming P.
-
-// M P for a 9-row M: column 3 b + k is sum_t S(t, b) M(:, 3 t + k).
-Eigen::Matrix<double, 9, Eigen::Dynamic> times_P(const Mat9& M, const ShapeView& S) {
-  const auto K = S.cols();
-  Eigen::Matrix<double, 9, Eigen::Dynamic> out(9, 3 * K);
-  for (Eigen::Index b = 0; b < K; ++b)
-    out.middleCols<3>(3 * b) = S(0, b) * M.middleCols<3>(0) + S(1, b) * M.middleCols<3>(3) + S(2, b) * M.middleCols<3>(6);
+Eigen::MatrixXd interleaved(const Eigen::MatrixXd& H, int KI, int KJ) {
+  Eigen::MatrixXd out(3 * KI, 3 * KJ);
+  for (int a = 0; a < KI; ++a)
+    for (int k = 0; k < 3; ++k)
+      for (int b = 0; b < KJ; ++b)
+        for (int l = 0; l < 3; ++l) out(3 * a + k, 3 * b + l) = H(k * KI + a, l * KJ + b);
   return out;
-}
-
-// out += P^T M for M with 9 rows: row 3 a + k gets sum_s S(s, a) M(3 s + k, :).
-void add_Pt_times(Eigen::MatrixXd& out, const ShapeView& S, const Eigen::Matrix<double, 9, Eigen::Dynamic>& M) {
-  for (Eigen::Index a = 0; a < S.cols(); ++a)
-    out.middleRows<3>(3 * a) += S(0, a) * M.middleRows<3>(0) + S(1, a) * M.middleRows<3>(3) + S(2, a) * M.middleRows<3>(6);
-}
-
-void add_Pt_times(Eigen::VectorXd& out, const ShapeView& S, const Vec9& g) {
-  for (Eigen::Index a = 0; a < S.cols(); ++a)
-    out.segment<3>(3 * a) += S(0, a) * g.segment<3>(0) + S(1, a) * g.segment<3>(3) + S(2, a) * g.segment<3>(6);
 }
 
 }  // namespace
 
-InteractionPoints AdhesionTerm::element_points(const BasisTable& t, int e, const Positions& X, bool second) const {
-  return points_of(t, e, X, second);
+void AdhesionTerm::prepare(const BasisTable& t, int e, const Positions& X, bool second, InteractionElement& out) const {
+  const auto c = t.controls(e);
+  const int K = static_cast<int>(c.size()), nq = t.num_points();
+  out.num_controls = K;
+  out.points.resize(nq);
+  out.N.resize(nq, K);
+  out.B.resize(nq, 3 * K);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Xe(3, K);
+  for (int a = 0; a < K; ++a) Xe.col(a) = X.col(c[a]);
+  for (int q = 0; q < nq; ++q) {
+    const auto S = t.shape_matrix(e, q);
+    const Eigen::Matrix3d z = Xe * S.topRows<3>().transpose();  // columns x, e_1, e_2
+    InteractionPoint& p = out.points[q];
+    p.x = z.col(0);
+    p.w = 0.5 * t.rule().weights[q];
+    geometry_of(z.col(1), z.col(2), second, p);
+    out.N.row(q) = S.row(0);
+    for (int k = 0; k < 3; ++k) out.B.row(q).segment(k * K, K) = p.dJ[k] * S.row(1) + p.dJ[3 + k] * S.row(2);
+  }
+  out.A.setZero(nq);
+  out.m.setZero(3, nq);
+  if (second) out.K.assign(nq, Eigen::Matrix3d::Zero());
+  else out.K.clear();
 }
 
-double AdhesionTerm::pair_value(const InteractionPoints& A, const InteractionPoints& B) const {
+double AdhesionTerm::pair_energy(const InteractionElement& I, const InteractionElement& J) const {
+  const double cutoff = phi_.cutoff();
   double sum = 0;
-  for (const auto& q : A)
-    for (const auto& p : B) {
+  for (const auto& q : I.points)
+    for (const auto& p : J.points) {
       const double r = (q.x - p.x).norm();
-      if (r >= phi_.cutoff()) continue;
-      sum += q.w * p.w * phi_(r).phi * q.J * p.J;
+      if (r < cutoff) sum += q.w * p.w * q.J * p.J * phi_(r).phi;
     }
   return sum;
 }
 
+double AdhesionTerm::add_pair(InteractionElement& I, InteractionElement& J, PairWorkspace& ws,
+                              Eigen::MatrixXd* H_IJ) const {
+  const int nq = static_cast<int>(I.points.size()), np = static_cast<int>(J.points.size());
+  const double cutoff = phi_.cutoff();
+  const bool cross = H_IJ != nullptr, second = !I.K.empty() && !J.K.empty();
+  if (cross) {
+    ws.Phi.setZero(nq, np);
+    for (auto& M : ws.Psi) M.setZero(nq, np);
+    for (auto& M : ws.Omega) M.setZero(nq, np);
+    for (auto& M : ws.Khat) M.setZero(nq, np);
+  }
+  constexpr int kl[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+  double value = 0;
+  bool any = false;
+  for (int q = 0; q < nq; ++q) {
+    const InteractionPoint& a = I.points[q];
+    for (int p = 0; p < np; ++p) {
+      const InteractionPoint& b = J.points[p];
+      const Eigen::Vector3d d = a.x - b.x;
+      const double r = d.norm();
+      if (r >= cutoff) continue;
+      any = true;
+      const AdhesionPotential::Value f = phi_(r);
+      const Eigen::Vector3d u = d / r;
+      const double ww = a.w * b.w;
+      value += ww * a.J * b.J * f.phi;
+      I.A[q] += ww * b.J * f.phi;
+      J.A[p] += ww * a.J * f.phi;
+      I.m.col(q) += (ww * b.J * f.dphi) * u;
+      J.m.col(p) -= (ww * a.J * f.dphi) * u;
+      if (!second) continue;
+      // K-hat = w w J_q J_p (phi'' u u^T + phi'/r (I - u u^T)): even in u, the same for both.
+      const double c = ww * a.J * b.J, c1 = c * (f.d2phi - f.dphi / r), c0 = c * f.dphi / r;
+      Eigen::Matrix3d Kh = c1 * u * u.transpose();
+      Kh.diagonal().array() += c0;
+      I.K[q] += Kh;
+      J.K[p] += Kh;
+      if (!cross) continue;
+      ws.Phi(q, p) = ww * f.phi;
+      for (int k = 0; k < 3; ++k) {
+        ws.Psi[k](q, p) = ww * b.J * f.dphi * u[k];
+        ws.Omega[k](q, p) = ww * a.J * f.dphi * u[k];
+      }
+      for (int i = 0; i < 6; ++i) ws.Khat[i](q, p) = Kh(kl[i][0], kl[i][1]);
+    }
+  }
+  if (!cross) return value;
+  const int KI = I.num_controls, KJ = J.num_controls;
+  Eigen::MatrixXd& H = *H_IJ;
+  H.setZero(3 * KI, 3 * KJ);
+  if (!any) return value;
+  // d2W / dX_I(a, k) dX_J(b, l) = sum_qp [ Phi beta_q(a,k) beta_p(b,l) - w w J_p phi' u_l beta_q(a,k) N_p(b)
+  //   + w w J_q phi' u_k N_q(a) beta_p(b,l) - N_q(a) N_p(b) Khat_kl ].
+  for (int l = 0; l < 3; ++l) {
+    ws.T.noalias() = ws.Phi * J.B.middleCols(l * KJ, KJ);
+    ws.T.noalias() -= ws.Psi[l] * J.N;
+    for (int k = 0; k < 3; ++k) H.block(k * KI, l * KJ, KI, KJ).noalias() += I.B.middleCols(k * KI, KI).transpose() * ws.T;
+  }
+  for (int k = 0; k < 3; ++k) {
+    ws.U.noalias() = I.N.transpose() * ws.Omega[k];
+    for (int l = 0; l < 3; ++l) H.block(k * KI, l * KJ, KI, KJ).noalias() += ws.U * J.B.middleCols(l * KJ, KJ);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const int k = kl[i][0], l = kl[i][1];
+    ws.T.noalias() = ws.Khat[i] * J.N;
+    H.block(k * KI, l * KJ, KI, KJ).noalias() -= I.N.transpose() * ws.T;
+    if (k != l) H.block(l * KI, k * KJ, KI, KJ).noalias() -= I.N.transpose() * ws.T;
+  }
+  return value;
+}
+
+void AdhesionTerm::element_gradient(const InteractionElement& E, Eigen::Ref<Eigen::VectorXd> g) const {
+  // dW/dX(a, k) = sum_q A_q beta_q(a, k) + J_q m_q,k N_q(a).
+  const int K = E.num_controls, nq = static_cast<int>(E.points.size());
+  Eigen::VectorXd Jm(nq);
+  g.noalias() += E.B.transpose() * E.A;
+  for (int k = 0; k < 3; ++k) {
+    for (int q = 0; q < nq; ++q) Jm[q] = E.points[q].J * E.m(k, q);
+    g.segment(k * K, K).noalias() += E.N.transpose() * Jm;
+  }
+}
+
+void AdhesionTerm::element_hessian(const BasisTable& t, int e, const InteractionElement& E,
+                                   Eigen::Ref<Eigen::MatrixXd> H) const {
+  // sum_q [ A_q d2J_q/dX2 + beta_q(a,k) m_q,l N_q(b) + N_q(a) m_q,k beta_q(b,l) + K_q(k,l) N_q(a) N_q(b) ].
+  const int K = E.num_controls, nq = static_cast<int>(E.points.size());
+  Eigen::MatrixXd MN(nq, K), KN(nq, K);
+  for (int l = 0; l < 3; ++l) {
+    MN = E.m.row(l).transpose().asDiagonal() * E.N;  // rows m_q,l N_q
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::MatrixXd BtMN = E.B.middleCols(k * K, K).transpose() * MN;
+      H.block(k * K, l * K, K, K) += BtMN;
+      H.block(l * K, k * K, K, K) += BtMN.transpose();
+      for (int q = 0; q < nq; ++q) KN.row(q) = E.K[q](k, l) * E.N.row(q);
+      H.block(k * K, l * K, K, K).noalias() += E.N.transpose() * KN;
+    }
+  }
+  // d2J_q spread by the tangent rows: (k, l) block += A_q sum_st S_s(a) d2J(3s + k, 3t + l) S_t(b).
+  for (int q = 0; q < nq; ++q) {
+    const auto S = t.shape_matrix(e, q);
+    const Eigen::Matrix<double, 2, Eigen::Dynamic> S12 = S.middleRows<2>(1);
+    const Eigen::Matrix<double, 6, 6> D = E.A[q] * E.points[q].d2J;
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l) {
+        Eigen::Matrix2d d;
+        d << D(k, l), D(k, 3 + l), D(3 + k, l), D(3 + k, 3 + l);
+        H.block(k * K, l * K, K, K).noalias() += S12.transpose() * (d * S12);
+      }
+  }
+}
+
 double AdhesionTerm::pair_value(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
                                 const Positions& XJ) const {
-  return pair_value(points_of(tI, e, XI, false), points_of(tJ, f, XJ, false));
+  InteractionElement I, J;
+  prepare(tI, e, XI, false, I);
+  prepare(tJ, f, XJ, false, J);
+  return pair_energy(I, J);
 }
 
 PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ,
                                                int f, const Positions& XJ, bool hessian) const {
-  return pair_derivatives(tI, e, points_of(tI, e, XI, hessian), tJ, f, points_of(tJ, f, XJ, hessian), hessian);
-}
-
-PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, const InteractionPoints& A,
-                                               const BasisTable& tJ, int f, const InteractionPoints& B,
-                                               bool hessian) const {
-  const int nq = static_cast<int>(A.size()), np = static_cast<int>(B.size());
-  const int nI = 3 * static_cast<int>(tI.controls(e).size()), nJ = 3 * static_cast<int>(tJ.controls(f).size());
-  // Point-variable sums first, spread onto the dofs once per point:
-  //   grad_I = sum_q P_q^T gq_q,  H_II = sum_q P_q^T (sum_p hqq) P_q,
-  //   H_IJ = sum_q P_q^T (sum_p hqp P_p),  H_JJ = sum_p P_p^T (sum_q hpp) P_p.
-  std::vector<Vec9> gq(nq, Vec9::Zero()), gp(np, Vec9::Zero());
-  std::vector<Mat9> hqq, hpp;
-  std::vector<Eigen::Matrix<double, 9, Eigen::Dynamic>> hqp_P;
-  if (hessian) {
-    hqq.assign(nq, Mat9::Zero());
-    hpp.assign(np, Mat9::Zero());
-    hqp_P.assign(nq, Eigen::Matrix<double, 9, Eigen::Dynamic>::Zero(9, nJ));
-  }
+  InteractionElement I, J;
+  prepare(tI, e, XI, hessian, I);
+  prepare(tJ, f, XJ, hessian, J);
+  PairWorkspace ws;
+  Eigen::MatrixXd H;
   PairDerivatives out;
-  bool any = false;
-  for (int q = 0; q < nq; ++q)
-    for (int p = 0; p < np; ++p) {
-      const Eigen::Vector3d d = A[q].x - B[p].x;
-      const double r = d.norm();
-      if (r >= phi_.cutoff()) continue;
-      any = true;
-      const double w = A[q].w * B[p].w;
-      const PointPair o = point_pair(phi_(r), d / r, r, A[q], B[p], hessian);
-      out.value += w * o.g;
-      gq[q] += w * o.gq;
-      gp[p] += w * o.gp;
-      if (!hessian) continue;
-      hqq[q] += w * o.hqq;
-      hpp[p] += w * o.hpp;
-      hqp_P[q] += times_P(w * o.hqp, tJ.shape_matrix(f, p));
-    }
-  out.grad_I = Eigen::VectorXd::Zero(nI);
-  out.grad_J = Eigen::VectorXd::Zero(nJ);
-  if (hessian) {
-    out.H_II = Eigen::MatrixXd::Zero(nI, nI);
-    out.H_IJ = Eigen::MatrixXd::Zero(nI, nJ);
-    out.H_JJ = Eigen::MatrixXd::Zero(nJ, nJ);
-  }
-  if (!any) return out;
-  for (int q = 0; q < nq; ++q) {
-    const auto S = tI.shape_matrix(e, q);
-    add_Pt_times(out.grad_I, S, gq[q]);
-    if (!hessian) continue;
-    add_Pt_times(out.H_II, S, times_P(hqq[q], S));
-    add_Pt_times(out.H_IJ, S, hqp_P[q]);
-  }
-  for (int p = 0; p < np; ++p) {
-    const auto S = tJ.shape_matrix(f, p);
-    add_Pt_times(out.grad_J, S, gp[p]);
-    if (hessian) add_Pt_times(out.H_JJ, S, times_P(hpp[p], S));
-  }
+  out.value = add_pair(I, J, ws, hessian ? &H : nullptr);
+  const int KI = I.num_controls, KJ = J.num_controls;
+  Eigen::VectorXd gI = Eigen::VectorXd::Zero(3 * KI), gJ = Eigen::VectorXd::Zero(3 * KJ);
+  element_gradient(I, gI);
+  element_gradient(J, gJ);
+  out.grad_I = interleaved(gI, KI);
+  out.grad_J = interleaved(gJ, KJ);
+  if (!hessian) return out;
+  Eigen::MatrixXd HI = Eigen::MatrixXd::Zero(3 * KI, 3 * KI), HJ = Eigen::MatrixXd::Zero(3 * KJ, 3 * KJ);
+  element_hessian(tI, e, I, HI);
+  element_hessian(tJ, f, J, HJ);
+  out.H_II = interleaved(HI, KI, KI);
+  out.H_JJ = interleaved(HJ, KJ, KJ);
+  out.H_IJ = interleaved(H, KI, KJ);
   return out;
 }
 

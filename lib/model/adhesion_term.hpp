@@ -7,23 +7,44 @@
 
 namespace activesurf {
 
-// Value, gradient and Hessian blocks of the interaction energy between element e of a cell
-// I and element f of a cell J (paper Eq. 16 restricted to the pair):
-//   F_ef = sum_q sum_p (w_q / 2) (w_p / 2) |e_1 x e_2|_q |e_1 x e_2|_p phi(|x_q - x_p|),
-// on the tables' quadrature (the interaction rule, independent of the mechanics rule).
-// Gradients are with respect to the element dofs (3 K_e for I, 3 K_f for J, table order).
-// Its variation is the phi' force density (Eq. 19) and the phi tension (Eq. 20). The
-// derivatives are analytic: phi(r) J_q J_p with J = |e_1 x e_2| (adhesion_term.cpp).
-// One interaction quadrature point of an element: x, the surface Jacobian J = |e_1 x e_2|
-// with its derivatives in (e_1, e_2) (second ones only when asked for), and w_q / 2.
+// The interaction energy between element e of a cell I and element f of a cell J (paper
+// Eq. 16 restricted to the pair), on the interaction quadrature (its own rule, independent of
+// the mechanics rule):
+//   W_ef = sum_q sum_p w_q w_p J_q J_p phi(|x_q - x_p|),   J = |e_1 x e_2|,  w = rule weight / 2.
+// Its variation is the phi' force density (Eq. 19) and the phi tension (Eq. 20).
+//
+// Derivatives are analytic and structured. With N_q the shape row of x at point q (K values)
+// and beta_q = dJ_q/dX (3K), the gradient and Hessian need, per point, only partner sums
+//   A_q = sum_p w w J_p phi,   m_q = sum_p w w J_p phi' u,   K_q = sum_p w w J_q J_p (phi'' u u^T + phi'/r (I - u u^T))
+// (u = (x_q - x_p) / r), spread once per point (element_gradient, element_hessian); only the
+// cell-cell block needs the point pairs themselves, as products of nq x np matrices with the
+// stacked N and beta (add_pair). Dof vectors and blocks are component-blocked: index k K + a
+// for component k of control a (controls in table order).
 struct InteractionPoint {
   Eigen::Vector3d x;
   double J = 0, w = 0;
-  Eigen::Matrix<double, 6, 1> dJ;
-  Eigen::Matrix<double, 6, 6> d2J;
+  Eigen::Matrix<double, 6, 1> dJ;   // in (e_1, e_2)
+  Eigen::Matrix<double, 6, 6> d2J;  // only when prepared with second derivatives
 };
-using InteractionPoints = std::vector<InteractionPoint>;
 
+struct InteractionElement {
+  int num_controls = 0;
+  std::vector<InteractionPoint> points;
+  Eigen::MatrixXd N;  // points x K: B_a(x_q)
+  Eigen::MatrixXd B;  // points x 3K: dJ_q / dX_(a, k) at column k K + a
+  // Partner sums (above), accumulated by add_pair.
+  Eigen::VectorXd A;
+  Eigen::Matrix3Xd m;
+  std::vector<Eigen::Matrix3d> K;  // empty unless prepared with second derivatives
+};
+
+// Scratch matrices of add_pair, reused between calls (no allocation per pair).
+struct PairWorkspace {
+  Eigen::MatrixXd Phi, Psi[3], Omega[3], Khat[6], T, U;
+};
+
+// The pair energy's derivatives in the element dofs, in table order (index 3 a + k): the
+// reference form that the finite-difference tests check.
 struct PairDerivatives {
   double value = 0;
   Eigen::VectorXd grad_I, grad_J;
@@ -35,17 +56,24 @@ class AdhesionTerm {
   explicit AdhesionTerm(AdhesionPotential potential) : phi_(potential) {}
   const AdhesionPotential& potential() const { return phi_; }
 
+  // Interaction points and their dof-space pieces of element e at positions X, partner sums
+  // cleared (second: with d2J, needed for Hessians).
+  void prepare(const BasisTable& t, int e, const Positions& X, bool second, InteractionElement& out) const;
+  // Adds the pair (I, J) to both elements' partner sums (K only when both were prepared with
+  // second derivatives) and returns its energy. With H_IJ, also writes the cell-cell block d2W / dX_I dX_J (3 K_I x 3 K_J, component-blocked).
+  double add_pair(InteractionElement& I, InteractionElement& J, PairWorkspace& ws, Eigen::MatrixXd* H_IJ) const;
+  // The energy of a pair (no sums, no derivatives).
+  double pair_energy(const InteractionElement& I, const InteractionElement& J) const;
+  // Gradient (3K) and Hessian (3K x 3K, added to) of all pairs an element took part in, from
+  // its partner sums.
+  void element_gradient(const InteractionElement& E, Eigen::Ref<Eigen::VectorXd> g) const;
+  void element_hessian(const BasisTable& t, int e, const InteractionElement& E, Eigen::Ref<Eigen::MatrixXd> H) const;
+
+  // One element pair on its own, in table order.
   double pair_value(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
                     const Positions& XJ) const;
   PairDerivatives pair_derivatives(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ, int f,
                                    const Positions& XJ, bool hessian) const;
-
-  // The same from the elements' points, evaluated once per element when an element takes
-  // part in many pairs (second: with the second derivatives of J, needed for Hessians).
-  InteractionPoints element_points(const BasisTable& t, int e, const Positions& X, bool second) const;
-  double pair_value(const InteractionPoints& A, const InteractionPoints& B) const;
-  PairDerivatives pair_derivatives(const BasisTable& tI, int e, const InteractionPoints& A, const BasisTable& tJ,
-                                   int f, const InteractionPoints& B, bool hessian) const;
 
  private:
   AdhesionPotential phi_;

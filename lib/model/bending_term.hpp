@@ -1,46 +1,65 @@
 #pragma once
 #include "model/element_integrator.hpp"
+#include "model/invariant_chain.hpp"
+#include "model/point_term.hpp"
 
 namespace activesurf {
 
 // Helfrich bending: E = int kappa/2 (H - C0)^2 dS with H = g^ij C_ij, C_ij = -n . d_i e_j
 // (H = 2/R on a sphere with the outward normal). Its first variation is the t_e, m_e pair of
-// paper Eq. 3.
-class BendingTerm {
+// paper Eq. 3. Invariants: the metric g_ij and b_ij = J C_ij = -d_i e_j . (e_1 x e_2).
+class BendingTerm : public PointTerm {
  public:
   BendingTerm(double kappa, double spontaneous_curvature);
+  double kappa() const { return kappa_; }
 
   static constexpr std::array<int, 5> active_slots = {1, 2, 3, 4, 5};  // e_i, d_i e_j
+  static constexpr std::array<Invariant, 6> invariants = {dot_of(1, 1),       dot_of(1, 2),       dot_of(2, 2),
+                                                          triple_of(3, 1, 2), triple_of(4, 1, 2), triple_of(5, 1, 2)};
 
   template <typename T>
-  T density(const PointVariables<T>& z, int, int) const {
+  T of_invariants(const std::array<T, 6>& u, int, int) const {
     using std::sqrt;
-    const Vec3<T> m = cross(z.e1(), z.e2());
-    const T J = sqrt(dot(m, m));
-    const T g11 = dot(z.e1(), z.e1()), g12 = dot(z.e1(), z.e2()), g22 = dot(z.e2(), z.e2());
-    // C_ij J = -m . e_ij; H = g^ij C_ij = (g22 C11 - 2 g12 C12 + g11 C22) / det g, det g = J^2.
-    const T c11 = -dot(m, z.e11()), c12 = -dot(m, z.e12()), c22 = -dot(m, z.e22());
-    const T H = (g22 * c11 - 2.0 * g12 * c12 + g11 * c22) / (J * J * J);
+    const T& g11 = u[0];
+    const T& g12 = u[1];
+    const T& g22 = u[2];
+    const T det = g11 * g22 - g12 * g12;  // J^2
+    const T J = sqrt(det);
+    // H = g^ij C_ij = (g22 C11 - 2 g12 C12 + g11 C22) / det g, with C_ij J = -u_{3..5}.
+    const T H = -1.0 * (g22 * u[3] - 2.0 * g12 * u[4] + g11 * u[5]) / (J * det);
     const T d = H - c0_;
     return 0.5 * kappa_ * d * d * J;
   }
+  template <typename T>
+  T density(const PointVariables<T>& z, int e, int q) const {
+    return of_invariants(invariants_of(z, invariants), e, q);
+  }
 
+  void add_point(const PointVariables<double>& z, int e, int q, double w, PointSums& out) const override {
+    add_invariant_chain<TermRole::energy>(*this, z, e, q, w, out);
+  }
+  double point_value(const PointVariables<double>& z, int e, int q) const override { return density(z, e, q); }
 
  private:
   double kappa_, c0_;
 };
 
 // Enclosed volume V = (1/3) int X . n dS = (1/3) int X . (e_1 x e_2) ds: the constraint
-// V(X) = V0 whose multiplier is the pressure (f_e = P n, paper Eq. 6).
+// V(X) = V0 whose multiplier is the pressure (f_e = P n, paper Eq. 6). The cell operator
+// needs its point gradient and Hessian separately (pressure row and column): point_derivatives.
 class VolumeTerm {
  public:
   static constexpr std::array<int, 3> active_slots = {0, 1, 2};  // x, e_i
+  static constexpr std::array<Invariant, 1> invariants = {triple_of(0, 1, 2)};
 
   template <typename T>
-  T density(const PointVariables<T>& z, int, int) const {
-    return dot(z.x(), cross(z.e1(), z.e2())) / 3.0;
+  T of_invariants(const std::array<T, 1>& u, int, int) const {
+    return u[0] / 3.0;
   }
-
+  template <typename T>
+  T density(const PointVariables<T>& z, int e, int q) const {
+    return of_invariants(invariants_of(z, invariants), e, q);
+  }
 };
 
 }  // namespace activesurf

@@ -1,5 +1,7 @@
 #pragma once
 #include "model/element_integrator.hpp"
+#include "model/invariant_chain.hpp"
+#include "model/point_term.hpp"
 
 namespace activesurf {
 
@@ -9,31 +11,43 @@ namespace activesurf {
 // Eq. 7) part of the residual. Both terms are one density; eta or xi may be zero. With
 // element_derivatives (element_integrator.hpp) the velocity part of the gradient is the
 // residual M(X) V, the (V, V) Hessian block is M(X) and the (V, X) block d(M(X) V)/dX.
-class DissipationTerm {
+// Invariants: the metric g_ij, e_i . d_j v (whose symmetric part is v_ij) and |v|^2.
+class DissipationTerm : public PointTerm {
  public:
   DissipationTerm(double viscosity, double friction);
   double viscosity() const { return eta_; }
   double friction() const { return xi_; }
 
   static constexpr std::array<int, 5> active_slots = {1, 2, 6, 7, 8};  // e_i, v, d_i v
+  static constexpr std::array<Invariant, 8> invariants = {dot_of(1, 1), dot_of(1, 2), dot_of(2, 2), dot_of(1, 7),
+                                                          dot_of(1, 8), dot_of(2, 7), dot_of(2, 8), dot_of(6, 6)};
 
   template <typename T>
-  T density(const PointVariables<T>& z, int, int) const {
+  T of_invariants(const std::array<T, 8>& u, int, int) const {
     using std::sqrt;
-    const Vec3<T> m = cross(z.e1(), z.e2());
-    const T J2 = dot(m, m);
-    const T g11 = dot(z.e1(), z.e1()), g12 = dot(z.e1(), z.e2()), g22 = dot(z.e2(), z.e2());
-    const T r11 = dot(z.e1(), z.v1());
-    const T r22 = dot(z.e2(), z.v2());
-    const T r12 = 0.5 * (dot(z.e1(), z.v2()) + dot(z.e2(), z.v1()));
+    const T& g11 = u[0];
+    const T& g12 = u[1];
+    const T& g22 = u[2];
+    const T J2 = g11 * g22 - g12 * g12;
+    const T& r11 = u[3];
+    const T& r22 = u[6];
+    const T r12 = 0.5 * (u[4] + u[5]);
     // v_ij v^ij = g^ik g^jl v_ij v_kl with g^-1 = adj(g) / det g, det g = J^2.
-    const T a11 = g22, a12 = -1.0 * g12, a22 = g11;  // adjugate
-    const T p11 = a11 * r11 + a12 * r12, p12 = a11 * r12 + a12 * r22;  // adj * r
-    const T p21 = a12 * r11 + a22 * r12, p22 = a12 * r12 + a22 * r22;
+    const T a12 = -1.0 * g12;  // adjugate (g22, -g12; -g12, g11)
+    const T p11 = g22 * r11 + a12 * r12, p12 = g22 * r12 + a12 * r22;  // adj * r
+    const T p21 = a12 * r11 + g11 * r12, p22 = a12 * r12 + g11 * r22;
     const T contraction = (p11 * p11 + 2.0 * p12 * p21 + p22 * p22) / (J2 * J2);
-    const T J = sqrt(J2);
-    return (eta_ * contraction + 0.5 * xi_ * dot(z.v(), z.v())) * J;
+    return (eta_ * contraction + 0.5 * xi_ * u[7]) * sqrt(J2);
   }
+  template <typename T>
+  T density(const PointVariables<T>& z, int e, int q) const {
+    return of_invariants(invariants_of(z, invariants), e, q);
+  }
+
+  void add_point(const PointVariables<double>& z, int e, int q, double w, PointSums& out) const override {
+    add_invariant_chain<TermRole::dissipation>(*this, z, e, q, w, out);
+  }
+  double point_value(const PointVariables<double>& z, int e, int q) const override { return density(z, e, q); }
 
  private:
   double eta_, xi_;

@@ -2,6 +2,8 @@
 #include <vector>
 
 #include "model/element_integrator.hpp"
+#include "model/invariant_chain.hpp"
+#include "model/point_term.hpp"
 
 namespace activesurf {
 
@@ -9,20 +11,29 @@ namespace activesurf {
 // gamma is a material field: one value per quadrature point of the reference configuration
 // (uniform, or sampled from a spherical-harmonic pattern on the initial sphere), carried
 // with the material points because the basis table is Lagrangian.
-class TensionTerm {
+// Density gamma |e_1 x e_2| = gamma sqrt(det g), written in the metric invariants.
+class TensionTerm : public PointTerm {
  public:
   TensionTerm(const BasisTable& table, double uniform_gamma);
   TensionTerm(const BasisTable& table, std::vector<double> gamma_at_points);
 
   static constexpr std::array<int, 2> active_slots = {1, 2};  // e_1, e_2
+  static constexpr std::array<Invariant, 3> invariants = {dot_of(1, 1), dot_of(1, 2), dot_of(2, 2)};
 
   template <typename T>
-  T density(const PointVariables<T>& z, int e, int q) const {
-    const Vec3<T> n = cross(z.e1(), z.e2());
+  T of_invariants(const std::array<T, 3>& g, int e, int q) const {
     using std::sqrt;
-    return gamma_[static_cast<std::size_t>(e) * points_ + q] * sqrt(dot(n, n));
+    return gamma_[static_cast<std::size_t>(e) * points_ + q] * sqrt(g[0] * g[2] - g[1] * g[1]);
+  }
+  template <typename T>
+  T density(const PointVariables<T>& z, int e, int q) const {
+    return of_invariants(invariants_of(z, invariants), e, q);
   }
 
+  void add_point(const PointVariables<double>& z, int e, int q, double w, PointSums& out) const override {
+    add_invariant_chain<TermRole::energy>(*this, z, e, q, w, out);
+  }
+  double point_value(const PointVariables<double>& z, int e, int q) const override { return density(z, e, q); }
 
  private:
   int points_;

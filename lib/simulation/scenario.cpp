@@ -173,12 +173,9 @@ BuiltSystem build_system(const Scenario& s) {
   }
   std::optional<AdhesionModel> adhesion;
   if (s.adhesion_depth > 0) {
-    AdhesionModel a{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)), {},
-                    s.adhesion_skin};
-    for (const auto& m : models)
-      a.tables.push_back(std::make_shared<const BasisTable>(
-          *m.mesh, subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions)));
-    adhesion = std::move(a);
+    adhesion = AdhesionModel{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)),
+                             subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions),
+                             s.adhesion_skin};
   }
   out.system = std::make_unique<MechanicsSystem>(std::move(models), std::move(adhesion));
   out.system->update_contacts(out.y0.data(), true);

@@ -32,13 +32,11 @@ Cluster make_cluster(const std::vector<Eigen::Vector3d>& lattice, int level, dou
   p.kappa = 0.01;
   p.friction = 1e-3;
   std::vector<CellModel> models;
-  AdhesionModel adhesion{AdhesionTerm(phi), {}, width};
+  AdhesionModel adhesion{AdhesionTerm(phi), subdivided_rule(triangle_rule(12), subdivisions), width};
   Cluster c;
   for (const auto& x : lattice) {
     const SphereCell cell = make_sphere_cell(level, 1.0, (2 + phi.equilibrium_separation()) * x, p);
     models.push_back(cell.model);
-    adhesion.tables.push_back(
-        std::make_shared<const BasisTable>(*cell.model.mesh, subdivided_rule(triangle_rule(12), subdivisions)));
     c.y.insert(c.y.end(), cell.positions.data(), cell.positions.data() + cell.positions.size());
     c.y.push_back(2.0);  // pressure
   }
@@ -77,7 +75,8 @@ int main(int argc, char** argv) {
     const auto [t_pattern, t_search] = time_contacts(s, c.y);
     std::vector<double> F(s.size()), values(s.pattern().nnz());
     const double t_adh_res = time_per_call([&] { s.add_adhesion(c.y.data(), F.data(), 0, nullptr); });
-    const double t_adh_jac = time_per_call([&] { s.add_adhesion(c.y.data(), nullptr, 1.0, values.data()); });
+    BlockValues blocks = s.block_pattern()->make_values();
+    const double t_adh_jac = time_per_call([&] { s.add_adhesion(c.y.data(), nullptr, 1.0, &blocks); });
     const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); });
     const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); });
     std::printf("%5d %6.2f %4d %8d %9zu %12.4f %10.4f %11.4f %11.4f %11.4f %11.4f\n", k.level, k.width, k.subdivisions,

@@ -26,10 +26,7 @@ Doublet doublet(double gap, bool with_adhesion) {
   }
   std::optional<AdhesionModel> adhesion;
   if (with_adhesion)
-    adhesion = AdhesionModel{AdhesionTerm(AdhesionPotential(0.5, 0.1, 0.3)),
-                             {std::make_shared<const BasisTable>(*d.cells[0].model.mesh, triangle_rule(6)),
-                              std::make_shared<const BasisTable>(*d.cells[1].model.mesh, triangle_rule(6))},
-                             0.05};
+    adhesion = AdhesionModel{AdhesionTerm(AdhesionPotential(0.5, 0.1, 0.3)), triangle_rule(6), 0.05};
   d.system = std::make_unique<MechanicsSystem>(std::vector<CellModel>{d.cells[0].model, d.cells[1].model}, adhesion);
   for (const auto& c : d.cells) {
     d.y.insert(d.y.end(), c.positions.data(), c.positions.data() + c.positions.size());

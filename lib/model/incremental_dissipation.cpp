@@ -1,4 +1,4 @@
-#include "integrators/incremental_dissipation.hpp"
+#include "model/incremental_dissipation.hpp"
 
 #include "geometry/surface_integrals.hpp"
 
@@ -15,6 +15,18 @@ void IncrementalDissipation::set_previous_state(const BasisTable& table, const P
     p.i11 = sp.ginv(0, 0), p.i12 = sp.ginv(0, 1), p.i22 = sp.ginv(1, 1);
     p.J = sp.jacobian;
   });
+}
+
+void IncrementalDissipation::add_point(const PointVariables<double>& z, int e, int q, double w, PointSums& out) const {
+  add_invariant_chain<TermRole::energy>(Viscous{this}, z, e, q, w, out);
+  // Friction xi J_n |x - x_n|^2 / (2 dt): gradient xi J_n (x - x_n) / dt, Hessian xi J_n / dt I.
+  const Point& p = point(e, q);
+  const double c = w * xi_ * p.J / dt_;
+  for (int k = 0; k < 3; ++k) {
+    const int i = PointSums::index(k, 0);
+    out.g[i] += c * (z.x()[k] - p.x[k]);
+    if (out.hessian) out.H(i, i) += out.alpha * c;
+  }
 }
 
 }  // namespace activesurf

@@ -16,13 +16,18 @@ endif()
 
 # Every dependency comes from Debian packages (see scripts/setup.sh).
 find_package(SUNDIALS 6.4 REQUIRED
-  COMPONENTS ida kinsol nvecserial sunmatrixsparse sunlinsolklu)
+  COMPONENTS ida kinsol nvecserial sunmatrixsparse sunlinsolklu sunlinsolspgmr)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(GTest REQUIRED)
 find_package(nanoflann REQUIRED)
+# UMFPACK (SuiteSparse) and METIS ship no CMake configs in Debian 12: located directly.
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+find_path(UMFPACK_INCLUDE_DIR suitesparse/umfpack.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 # OpenSubdiv is used only as an independent cross-check of our own Loop evaluation.
 # Debian 12's OpenSubdivConfig.cmake references static archives it does not ship, so the
 # library is located directly.

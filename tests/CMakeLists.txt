@@ -56,11 +56,13 @@ if(TARGET activesurf_opensubdiv)
   target_link_libraries(test_opensubdiv_crosscheck PRIVATE activesurf_opensubdiv)
 endif()
 
-activesurf_test(test_assembly unit/assembly/test_mechanics_system.cpp unit/assembly/test_adhesion_system.cpp)
+activesurf_test(test_assembly unit/assembly/test_mechanics_system.cpp unit/assembly/test_adhesion_system.cpp
+  unit/assembly/test_linear_solvers.cpp unit/assembly/test_cell_layout.cpp)
 target_link_libraries(test_assembly PRIVATE activesurf_assembly)
 activesurf_test(test_sphere_flow verification/test_sphere_flow.cpp)
 target_link_libraries(test_sphere_flow PRIVATE activesurf_assembly)
-activesurf_test(test_integrators unit/integrators/test_ida_relaxation.cpp unit/integrators/test_euler.cpp)
+activesurf_test(test_integrators unit/integrators/test_ida_relaxation.cpp unit/integrators/test_euler.cpp
+  unit/integrators/test_shared_terms.cpp unit/integrators/test_linear_solver_choice.cpp)
 target_link_libraries(test_integrators PRIVATE activesurf_integrators)
 activesurf_test(test_simulation unit/simulation/test_restart.cpp)
 target_link_libraries(test_simulation PRIVATE activesurf_simulation)

@@ -4,11 +4,15 @@ add_library(activesurf_assembly
   cell_pattern.cpp
   block_pattern.cpp
   cell_operator.cpp
+  sparse_lu.cpp
+  umfpack_linear_solver.cpp
+  block_krylov_solver.cpp
+  linear_solvers.cpp
   mechanics_system.cpp
   flow_solve.cpp
   cell_factory.cpp
   flow_error.cpp
   sphere_flow_study.cpp)
 target_link_libraries(activesurf_assembly
-  PUBLIC activesurf_model SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::nvecserial
-  PRIVATE activesurf_warnings)
+  PUBLIC activesurf_model SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::sunlinsolspgmr SUNDIALS::nvecserial
+  PRIVATE ${UMFPACK_LIBRARY} ${METIS_LIBRARY} activesurf_warnings)

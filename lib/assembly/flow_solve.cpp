@@ -1,6 +1,7 @@
 #include "assembly/flow_solve.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace activesurf {
 
@@ -17,9 +18,9 @@ void fill_pattern(const SparsePattern& pattern, SUNMatrix A) {
 }
 
 InstantaneousFlow solve_instantaneous_flow(const MechanicsSystem& system, double t, const std::vector<double>& y_in,
-                                           SUNContext ctx) {
+                                           SUNContext ctx, const LinearSolverOptions& options) {
   const int n = system.size();
-  if (static_cast<int>(y_in.size()) != n) throw SolverError("solve_instantaneous_flow: state has the wrong size");
+  check_state_size(system.layout(), y_in.size(), "solve_instantaneous_flow: the state");
   VectorHandle y(n, ctx), yp(n, ctx), b(n, ctx), z(n, ctx);
   std::copy(y_in.begin(), y_in.end(), y.data());
   for (int c = 0; c < system.num_cells(); ++c)
@@ -29,15 +30,19 @@ InstantaneousFlow solve_instantaneous_flow(const MechanicsSystem& system, double
   // F(X, Xdot, P) = F(X, 0, 0) + A (Xdot, P): solve A z = -F(X, 0, 0).
   system.residual(t, y.data(), yp.data(), b.data());
   for (int i = 0; i < n; ++i) b.data()[i] = -b.data()[i];
-  MatrixHandle A(make_sparse_matrix(system.pattern(), ctx));
-  system.matrix(t, y.data(), yp.data(), 0.0, 1.0, SUNSparseMatrix_Data(A.m));
-  LinearSolverHandle solver(check_created(SUNLinSol_KLU(z.v, A.m, ctx), "SUNLinSol_KLU"));
-  check_sundials(SUNLinSolInitialize(solver.s), "SUNLinSolInitialize");
-  const int setup = SUNLinSolSetup(solver.s, A.m);
+  LinearSolverSlot linear(options, ctx);
+  linear.update(system, z.v);
+  SUNMatrix A = linear.matrix();
+  system.matrix(t, y.data(), yp.data(), 0.0, 1.0, SUNSparseMatrix_Data(A));
+  check_sundials(SUNLinSolInitialize(linear.solver()), "SUNLinSolInitialize");
+  const int setup = SUNLinSolSetup(linear.solver(), A);
   if (setup != 0)
-    throw SolverError("KLU factorisation of the velocity system failed (return code " + std::to_string(setup) +
+    throw SolverError("factorisation of the velocity system failed (" + linear_solver_name(linear.kind()) +
+                      ", return code " + std::to_string(setup) +
                       "): the saddle matrix is singular; is friction or viscosity positive?");
-  check_sundials(SUNLinSolSolve(solver.s, A.m, z.v, b.v, 0.0), "SUNLinSolSolve");
+  const double tol = 1e-12 * std::sqrt(N_VDotProd(b.v, b.v));
+  N_VConst(0.0, z.v);  // an iterative solver starts from z
+  check_sundials(SUNLinSolSolve(linear.solver(), A, z.v, b.v, tol), "SUNLinSolSolve");
 
   InstantaneousFlow out{std::vector<double>(y_in), std::vector<double>(z.data(), z.data() + n)};
   for (int c = 0; c < system.num_cells(); ++c) {

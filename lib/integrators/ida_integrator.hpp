@@ -2,6 +2,7 @@
 #include <memory>
 #include <string>
 
+#include "assembly/linear_solvers.hpp"
 #include "assembly/mechanics_system.hpp"
 #include "assembly/sundials_support.hpp"
 #include "integrators/integrator.hpp"
@@ -15,13 +16,23 @@ struct IdaOptions {
   double max_step = 0;   // 0: no limit
   double min_step = 0;
   long max_steps = 100000;  // between two output times
+  LinearSolverOptions linear_solver{};
+  // IDASetDeltaCjLSetup: IDA re-forms the Jacobian when c_j has changed by more than this
+  // relative amount since the last one (SUNDIALS' default 0.25; docs/performance.md).
+  double delta_cj_lsetup = 0.25;
+  // Exclude the algebraic unknowns (pressures) from the local error test (IDASetSuppressAlg).
+  bool suppress_algebraic = true;
 };
 
 // SUNDIALS IDA (variable-order, variable-step BDF) on the index-1 DAE of MechanicsSystem:
 // differential positions, algebraic pressures (IDASetId), the exact sparse Jacobian
-// alpha = 1, beta = c_j in a CSR SUNMatrix solved by SUNLinSol_KLU. IDA's modified Newton
-// reuses that Jacobian across steps until convergence degrades. Every SUNDIALS return
-// code is checked; failures throw SolverError naming the call and the time.
+// alpha = 1, beta = c_j in a CSR SUNMatrix solved by the linear solver of the options
+// (linear_solvers.hpp). IDA's modified Newton reuses that Jacobian across steps until
+// convergence degrades. When the system's cells change (a new layout epoch), initialize()
+// rebuilds vectors, matrix, linear solver and IDA's memory from scratch; when only the
+// contacts change the pattern, the matrix and linear solver are swapped and IDA keeps its
+// history. Every SUNDIALS return code is checked; failures throw SolverError naming the call
+// and the time.
 class IdaIntegrator : public Integrator {
  public:
   IdaIntegrator(const MechanicsSystem& system, IdaOptions options);
@@ -29,7 +40,7 @@ class IdaIntegrator : public Integrator {
 
   void initialize(double t0, const std::vector<double>& y0) override;
   bool advance_to(double t_out) override;
-  void set_event_functions(std::vector<EventFunction> g) override { events_ = std::move(g); }
+  void set_event_functions(std::vector<EventFunction> g) override;
   double time() const override { return t_; }
   const std::vector<double>& state() const override { return y_; }
   const std::vector<double>& state_derivative() const override { return yp_; }
@@ -40,21 +51,26 @@ class IdaIntegrator : public Integrator {
   static int roots(double t, N_Vector y, N_Vector yp, double* g, void* self);
   static int jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void* self,
                       N_Vector, N_Vector, N_Vector);
+  void create_memory(double t0);
+  void attach_linear_solver(double t);
+  void free_memory();
   void pull();
   void check(int code, const char* call, double t) const;
+  SolverStatistics current_counters() const;
 
-  std::string callback_error_;
-  SolverStatistics before_reinit_;
-  std::vector<EventFunction> events_;  // IDAReInit restarts IDA's counters: keep the earlier ones  // what a throwing callback said, reported after IDA fails
   const MechanicsSystem& system_;
   IdaOptions options_;
   SundialsContext ctx_;
-  int pattern_version_ = -1;  // of the system pattern the matrix and solver were built for
-  void rebuild_linear_solver_if_needed();
-  VectorHandle y_nv_, yp_nv_, id_nv_;
-  MatrixHandle matrix_;
-  LinearSolverHandle solver_;
+  std::uint64_t layout_epoch_ = 0;  // of the layout the vectors and IDA memory were made for
+  std::unique_ptr<VectorHandle> y_nv_, yp_nv_, id_nv_;
+  LinearSolverSlot linear_;
   void* mem_ = nullptr;
+  bool events_changed_ = false;
+  std::vector<EventFunction> events_;
+  // IDA's counters restart with IDAReInit, new memory or a new linear solver: the totals of
+  // the earlier runs are kept here.
+  SolverStatistics banked_;
+  std::string callback_error_;  // what a throwing callback said, reported after IDA fails
   double t_ = 0;
   std::vector<double> y_, yp_;
 };

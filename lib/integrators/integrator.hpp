@@ -14,8 +14,11 @@ struct SolverStatistics {
   long nonlinear_iterations = 0;
   long nonlinear_failures = 0;
   long error_test_failures = 0;
+  long linear_iterations = 0;      // Krylov iterations (zero for direct solvers)
   double last_step = 0;
   std::string summary() const;
+  // Adds the counters (not last_step) of an earlier stretch of the run.
+  SolverStatistics& operator+=(const SolverStatistics& other);
 };
 
 // Integrates the mechanics DAE from a state to later physical times. The state is the

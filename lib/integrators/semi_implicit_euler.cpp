@@ -22,49 +22,48 @@ void check_kin(int code, const char* call, double t) {
 }  // namespace
 
 SemiImplicitEuler::SemiImplicitEuler(const MechanicsSystem& system, EulerOptions options)
-    : system_(system),
-      options_(options),
-      u_(system.size(), ctx_),
-      scale_(system.size(), ctx_),
-      matrix_(make_sparse_matrix(system.pattern(), ctx_)),
-      solver_(check_created(SUNLinSol_KLU(u_.v, matrix_.m, ctx_), "SUNLinSol_KLU")) {
+    : system_(system), options_(options), linear_(options.linear_solver, ctx_) {
   if (!(options.dt > 0)) throw SolverError("Euler time step dt must be positive");
-  pattern_version_ = system.pattern_version();
-  for (int c = 0; c < system.num_cells(); ++c) {
-    const auto& d = system.cell(c).dissipation;
-    dissipation_.emplace_back(d.viscosity(), d.friction());
-  }
-  std::fill(scale_.data(), scale_.data() + system.size(), 1.0);
-  kin_ = check_created(KINCreate(ctx_), "KINCreate");
-  check_kin(KINInit(kin_, kin_residual, u_.v), "KINInit", 0);
-  check_kin(KINSetUserData(kin_, this), "KINSetUserData", 0);
-  check_kin(KINSetLinearSolver(kin_, solver_.s, matrix_.m), "KINSetLinearSolver", 0);
-  check_kin(KINSetJacFn(kin_, kin_jacobian), "KINSetJacFn", 0);
-  check_kin(KINSetMaxSetupCalls(kin_, 1), "KINSetMaxSetupCalls", 0);  // exact Newton
-  check_kin(KINSetFuncNormTol(kin_, options.newton_tolerance), "KINSetFuncNormTol", 0);
-  check_kin(KINSetScaledStepTol(kin_, 1e-14), "KINSetScaledStepTol", 0);
-  check_kin(KINSetNumMaxIters(kin_, options.max_newton_iterations), "KINSetNumMaxIters", 0);
 }
 
 SemiImplicitEuler::~SemiImplicitEuler() {
   if (kin_) KINFree(&kin_);
 }
 
-// A changed sparsity pattern (adhesion contacts) needs a new matrix and KLU solver.
-void SemiImplicitEuler::rebuild_linear_solver_if_needed() {
-  if (pattern_version_ == system_.pattern_version()) return;
-  pattern_version_ = system_.pattern_version();
-  solver_ = LinearSolverHandle();
-  matrix_ = MatrixHandle(make_sparse_matrix(system_.pattern(), ctx_));
-  solver_ = LinearSolverHandle(check_created(SUNLinSol_KLU(u_.v, matrix_.m, ctx_), "SUNLinSol_KLU"));
-  check_kin(KINSetLinearSolver(kin_, solver_.s, matrix_.m), "KINSetLinearSolver", t_);
+void SemiImplicitEuler::attach_linear_solver() {
+  check_kin(KINSetLinearSolver(kin_, linear_.solver(), linear_.matrix()), "KINSetLinearSolver", t_);
   check_kin(KINSetJacFn(kin_, kin_jacobian), "KINSetJacFn", t_);
 }
 
 void SemiImplicitEuler::initialize(double t0, const std::vector<double>& y0) {
-  rebuild_linear_solver_if_needed();
+  check_state_size(system_.layout(), y0.size(), "SemiImplicitEuler::initialize: the initial state");
+  const int n = system_.size();
+  if (!u_ || layout_epoch_ != system_.layout_epoch()) {
+    // Other cells: vectors, KINSOL memory and the per-cell step data are made again.
+    if (kin_) KINFree(&kin_);
+    layout_epoch_ = system_.layout_epoch();
+    u_ = std::make_unique<VectorHandle>(n, ctx_);
+    scale_ = std::make_unique<VectorHandle>(n, ctx_);
+    std::fill(scale_->data(), scale_->data() + n, 1.0);
+    dissipation_.clear();
+    for (int c = 0; c < system_.num_cells(); ++c) {
+      const auto& d = system_.cell(c).dissipation;
+      dissipation_.emplace_back(d.viscosity(), d.friction());
+    }
+    linear_.update(system_, u_->v);
+    kin_ = check_created(KINCreate(ctx_), "KINCreate");
+    check_kin(KINInit(kin_, kin_residual, u_->v), "KINInit", t0);
+    check_kin(KINSetUserData(kin_, this), "KINSetUserData", t0);
+    attach_linear_solver();
+    check_kin(KINSetMaxSetupCalls(kin_, 1), "KINSetMaxSetupCalls", t0);  // exact Newton
+    check_kin(KINSetFuncNormTol(kin_, options_.newton_tolerance), "KINSetFuncNormTol", t0);
+    check_kin(KINSetScaledStepTol(kin_, 1e-14), "KINSetScaledStepTol", t0);
+    check_kin(KINSetNumMaxIters(kin_, options_.max_newton_iterations), "KINSetNumMaxIters", t0);
+  } else if (linear_.update(system_, u_->v)) {
+    attach_linear_solver();
+  }
   // Start from the consistent pressures of the configuration (the instantaneous flow).
-  const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_);
+  const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_, options_.linear_solver);
   y_ = flow.y;
   yp_ = flow.ydot;
   t_ = t0;
@@ -83,30 +82,34 @@ bool SemiImplicitEuler::advance_to(double t_out) {
 }
 
 void SemiImplicitEuler::step(double dt) {
-  rebuild_linear_solver_if_needed();  // the contact list may have changed the pattern
+  if (layout_epoch_ != system_.layout_epoch())
+    throw SolverError("SemiImplicitEuler: the system's cells changed since initialize; initialize with the new state");
+  if (linear_.update(system_, u_->v)) attach_linear_solver();  // the contact list changed the pattern
   t_next_ = t_ + dt;
   for (int c = 0; c < system_.num_cells(); ++c) {
     const auto& m = system_.cell(c);
     dissipation_[c].set_previous_state(*m.table, ConstMap(y_.data() + system_.first_dof(c), 3, m.num_vertices()), dt);
   }
   // Initial guess: the previous state advanced with the previous velocity.
-  for (int i = 0; i < system_.size(); ++i) u_.data()[i] = y_[i] + dt * yp_[i];
-  const int flag = KINSol(kin_, u_.v, KIN_LINESEARCH, scale_.v, scale_.v);
+  for (int i = 0; i < system_.size(); ++i) u_->data()[i] = y_[i] + dt * yp_[i];
+  const int flag = KINSol(kin_, u_->v, KIN_LINESEARCH, scale_->v, scale_->v);
   check_kin(flag, "KINSol", t_next_);
   // KINSOL's counters restart with every KINSol call: accumulate them per step.
-  long iters = 0, fevals = 0, jevals = 0;
-  KINGetNumNonlinSolvIters(kin_, &iters);
-  KINGetNumFuncEvals(kin_, &fevals);
-  KINGetNumJacEvals(kin_, &jevals);
+  long iters = 0, fevals = 0, jevals = 0, lin_iters = 0;
+  check_kin(KINGetNumNonlinSolvIters(kin_, &iters), "KINGetNumNonlinSolvIters", t_next_);
+  check_kin(KINGetNumFuncEvals(kin_, &fevals), "KINGetNumFuncEvals", t_next_);
+  check_kin(KINGetNumJacEvals(kin_, &jevals), "KINGetNumJacEvals", t_next_);
+  check_kin(KINGetNumLinIters(kin_, &lin_iters), "KINGetNumLinIters", t_next_);
   stats_.steps += 1;
   stats_.nonlinear_iterations += iters;
   stats_.residual_evaluations += fevals;
   stats_.jacobian_evaluations += jevals;
   stats_.linear_setups += jevals;  // exact Newton: one factorisation per Jacobian
+  stats_.linear_iterations += lin_iters;
   stats_.last_step = dt;
   for (int i = 0; i < system_.size(); ++i) {
-    yp_[i] = (u_.data()[i] - y_[i]) / dt;
-    y_[i] = u_.data()[i];
+    yp_[i] = (u_->data()[i] - y_[i]) / dt;
+    y_[i] = u_->data()[i];
   }
   for (int c = 0; c < system_.num_cells(); ++c)
     if (system_.pressure_dof(c) >= 0) yp_[system_.pressure_dof(c)] = 0.0;

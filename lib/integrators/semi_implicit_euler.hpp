@@ -1,6 +1,8 @@
 #pragma once
+#include <memory>
 #include <vector>
 
+#include "assembly/linear_solvers.hpp"
 #include "assembly/mechanics_system.hpp"
 #include "assembly/sundials_support.hpp"
 #include "integrators/integrator.hpp"
@@ -11,13 +13,16 @@ struct EulerOptions {
   double dt = 0.01;
   double newton_tolerance = 1e-10;  // max-norm of the step residual
   long max_newton_iterations = 50;
+  LinearSolverOptions linear_solver{};
 };
 
 // The paper's reference scheme (Eqs. 12-15): fixed dt; per step one nonlinear solve for
 // (X^{n+1}, P^{n+1}) of  d(Phi + E)/dX - P grad V = 0,  V(X) = V0(t^{n+1})  (position-level
-// volume constraint), with Phi the incremental dissipation of step n. KINSOL, exact Newton
-// (KINSetMaxSetupCalls 1: a fresh exact Jacobian every iteration), KLU. Output times that
-// are not multiples of dt end with one shorter step.
+// volume constraint), with Phi the incremental dissipation of step n (the system's step
+// form: the same energy and pair terms as IDA's residual). KINSOL, exact Newton
+// (KINSetMaxSetupCalls 1: a fresh exact Jacobian every iteration), with the linear solver of
+// the options. Output times that are not multiples of dt end with one shorter step. Like
+// IdaIntegrator, initialize() rebuilds everything sized by the layout when cells changed.
 class SemiImplicitEuler : public Integrator {
  public:
   SemiImplicitEuler(const MechanicsSystem& system, EulerOptions options);
@@ -38,17 +43,16 @@ class SemiImplicitEuler : public Integrator {
 
  private:
   void step(double dt);
+  void attach_linear_solver();
   static int kin_residual(N_Vector u, N_Vector G, void* self);
   static int kin_jacobian(N_Vector u, N_Vector G, SUNMatrix J, void* self, N_Vector, N_Vector);
 
   const MechanicsSystem& system_;
   EulerOptions options_;
   SundialsContext ctx_;
-  int pattern_version_ = -1;  // of the system pattern the matrix and solver were built for
-  void rebuild_linear_solver_if_needed();
-  VectorHandle u_, scale_;
-  MatrixHandle matrix_;
-  LinearSolverHandle solver_;
+  std::uint64_t layout_epoch_ = 0;
+  std::unique_ptr<VectorHandle> u_, scale_;
+  LinearSolverSlot linear_;
   void* kin_ = nullptr;
   std::vector<IncrementalDissipation> dissipation_;  // one per cell, holds step-n geometry
   double t_ = 0, t_next_ = 0;

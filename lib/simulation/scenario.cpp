@@ -96,6 +96,17 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
     if (!(s.euler.dt > 0)) in.fail("dt", "must be positive");
     s.euler.newton_tolerance = in.get<double>("newton_tolerance", 1e-10);
     if (!(s.euler.newton_tolerance > 0)) in.fail("newton_tolerance", "must be positive");
+    LinearSolverOptions& ls = s.ida.linear_solver;
+    try {
+      ls.kind = parse_linear_solver(in.get<std::string>("linear_solver", "auto"));
+    } catch (const std::invalid_argument& e) {
+      in.fail("linear_solver", e.what());
+    }
+    ls.krylov_dimension = in.get<int>("krylov_dimension", ls.krylov_dimension);
+    if (ls.krylov_dimension < 1 || ls.krylov_dimension > 500) in.fail("krylov_dimension", "must be in [1, 500]");
+    s.ida.delta_cj_lsetup = in.get<double>("jacobian_cj_change", s.ida.delta_cj_lsetup);
+    if (!(s.ida.delta_cj_lsetup > 0 && s.ida.delta_cj_lsetup < 1)) in.fail("jacobian_cj_change", "must be in (0, 1)");
+    s.euler.linear_solver = ls;
     in.finish();
   }
   if (cfg.has("reparametrisation")) {

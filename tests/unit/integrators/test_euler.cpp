@@ -40,7 +40,7 @@ double max_position_difference(const std::vector<double>& a, const std::vector<d
 }
 
 std::vector<double> ida_solution(const Problem& pr, double T, double rtol) {
-  IdaIntegrator ida(*pr.system, IdaOptions{rtol, rtol * 1e-2});
+  IdaIntegrator ida(*pr.system, IdaOptions{.relative_tolerance = rtol, .absolute_tolerance = rtol * 1e-2});
   ida.initialize(0.0, pr.y0);
   ida.advance_to(T);
   return ida.state();
@@ -50,7 +50,7 @@ std::vector<double> ida_solution(const Problem& pr, double T, double rtol) {
 
 TEST(SemiImplicitEuler, StepJacobianEqualsFiniteDifferencesOfTheStepResidual) {
   const Problem pr = spheroid(1);
-  SemiImplicitEuler euler(*pr.system, EulerOptions{0.05});
+  SemiImplicitEuler euler(*pr.system, EulerOptions{.dt = 0.05});
   euler.initialize(0.0, pr.y0);
   euler.advance_to(0.05);  // sets the step-n data of the next step
   const int n = pr.system->size();
@@ -84,7 +84,7 @@ TEST(SemiImplicitEuler, ConvergesAtFirstOrderToTheIdaSolutionAndIdaConvergesWith
   std::vector<double> dts = {0.1, 0.05, 0.025, 0.0125}, errors;
   double previous_energy = 1e300;
   for (double dt : dts) {
-    SemiImplicitEuler euler(*pr.system, EulerOptions{dt});
+    SemiImplicitEuler euler(*pr.system, EulerOptions{.dt = dt});
     euler.initialize(0.0, pr.y0);
     for (double t = dt; t <= T + 1e-12; t += dt) {
       euler.advance_to(t);

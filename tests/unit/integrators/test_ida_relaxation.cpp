@@ -59,7 +59,7 @@ TEST(IdaRelaxation, ProlateSpheroidRelaxesToTheLaplaceSphereAlongAGradientFlow) 
   const MechanicsSystem& sys = *r.system;
   const double V0 = r.cell.model.pressure.target_volume;
   const double R = std::cbrt(3 * V0 / (4 * 3.14159265358979323846));
-  IdaIntegrator ida(sys, IdaOptions{1e-7, 1e-9});
+  IdaIntegrator ida(sys, IdaOptions{.relative_tolerance = 1e-7, .absolute_tolerance = 1e-9});
   ida.initialize(0.0, r.y0);
   double previous_energy = sys.energy(0, ida.state().data());
   double worst_rate_mismatch = 0, worst_volume_drift = 0, first_dissipation = 0;

@@ -1,0 +1,137 @@
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include <exception>
+
+#include "assembly/umfpack_linear_solver.hpp"
+
+namespace activesurf {
+namespace {
+
+// GMRES on the global matrix, right preconditioned by the block-diagonal of the cells: each
+// cell's block (its rows and columns: positions and pressure) is read from the matrix at
+// every setup and factorised on its own. With one cell, or cells out of contact, that is the
+// exact inverse and GMRES stops after one iteration; adhesion couplings are left to GMRES.
+struct BlockKrylovContent {
+  std::shared_ptr<const BlockPattern> blocks;
+  std::vector<std::vector<double>> values;  // each cell's block
+  std::vector<std::unique_ptr<SparseLU>> lu;
+  SUNLinearSolver gmres = nullptr;
+  SUNMatrix A = nullptr;  // the matrix of the current solve
+  bool factored = false;
+  sunindextype last_flag = 0;
+};
+
+BlockKrylovContent* content(SUNLinearSolver S) { return static_cast<BlockKrylovContent*>(S->content); }
+
+SUNLinearSolver_Type matrix_iterative_type(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_ITERATIVE; }
+SUNLinearSolver_ID custom_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+
+int block_initialize(SUNLinearSolver S) { return SUNLinSolInitialize(content(S)->gmres); }
+
+int matrix_times(void* data, N_Vector v, N_Vector z) {
+  auto* c = static_cast<BlockKrylovContent*>(data);
+  return SUNMatMatvec(c->A, v, z) == 0 ? 0 : -1;
+}
+
+int block_solve_preconditioner(void* data, N_Vector r, N_Vector z, realtype, int) {
+  auto* c = static_cast<BlockKrylovContent*>(data);
+  const Layout& layout = c->blocks->layout();
+  const double* rr = N_VGetArrayPointer(r);
+  double* zz = N_VGetArrayPointer(z);
+  try {
+    for (int cell = 0; cell < c->blocks->num_cells(); ++cell)
+      c->lu[cell]->solve(rr + layout.offsets[cell], zz + layout.offsets[cell]);
+  } catch (const std::exception&) {
+    return -1;
+  }
+  return 0;
+}
+
+int block_setup(SUNLinearSolver S, SUNMatrix A) {
+  BlockKrylovContent* c = content(S);
+  c->factored = false;
+  try {
+    const BlockPattern& b = *c->blocks;
+    if (SUNSparseMatrix_Rows(A) != b.global().size) return c->last_flag = SUNLS_ILL_INPUT;
+    for (int cell = 0; cell < b.num_cells(); ++cell) {
+      if (!c->lu[cell]) {
+        const CellPattern& p = b.cell(cell);
+        DofGroups g;
+        for (int a = 0; a < p.num_vertices(); ++a) g.vertex_first_dof.push_back(3 * a);
+        if (p.has_pressure()) g.last.push_back(3 * p.num_vertices());
+        c->values[cell].resize(p.nnz());
+        c->lu[cell] = std::make_unique<SparseLU>(p.pattern(), nested_dissection_ordering(p.pattern(), g));
+      }
+      b.gather_cell(SUNSparseMatrix_Data(A), cell, c->values[cell].data());
+      if (c->lu[cell]->factor(c->values[cell].data()) != 0) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;
+    }
+    c->factored = true;
+    return c->last_flag = SUNLS_SUCCESS;
+  } catch (const std::exception&) {
+    return c->last_flag = SUNLS_PACKAGE_FAIL_UNREC;
+  }
+}
+
+int block_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {
+  BlockKrylovContent* c = content(S);
+  if (!c->factored) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;  // swapped in mid-run: see umfpack_solve
+  c->A = A;
+  const int status = SUNLinSolSolve(c->gmres, A, x, b, tol);
+  c->last_flag = SUNLinSolLastFlag(c->gmres);
+  return status;
+}
+
+int block_scaling(SUNLinearSolver S, N_Vector s1, N_Vector s2) { return SUNLinSolSetScalingVectors(content(S)->gmres, s1, s2); }
+int block_zero_guess(SUNLinearSolver S, booleantype onoff) { return SUNLinSolSetZeroGuess(content(S)->gmres, onoff); }
+int block_iterations(SUNLinearSolver S) { return SUNLinSolNumIters(content(S)->gmres); }
+realtype block_residual_norm(SUNLinearSolver S) { return SUNLinSolResNorm(content(S)->gmres); }
+N_Vector block_residual(SUNLinearSolver S) { return SUNLinSolResid(content(S)->gmres); }
+sunindextype block_last_flag(SUNLinearSolver S) { return content(S)->last_flag; }
+
+int block_free(SUNLinearSolver S) {
+  if (!S) return SUNLS_SUCCESS;
+  if (BlockKrylovContent* c = content(S)) {
+    if (c->gmres) SUNLinSolFree(c->gmres);
+    delete c;
+  }
+  S->content = nullptr;
+  SUNLinSolFreeEmpty(S);
+  return SUNLS_SUCCESS;
+}
+
+}  // namespace
+
+SUNLinearSolver make_block_krylov_solver(std::shared_ptr<const BlockPattern> blocks, N_Vector y_template,
+                                         int krylov_dimension, int restarts, SUNContext ctx) {
+  auto c = std::make_unique<BlockKrylovContent>();
+  const int cells = blocks->num_cells();
+  c->blocks = std::move(blocks);
+  c->values.resize(cells);
+  c->lu.resize(cells);
+  c->gmres = check_created(SUNLinSol_SPGMR(y_template, SUN_PREC_RIGHT, krylov_dimension, ctx), "SUNLinSol_SPGMR");
+  check_sundials(SUNLinSol_SPGMRSetMaxRestarts(c->gmres, restarts), "SUNLinSol_SPGMRSetMaxRestarts");
+  check_sundials(SUNLinSolSetATimes(c->gmres, c.get(), matrix_times), "SUNLinSolSetATimes");
+  check_sundials(SUNLinSolSetPreconditioner(c->gmres, c.get(), nullptr, block_solve_preconditioner),
+                 "SUNLinSolSetPreconditioner");
+  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+  if (!S) {
+    SUNLinSolFree(c->gmres);
+    throw SolverError("SUNLinSolNewEmpty returned NULL (out of memory)");
+  }
+  S->ops->gettype = matrix_iterative_type;
+  S->ops->getid = custom_id;
+  S->ops->initialize = block_initialize;
+  S->ops->setup = block_setup;
+  S->ops->solve = block_solve;
+  S->ops->setscalingvectors = block_scaling;
+  S->ops->setzeroguess = block_zero_guess;
+  S->ops->numiters = block_iterations;
+  S->ops->resnorm = block_residual_norm;
+  S->ops->resid = block_residual;
+  S->ops->lastflag = block_last_flag;
+  S->ops->free = block_free;
+  S->content = c.release();
+  return S;
+}
+
+}  // namespace activesurf

@@ -1,0 +1,62 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "assembly/mechanics_system.hpp"
+#include "assembly/sundials_support.hpp"
+
+namespace activesurf {
+
+// The linear solvers behind one factory (YAML integrator.linear_solver, docs/yaml-reference.md),
+// every one a SUNLinearSolver for the system's CSR Jacobian, so IDA and KINSOL attach any:
+//   klu      SUNDIALS' KLU (sparse LU without dense kernels): best on small systems;
+//   umfpack  UMFPACK (multifrontal LU with BLAS), METIS nested-dissection ordering of the
+//            vertex graph: the direct solver for fine meshes (sparse_lu.hpp);
+//   krylov   GMRES (SUNDIALS SPGMR, right preconditioned) whose preconditioner is each cell's
+//            own diagonal block (positions and pressure, adhesion within the cell included)
+//            factorised with UMFPACK: exact for isolated cells (one iteration), the
+//            cell-cell adhesion coupling left to the iteration. Matrix-based, so IDA keeps its
+//            Jacobian reuse and c_j correction exactly as with the direct solvers;
+//   auto     klu below `auto_threshold` unknowns, umfpack above (measured, docs/performance.md).
+enum class LinearSolverKind { automatic, klu, umfpack, krylov };
+
+struct LinearSolverOptions {
+  LinearSolverKind kind = LinearSolverKind::automatic;
+  int auto_threshold = 3000;  // unknowns: where UMFPACK overtakes KLU
+  int krylov_dimension = 20;  // GMRES restart length
+  int krylov_restarts = 5;
+};
+
+// "auto", "klu", "umfpack" or "krylov"; throws std::invalid_argument naming the choices.
+LinearSolverKind parse_linear_solver(const std::string& name);
+std::string linear_solver_name(LinearSolverKind kind);
+// The kind `automatic` resolves to for a system of this size.
+LinearSolverKind resolve_linear_solver(const LinearSolverOptions& options, int unknowns);
+
+// A new SUNLinearSolver of the resolved kind for matrices of the structure `blocks` (the
+// system's current block pattern, kept alive by the solver).
+SUNLinearSolver make_linear_solver(const LinearSolverOptions& options, std::shared_ptr<const BlockPattern> blocks,
+                                   N_Vector y_template, SUNMatrix A, SUNContext ctx);
+
+// The CSR matrix and linear solver an integrator owns for the system's current pattern:
+// update() recreates both whenever the pattern (cells or contacts) changed since the last
+// call, and says so, so the integrator re-attaches them.
+class LinearSolverSlot {
+ public:
+  LinearSolverSlot(LinearSolverOptions options, SUNContext ctx) : options_(options), ctx_(ctx) {}
+  bool update(const MechanicsSystem& system, N_Vector y_template);
+  SUNMatrix matrix() const { return matrix_.m; }
+  SUNLinearSolver solver() const { return solver_.s; }
+  LinearSolverKind kind() const { return kind_; }
+
+ private:
+  LinearSolverOptions options_;
+  SUNContext ctx_;
+  int pattern_version_ = -1;
+  std::shared_ptr<const BlockPattern> blocks_;
+  LinearSolverKind kind_ = LinearSolverKind::automatic;
+  MatrixHandle matrix_;
+  LinearSolverHandle solver_;
+};
+
+}  // namespace activesurf

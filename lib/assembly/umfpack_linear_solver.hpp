@@ -1,0 +1,21 @@
+#pragma once
+#include <memory>
+
+#include "assembly/block_pattern.hpp"
+#include "assembly/sparse_lu.hpp"
+#include "assembly/sundials_support.hpp"
+
+namespace activesurf {
+
+// The dof groups of a block pattern (every cell's vertices, pressures last) for ordering.
+DofGroups dof_groups(const BlockPattern& blocks);
+
+// A direct SUNLinearSolver (SUNLINEARSOLVER_DIRECT) on the global CSR matrix: SparseLU with
+// the nested-dissection ordering, analysed on the first setup and reused after.
+SUNLinearSolver make_umfpack_solver(std::shared_ptr<const BlockPattern> blocks, SUNContext ctx);
+
+// GMRES preconditioned by every cell's own block (SUNLINEARSOLVER_MATRIX_ITERATIVE).
+SUNLinearSolver make_block_krylov_solver(std::shared_ptr<const BlockPattern> blocks, N_Vector y_template,
+                                         int krylov_dimension, int restarts, SUNContext ctx);
+
+}  // namespace activesurf

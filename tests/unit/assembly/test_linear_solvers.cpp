@@ -1,0 +1,90 @@
+// The linear solvers behind the factory: each solves the Jacobian system of an adhering
+// doublet; the cell-block preconditioned Krylov solver is exact for isolated cells (one
+// iteration) and needs few iterations for the adhesion coupling.
+#include <gtest/gtest.h>
+
+#include "assembly/flow_solve.hpp"
+#include "assembly/linear_solvers.hpp"
+#include "support/test_systems.hpp"
+
+using namespace activesurf;
+using activesurf::testing::make_test_system;
+
+namespace {
+
+struct Solve {
+  double relative_residual;
+  int iterations;
+};
+
+// Solves J x = b for IDA's Jacobian (alpha = 1, beta = c_j) with the given solver kind.
+Solve solve_jacobian_system(const activesurf::testing::TestSystem& t, LinearSolverKind kind, double tol) {
+  const MechanicsSystem& sys = *t.system;
+  SundialsContext ctx;
+  VectorHandle x(sys.size(), ctx), b(sys.size(), ctx), r(sys.size(), ctx);
+  LinearSolverOptions options;
+  options.kind = kind;
+  LinearSolverSlot slot(options, ctx);
+  slot.update(sys, x.v);
+  EXPECT_EQ(slot.kind(), kind);
+  sys.matrix(0.0, t.y.data(), t.yp.data(), 1.0, 4.0, SUNSparseMatrix_Data(slot.matrix()));
+  for (int i = 0; i < sys.size(); ++i) b.data()[i] = std::sin(0.3 * i + 0.1);
+  N_VConst(0.0, x.v);
+  EXPECT_EQ(SUNLinSolInitialize(slot.solver()), 0);
+  EXPECT_EQ(SUNLinSolSetup(slot.solver(), slot.matrix()), 0);
+  EXPECT_EQ(SUNLinSolSolve(slot.solver(), slot.matrix(), x.v, b.v, tol), 0);
+  SUNMatMatvec(slot.matrix(), x.v, r.v);
+  N_VLinearSum(1.0, r.v, -1.0, b.v, r.v);
+  const int iterations = SUNLinSolGetType(slot.solver()) == SUNLINEARSOLVER_DIRECT ? 0 : SUNLinSolNumIters(slot.solver());
+  return {std::sqrt(N_VDotProd(r.v, r.v) / N_VDotProd(b.v, b.v)), iterations};
+}
+
+}  // namespace
+
+TEST(LinearSolvers, EverySolverSolvesTheJacobianSystemOfAnAdheringDoublet) {
+  const auto t = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2.25, 0, 0)}, 1, true);
+  ASSERT_FALSE(t.system->contacts().empty());
+  ASSERT_FALSE(t.system->block_pattern()->couplings().empty());
+  for (auto kind : {LinearSolverKind::klu, LinearSolverKind::umfpack}) {
+    const Solve s = solve_jacobian_system(t, kind, 0.0);
+    EXPECT_LT(s.relative_residual, 1e-12) << linear_solver_name(kind);
+  }
+  // GMRES stops at a 2-norm residual below tol (no scaling vectors set here).
+  const double tol = 1e-10 * std::sqrt(static_cast<double>(t.system->size()));
+  const Solve k = solve_jacobian_system(t, LinearSolverKind::krylov, tol);
+  EXPECT_LT(k.relative_residual, 1e-9);
+  std::printf("krylov: %d iterations with adhesion coupling (relative residual %.1e)\n", k.iterations, k.relative_residual);
+  EXPECT_GE(k.iterations, 2);  // the coupling is not in the preconditioner ...
+  EXPECT_LE(k.iterations, 20);  // ... but the cell blocks capture most of the matrix
+}
+
+TEST(LinearSolvers, CellBlockPreconditionerIsExactForIsolatedCells) {
+  const auto t = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(4, 0, 0), Eigen::Vector3d(0, 4, 0)}, 1, true);
+  ASSERT_TRUE(t.system->contacts().empty());
+  const Solve k = solve_jacobian_system(t, LinearSolverKind::krylov, 1e-10);
+  EXPECT_EQ(k.iterations, 1);
+  EXPECT_LT(k.relative_residual, 1e-12);
+}
+
+TEST(LinearSolvers, InstantaneousFlowIsTheSameWithEverySolver) {
+  const auto t = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2.25, 0, 0)}, 1, true);
+  SundialsContext ctx;
+  std::vector<std::vector<double>> flows;
+  for (auto kind : {LinearSolverKind::klu, LinearSolverKind::umfpack, LinearSolverKind::krylov}) {
+    LinearSolverOptions o;
+    o.kind = kind;
+    flows.push_back(solve_instantaneous_flow(*t.system, 0.0, t.y, ctx, o).ydot);
+  }
+  double scale = 0;
+  for (double v : flows[0]) scale = std::max(scale, std::abs(v));
+  for (std::size_t k = 1; k < flows.size(); ++k)
+    for (std::size_t i = 0; i < flows[0].size(); ++i) EXPECT_NEAR(flows[k][i], flows[0][i], 1e-9 * scale);
+}
+
+TEST(LinearSolvers, NamesParseAndAutoPicksBySize) {
+  EXPECT_EQ(parse_linear_solver("umfpack"), LinearSolverKind::umfpack);
+  EXPECT_THROW(parse_linear_solver("lu"), std::invalid_argument);
+  LinearSolverOptions o;
+  EXPECT_EQ(resolve_linear_solver(o, o.auto_threshold - 1), LinearSolverKind::klu);
+  EXPECT_EQ(resolve_linear_solver(o, o.auto_threshold), LinearSolverKind::umfpack);
+}

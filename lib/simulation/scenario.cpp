@@ -1,5 +1,7 @@
 #include "simulation/scenario.hpp"
 
+#include "geometry/surface_integrals.hpp"
+
 
 namespace activesurf {
 namespace {
@@ -166,29 +168,27 @@ std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisT
 }
 
 BuiltSystem build_system(const Scenario& s) {
-  std::vector<CellModel> models;
   BuiltSystem out;
+  std::optional<AdhesionModel> adhesion;
+  if (s.adhesion_depth > 0)
+    adhesion = AdhesionModel{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)),
+                             subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions),
+                             s.adhesion_skin};
+  out.system = std::make_unique<MechanicsSystem>(std::move(adhesion));
   for (const auto& spec : s.cells) {
     // An ellipsoid is the affine image of the unit sphere; the limit surface follows the
     // control points exactly under affine maps.
     SphereCell cell = make_sphere_cell(spec.level, 1.0, Eigen::Vector3d::Zero(), spec.parameters);
-    out.material.push_back(cell.positions);
+    const Eigen::Matrix3Xd material = cell.positions;
     cell.positions = (spec.semi_axes.asDiagonal() * cell.positions).colwise() + spec.center;
-    std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());
-    if (cell.model.pressure.constrained) {
-      y.push_back(0.0);
-      cell.model.pressure.target_volume = MechanicsSystem({cell.model}).volume(0, y.data());
-    }
-    out.y0.insert(out.y0.end(), y.begin(), y.end());
-    models.push_back(std::move(cell.model));
+    if (cell.model.pressure.constrained)
+      cell.model.pressure.target_volume = measure_surface(*cell.model.table, cell.positions).volume;
+    out.y0.insert(out.y0.end(), cell.positions.data(), cell.positions.data() + cell.positions.size());
+    if (cell.model.pressure.constrained) out.y0.push_back(0.0);
+    const CellId id = out.system->add_cell(std::move(cell.model));
+    out.specs[id] = spec;
+    out.material[id] = material;
   }
-  std::optional<AdhesionModel> adhesion;
-  if (s.adhesion_depth > 0) {
-    adhesion = AdhesionModel{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)),
-                             subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions),
-                             s.adhesion_skin};
-  }
-  out.system = std::make_unique<MechanicsSystem>(std::move(models), std::move(adhesion));
   out.system->update_contacts(out.y0.data(), true);
   return out;
 }

@@ -1,4 +1,5 @@
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,13 +41,15 @@ struct Scenario {
 // Reads and validates a scenario; throws ConfigError with a one-line message naming the key.
 Scenario read_scenario(const std::string& file, const std::vector<std::string>& overrides = {});
 
-// The cells of a scenario as a mechanics system and its initial state (pressures 0).
+// The cells of a scenario as a mechanics system and its initial state (pressures 0). Per-cell
+// data is keyed by the cell's id in the system (the scenario's cells get ids 0, 1, ... in order).
 struct BuiltSystem {
   std::unique_ptr<MechanicsSystem> system;
   std::vector<double> y0;
-  // Per cell: the material coordinates carried by the control points (the points of the
-  // initial unit sphere), used to re-sample a tension pattern after reparametrisation.
-  std::vector<Eigen::Matrix3Xd> material;
+  // What each cell was made from, and the material coordinates carried by its control points
+  // (the points of the initial unit sphere), to re-sample a tension pattern after reparametrisation.
+  std::map<CellId, CellSpec> specs;
+  std::map<CellId, Eigen::Matrix3Xd> material;
 };
 
 // Tension at every quadrature point of cell c from its pattern and material coordinates.

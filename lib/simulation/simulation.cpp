@@ -19,22 +19,8 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), buil
     integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
   else
     integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
-  // Event functions, falling through zero: threshold - max_e I_e of each cell (the worst
-  // triangle became too distorted), and the contact-list margin (IDA root finding locates
-  // the times).
+  set_event_functions();
   const MechanicsSystem& sys = *built_.system;
-  std::vector<Integrator::EventFunction> g;
-  if (scenario_.reparametrisation_threshold > 0)
-    for (int c = 0; c < sys.num_cells(); ++c)
-      g.push_back([this, c](const double* y) {
-        const MechanicsSystem& s = *built_.system;
-        const Eigen::Map<const Eigen::Matrix3Xd> X(y + s.first_dof(c), 3, s.cell(c).num_vertices());
-        return scenario_.reparametrisation_threshold - mesh_quality(*s.cell(c).mesh, X).max_I;
-      });
-  if (scenario_.adhesion_depth > 0)
-    g.push_back([this](const double* y) { return built_.system->contact_margin(y); });
-  integrator_->set_event_functions(std::move(g));
-  for (int c = 0; c < sys.num_cells(); ++c) tessellators_.emplace_back(*sys.cell(c).mesh);
   // The interaction double sum resolves the potential only if its points lie closer than l
   // (docs/user-guide.md): estimate their spacing as sqrt(area / points).
   if (scenario_.adhesion_depth > 0)
@@ -46,12 +32,34 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), buil
       if (spacing > scenario_.adhesion_width) {
         char buf[400];
         std::snprintf(buf, sizeof buf,
-                      "cell %d: its interaction points lie ~%.3g apart, more than the potential width l = %.3g; "
+                      "cell %ld: its interaction points lie ~%.3g apart, more than the potential width l = %.3g; "
                       "the contact may wrinkle and intersect (refine the mesh or raise adhesion.quadrature_subdivisions)",
-                      c, spacing, scenario_.adhesion_width);
+                      static_cast<long>(sys.cell_id(c)), spacing, scenario_.adhesion_width);
         warnings_.push_back(buf);
       }
     }
+}
+
+double Simulation::worst_mesh_quality(const double* y) const {
+  const MechanicsSystem& s = *built_.system;
+  double worst = 0;
+  for (int c = 0; c < s.num_cells(); ++c) {
+    const Eigen::Map<const Eigen::Matrix3Xd> X(y + s.first_dof(c), 3, s.cell(c).num_vertices());
+    worst = std::max(worst, mesh_quality(*s.cell(c).mesh, X).max_I);
+  }
+  return worst;
+}
+
+// Event functions, falling through zero: threshold - the worst I_e over all cells (a triangle
+// became too distorted), and the contact-list margin; IDA root finding locates the times.
+// Both read the current cells of the system, whatever they are.
+void Simulation::set_event_functions() {
+  std::vector<Integrator::EventFunction> g;
+  if (scenario_.reparametrisation_threshold > 0)
+    g.push_back([this](const double* y) { return scenario_.reparametrisation_threshold - worst_mesh_quality(y); });
+  if (scenario_.adhesion_depth > 0)
+    g.push_back([this](const double* y) { return built_.system->contact_margin(y); });
+  integrator_->set_event_functions(std::move(g));
 }
 
 void Simulation::restart_from(const std::string& h5_path, int frame) {
@@ -98,18 +106,16 @@ std::string Simulation::maybe_reparametrise(double t) {
   if (threshold <= 0 && period <= 0) return "";
   MechanicsSystem& sys = *built_.system;
   std::vector<double> y = integrator_->state();
-  bool due = period > 0 && t - last_reparametrisation_ >= period - 1e-12;
-  for (int c = 0; c < sys.num_cells() && !due; ++c) {
-    const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices());
-    // At a located event max I_e equals the threshold to IDA's root tolerance.
-    due = threshold > 0 && mesh_quality(*sys.cell(c).mesh, X).max_I > threshold * (1 - 1e-6);
-  }
+  // At a located event the worst I_e equals the threshold to IDA's root tolerance.
+  const bool due = (period > 0 && t - last_reparametrisation_ >= period - 1e-12) ||
+                   (threshold > 0 && worst_mesh_quality(y.data()) > threshold * (1 - 1e-6));
   if (!due) return "";
   std::string log = "reparametrisation at t = " + std::to_string(t) + ":";
   for (int c = 0; c < sys.num_cells(); ++c) {
     const CellModel& m = sys.cell(c);
+    const CellId id = sys.cell_id(c);
     Eigen::Map<Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
-    Eigen::Matrix3Xd moved = X, material = built_.material[c];
+    Eigen::Matrix3Xd moved = X, material = built_.material.at(id);
     const auto before = measure_surface(*m.table, moved);
     const ReparametrisationReport r = reparametrise(*m.mesh, *m.table, moved, scenario_.reparametrisation, &material);
     const auto after = measure_surface(*m.table, moved);
@@ -117,14 +123,15 @@ std::string Simulation::maybe_reparametrise(double t) {
     // A reparametrisation must not change the shape: refuse one that visibly does.
     const bool accepted = std::abs(dV) <= 1e-3 && std::abs(dA) <= 1e-3 && r.energy_after < r.energy_before;
     char buf[320];
-    std::snprintf(buf, sizeof buf, " cell %d max I %.2f -> %.2f in %d steps (volume %+.1e, area %+.1e)%s", c,
+    std::snprintf(buf, sizeof buf, " cell %ld max I %.2f -> %.2f in %d steps (volume %+.1e, area %+.1e)%s",
+                  static_cast<long>(id),
                   r.max_I_before, r.max_I_after, r.iterations, dV, dA,
                   accepted ? "" : " REJECTED: shape changed by more than 1e-3, mesh kept");
     log += buf;
     if (!accepted) continue;
     X = moved;
-    built_.material[c] = material;
-    sys.set_tension(c, pattern_tension_at_points(scenario_.cells[c], *m.table, built_.material[c]));
+    built_.material[id] = material;
+    sys.set_tension(c, pattern_tension_at_points(built_.specs.at(id), *m.table, material));
   }
   // The state changed without changing size: restart IDA (IDAReInit + IDACalcIC).
   integrator_->initialize(t, y);
@@ -139,11 +146,11 @@ void Simulation::handle_events(double t) {
   if (const std::string log = maybe_reparametrise(t); !log.empty()) events_.push_back(log);
 }
 
-std::string Simulation::intersections(const std::vector<double>& y) const {
+std::string Simulation::intersections(const std::vector<double>& y) {
   const MechanicsSystem& sys = *built_.system;
   std::vector<Tessellation> surfaces;
   for (int c = 0; c < sys.num_cells(); ++c)
-    surfaces.push_back(tessellators_[c].tessellate(
+    surfaces.push_back(tessellators_.try_emplace(sys.cell_id(c), *sys.cell(c).mesh).first->second.tessellate(
         Eigen::Map<const Eigen::Matrix3Xd>(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices())));
   // Tessellation triangle t lies in control element t / 4; name each element pair once.
   std::set<std::array<int, 4>> pairs;
@@ -153,8 +160,9 @@ std::string Simulation::intersections(const std::vector<double>& y) const {
   int shown = 0;
   for (const auto& [ca, ea, cb, eb] : pairs) {
     if (++shown > 3) return out + ", ...";
-    out += (out.empty() ? "" : ", ") + std::string("cell ") + std::to_string(ca) + " element " + std::to_string(ea) +
-           " with " + (ca == cb ? "itself" : "cell " + std::to_string(cb)) + " element " + std::to_string(eb);
+    out += (out.empty() ? "" : ", ") + std::string("cell ") + std::to_string(sys.cell_id(ca)) + " element " +
+           std::to_string(ea) + " with " + (ca == cb ? "itself" : "cell " + std::to_string(sys.cell_id(cb))) +
+           " element " + std::to_string(eb);
   }
   return out;
 }

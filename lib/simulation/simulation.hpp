@@ -1,5 +1,6 @@
 #pragma once
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -49,7 +50,11 @@ class Simulation {
   // After an integrator event: refresh the contact list, reparametrise if due.
   void handle_events(double t);
   // "" when the limit surfaces do not intersect, else a description of the first crossings.
-  std::string intersections(const std::vector<double>& y) const;
+  std::string intersections(const std::vector<double>& y);
+  // The integrator's event functions for the current cells (layout independent).
+  void set_event_functions();
+  // Largest I_e (paper Eq. 29) over every cell's control triangles.
+  double worst_mesh_quality(const double* y) const;
 
   Scenario scenario_;
   BuiltSystem built_;
@@ -57,7 +62,7 @@ class Simulation {
   double t0_ = 0;
   double last_reparametrisation_ = 0;
   std::vector<std::string> events_, warnings_;
-  std::vector<LimitTessellator> tessellators_;
+  std::map<CellId, LimitTessellator> tessellators_;  // per cell id (meshes fixed for a cell's life)
 };
 
 }  // namespace activesurf

@@ -9,6 +9,21 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Optimise for the CPU that builds (and runs) the code: the fixed-size assembly kernels and
+# Eigen's products vectorise with its full instruction set (AVX-512 here: Jacobian assembly
+# 1.9x faster, docs/performance.md). The feature set's hash goes into the command line so
+# ccache never reuses objects built for another CPU. ACTIVESURF_NATIVE=OFF for portable binaries.
+option(ACTIVESURF_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+if(ACTIVESURF_NATIVE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
+                  OUTPUT_VARIABLE native_flags ERROR_QUIET RESULT_VARIABLE native_status)
+  if(native_status EQUAL 0)
+    string(MD5 native_hash "${native_flags}")
+    add_compile_options(-march=native)
+    add_compile_definitions(ACTIVESURF_TARGET_CPU="${native_hash}")
+  endif()
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -47,6 +62,11 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # Warnings on for our own targets only (not for third-party headers).
 add_library(activesurf_warnings INTERFACE)
 target_compile_options(activesurf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# GCC 12 flags its own AVX-512 intrinsics (the self-initialised _mm512_undefined_pd behind
+# Eigen's reductions) as maybe-uninitialised: GCC bug 105593, fixed in GCC 13.
+if(ACTIVESURF_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(activesurf_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 add_subdirectory(lib)
 add_subdirectory(drivers)

@@ -5,6 +5,7 @@ add_library(activesurf_assembly
   block_pattern.cpp
   cell_operator.cpp
   sparse_lu.cpp
+  suitesparse_memory.cpp
   umfpack_linear_solver.cpp
   block_krylov_solver.cpp
   linear_solvers.cpp

@@ -297,7 +297,7 @@ std::vector<double> MechanicsSystem::adhesion_energy_shares(const double* y) con
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const ElementPair& p = pairs_[k];
     const double e = adhesion_->term.pair_energy(w.elements[p.cell_i][w.pair_slots[k].first],
-                                                 w.elements[p.cell_j][w.pair_slots[k].second]);
+                                                 w.elements[p.cell_j][w.pair_slots[k].second], w.pair);
     share[p.cell_i] += 0.5 * e;
     share[p.cell_j] += 0.5 * e;
   }

@@ -1,5 +1,7 @@
 #include "assembly/sparse_lu.hpp"
 
+#include "assembly/suitesparse_memory.hpp"
+
 #include <metis.h>
 #include <suitesparse/umfpack.h>
 
@@ -57,6 +59,7 @@ std::vector<std::int64_t> nested_dissection_ordering(const SparsePattern& p, con
 SparseLU::SparseLU(const SparsePattern& pattern, std::vector<std::int64_t> ordering)
     : pattern_(pattern), ordering_(std::move(ordering)), size_(pattern.size), control_(UMFPACK_CONTROL) {
   if (static_cast<int>(ordering_.size()) != size_) throw std::invalid_argument("SparseLU: the ordering has the wrong size");
+  if (!reuse_suitesparse_memory()) throw std::logic_error("SparseLU: SuiteSparse's allocator is not installed");
   umfpack_dl_defaults(control_.data());
   control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
   control_[UMFPACK_ORDERING] = UMFPACK_ORDERING_GIVEN;
@@ -79,6 +82,10 @@ int SparseLU::factor(const double* values) {
                                         control_.data(), info);
   flops_ = info[UMFPACK_FLOPS];
   values_ = values;
+  // The next factorisation (same pattern) starts with this one's peak memory, so UMFPACK
+  // neither grows its block (reallocating and copying) nor compacts it on the way.
+  const double peak = info[UMFPACK_VARIABLE_PEAK];
+  if (peak > 0 && -control_[UMFPACK_ALLOC_INIT] < 1.05 * peak) control_[UMFPACK_ALLOC_INIT] = -1.05 * peak;
   if (status == UMFPACK_WARNING_singular_matrix) return 1;
   if (status != UMFPACK_OK) umfpack_failed("umfpack_dl_numeric", status);
   return 0;

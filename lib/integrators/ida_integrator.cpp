@@ -183,9 +183,11 @@ bool IdaIntegrator::advance_to(double t_out) {
   if (!(t_out > t_)) return false;
   // A changed contact list: new matrix and linear solver, IDA's step history kept.
   if (linear_.update(system_, y_nv_->v)) attach_linear_solver(t_);
-  check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
+  if (options_.stop_at_outputs) check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
   double t_reached = t_;
   while (t_reached < t_out) {
+    // IDA_NORMAL: IDA steps to or past t_out and returns the solution there (interpolated
+    // when it stepped past), or the earlier root of an event function.
     const int flag = IDASolve(mem_, t_out, &t_reached, y_nv_->v, yp_nv_->v, IDA_NORMAL);
     check(flag, "IDASolve", t_reached);
     if (flag == IDA_ROOT_RETURN) {
@@ -193,7 +195,7 @@ bool IdaIntegrator::advance_to(double t_out) {
       pull();
       return true;
     }
-    if (flag == IDA_TSTOP_RETURN) break;
+    if (flag == IDA_TSTOP_RETURN || flag == IDA_SUCCESS) break;
   }
   t_ = t_out;
   pull();

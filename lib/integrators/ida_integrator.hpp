@@ -22,6 +22,9 @@ struct IdaOptions {
   double delta_cj_lsetup = 0.25;
   // Exclude the algebraic unknowns (pressures) from the local error test (IDASetSuppressAlg).
   bool suppress_algebraic = true;
+  // advance_to lands IDA exactly on each output time (IDASetStopTime), or lets it step past
+  // and returns the state interpolated there (no step is shortened for an output).
+  bool stop_at_outputs = true;
 };
 
 // SUNDIALS IDA (variable-order, variable-step BDF) on the index-1 DAE of MechanicsSystem:

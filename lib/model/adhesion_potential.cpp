@@ -1,5 +1,6 @@
 #include "model/adhesion_potential.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
 
@@ -28,6 +29,34 @@ AdhesionPotential::Value AdhesionPotential::operator()(double r) const {
   const double wss = 60 * s * (s - 1) * (2 * s - 1);  // d2w/ds2
   const double w1 = -ws / L, w2 = wss / (L * L);
   return {m * w, m1 * w + m * w1, m2 * w + 2 * m1 * w1 + m * w2};
+}
+
+void AdhesionPotential::evaluate(const double* r_in, int n, double* phi, double* dphi, double* d2phi) const {
+  // Chunks of fixed size on the stack (no temporaries on the heap), the rest one by one.
+  constexpr int W = chunk;
+  using Array = Eigen::Array<double, W, 1>;
+  const double L = cutoff() - r_min_;
+  int i = 0;
+  for (; i + W <= n; i += W) {
+    const Eigen::Map<const Array> r(r_in + i);
+    const Array E = ((r_min_ - r) / l_).exp();
+    const Array m = D_ * ((1 - E).square() - 1);
+    const Array m1 = (2 * D_ / l_) * (1 - E) * E;
+    const Array m2 = (2 * D_ / (l_ * l_)) * E * (2 * E - 1);
+    const Array s = ((cutoff() - r) / L).max(0.0).min(1.0);  // the step is 1 below r_min
+    const Array w = s.cube() * (6 * s.square() - 15 * s + 10);
+    const Array w1 = -30 / L * s.square() * (s - 1).square();
+    const Array w2 = 60 / (L * L) * s * (s - 1) * (2 * s - 1);
+    Eigen::Map<Array>(phi + i) = m * w;
+    Eigen::Map<Array>(dphi + i) = m1 * w + m * w1;
+    Eigen::Map<Array>(d2phi + i) = m2 * w + 2 * m1 * w1 + m * w2;
+  }
+  for (; i < n; ++i) {
+    const Value v = (*this)(r_in[i]);
+    phi[i] = v.phi;
+    dphi[i] = v.dphi;
+    d2phi[i] = v.d2phi;
+  }
 }
 
 double AdhesionPotential::zeta(double d) const {

@@ -20,6 +20,11 @@ class AdhesionPotential {
     double phi, dphi, d2phi;
   };
   Value operator()(double r) const;
+  // The same for n distances at once (all below the cut-off), written as array expressions
+  // so the exponentials vectorise: the point-pair loops of the adhesion term spend most of
+  // their time here. Whole chunks of `chunk` distances are vectorised, the rest done one by one.
+  static constexpr int chunk = 8;
+  void evaluate(const double* r, int n, double* phi, double* dphi, double* d2phi) const;
 
   // Effective contact tension of two parallel flat surfaces at distance d (Eq. 37):
   // zeta(d) = int_0^inf r phi(sqrt(r^2 + d^2)) dr = int_d^r_cut rho phi(rho) d rho.

@@ -63,20 +63,53 @@ void AdhesionTerm::prepare(const BasisTable& t, int e, const Positions& X, bool 
     out.N.row(q) = S.row(0);
     for (int k = 0; k < 3; ++k) out.B.row(q).segment(k * K, K) = p.dJ[k] * S.row(1) + p.dJ[3 + k] * S.row(2);
   }
+  out.x.resize(nq, 3);
+  for (int q = 0; q < nq; ++q) out.x.row(q) = out.points[q].x.transpose();
+  out.centre = out.x.colwise().mean().transpose();
+  out.radius = (out.x.rowwise() - out.centre.transpose()).rowwise().norm().maxCoeff();
   out.A.setZero(nq);
   out.m.setZero(3, nq);
   if (second) out.K.assign(nq, Eigen::Matrix3d::Zero());
   else out.K.clear();
 }
 
-double AdhesionTerm::pair_energy(const InteractionElement& I, const InteractionElement& J) const {
+int AdhesionTerm::near_points(const InteractionElement& I, int q, const InteractionElement& J,
+                              PairWorkspace& ws) const {
   const double cutoff = phi_.cutoff();
-  double sum = 0;
-  for (const auto& q : I.points)
-    for (const auto& p : J.points) {
-      const double r = (q.x - p.x).norm();
-      if (r < cutoff) sum += q.w * p.w * q.J * p.J * phi_(r).phi;
+  const Eigen::Vector3d xq = I.x.row(q).transpose();
+  if ((xq - J.centre).norm() >= cutoff + J.radius) return 0;
+  const int np = static_cast<int>(J.x.rows());
+  ws.r2 = (J.x.col(0).array() - xq.x()).square() + (J.x.col(1).array() - xq.y()).square() +
+          (J.x.col(2).array() - xq.z()).square();
+  // Room for padding the distances to whole chunks of the vectorised potential.
+  const int room = np + AdhesionPotential::chunk;
+  ws.near.resize(np);
+  ws.r.resize(room);
+  int n = 0;
+  for (int p = 0; p < np; ++p)
+    if (ws.r2[p] < cutoff * cutoff) {
+      ws.near[n] = p;
+      ws.r[n++] = std::sqrt(ws.r2[p]);
     }
+  if (!n) return 0;
+  const int padded = (n + AdhesionPotential::chunk - 1) / AdhesionPotential::chunk * AdhesionPotential::chunk;
+  for (int k = n; k < padded; ++k) ws.r[k] = ws.r[0];
+  ws.phi.resize(room);
+  ws.dphi.resize(room);
+  ws.d2phi.resize(room);
+  phi_.evaluate(ws.r.data(), padded, ws.phi.data(), ws.dphi.data(), ws.d2phi.data());
+  return n;
+}
+
+double AdhesionTerm::pair_energy(const InteractionElement& I, const InteractionElement& J, PairWorkspace& ws) const {
+  double sum = 0;
+  for (int q = 0; q < static_cast<int>(I.points.size()); ++q) {
+    const int n = near_points(I, q, J, ws);
+    for (int k = 0; k < n; ++k) {
+      const int p = ws.near[k];
+      sum += I.points[q].w * J.points[p].w * I.points[q].J * J.points[p].J * ws.phi[k];
+    }
+  }
   return sum;
 }
 
@@ -85,6 +118,10 @@ double AdhesionTerm::add_pair(InteractionElement& I, InteractionElement& J, Pair
   const int nq = static_cast<int>(I.points.size()), np = static_cast<int>(J.points.size());
   const double cutoff = phi_.cutoff();
   const bool cross = H_IJ != nullptr, second = !I.K.empty() && !J.K.empty();
+  if ((I.centre - J.centre).norm() >= cutoff + I.radius + J.radius) {  // within the skin only
+    if (cross) H_IJ->resize(0, 0);
+    return 0;
+  }
   if (cross) {
     ws.Phi.setZero(nq, np);
     for (auto& M : ws.Psi) M.setZero(nq, np);
@@ -96,14 +133,14 @@ double AdhesionTerm::add_pair(InteractionElement& I, InteractionElement& J, Pair
   bool any = false;
   for (int q = 0; q < nq; ++q) {
     const InteractionPoint& a = I.points[q];
-    for (int p = 0; p < np; ++p) {
+    const int n = near_points(I, q, J, ws);
+    any = any || n > 0;
+    for (int j = 0; j < n; ++j) {
+      const int p = ws.near[j];
       const InteractionPoint& b = J.points[p];
-      const Eigen::Vector3d d = a.x - b.x;
-      const double r = d.norm();
-      if (r >= cutoff) continue;
-      any = true;
-      const AdhesionPotential::Value f = phi_(r);
-      const Eigen::Vector3d u = d / r;
+      const double r = ws.r[j];
+      const AdhesionPotential::Value f{ws.phi[j], ws.dphi[j], ws.d2phi[j]};
+      const Eigen::Vector3d u = (a.x - b.x) / r;
       const double ww = a.w * b.w;
       value += ww * a.J * b.J * f.phi;
       I.A[q] += ww * b.J * f.phi;
@@ -129,24 +166,28 @@ double AdhesionTerm::add_pair(InteractionElement& I, InteractionElement& J, Pair
   if (!cross) return value;
   const int KI = I.num_controls, KJ = J.num_controls;
   Eigen::MatrixXd& H = *H_IJ;
+  if (!any) {  // no point pair within the cut-off: no block (the caller skips it)
+    H.resize(0, 0);
+    return value;
+  }
   H.setZero(3 * KI, 3 * KJ);
-  if (!any) return value;
   // d2W / dX_I(a, k) dX_J(b, l) = sum_qp [ Phi beta_q(a,k) beta_p(b,l) - w w J_p phi' u_l beta_q(a,k) N_p(b)
   //   + w w J_q phi' u_k N_q(a) beta_p(b,l) - N_q(a) N_p(b) Khat_kl ].
-  for (int l = 0; l < 3; ++l) {
-    ws.T.noalias() = ws.Phi * J.B.middleCols(l * KJ, KJ);
-    ws.T.noalias() -= ws.Psi[l] * J.N;
-    for (int k = 0; k < 3; ++k) H.block(k * KI, l * KJ, KI, KJ).noalias() += I.B.middleCols(k * KI, KI).transpose() * ws.T;
-  }
-  for (int k = 0; k < 3; ++k) {
-    ws.U.noalias() = I.N.transpose() * ws.Omega[k];
-    for (int l = 0; l < 3; ++l) H.block(k * KI, l * KJ, KI, KJ).noalias() += ws.U * J.B.middleCols(l * KJ, KJ);
-  }
+  // Few, larger products: T = Phi B_J - [Psi_l N_J]_l, then H += B_I^T T; U = [N_I^T Omega_k]_k,
+  // then H += U B_J; W = [Khat_i N_J]_i, then the (k, l) blocks -= N_I^T W_i.
+  ws.T.noalias() = ws.Phi * J.B;
+  for (int l = 0; l < 3; ++l) ws.T.middleCols(l * KJ, KJ).noalias() -= ws.Psi[l] * J.N;
+  H.noalias() += I.B.transpose() * ws.T;
+  ws.U.resize(3 * KI, np);
+  for (int k = 0; k < 3; ++k) ws.U.middleRows(k * KI, KI).noalias() = I.N.transpose() * ws.Omega[k];
+  H.noalias() += ws.U * J.B;
+  ws.T.resize(nq, 6 * KJ);
+  for (int i = 0; i < 6; ++i) ws.T.middleCols(i * KJ, KJ).noalias() = ws.Khat[i] * J.N;
+  ws.U.noalias() = I.N.transpose() * ws.T;  // KI x 6 KJ
   for (int i = 0; i < 6; ++i) {
     const int k = kl[i][0], l = kl[i][1];
-    ws.T.noalias() = ws.Khat[i] * J.N;
-    H.block(k * KI, l * KJ, KI, KJ).noalias() -= I.N.transpose() * ws.T;
-    if (k != l) H.block(l * KI, k * KJ, KI, KJ).noalias() -= I.N.transpose() * ws.T;
+    H.block(k * KI, l * KJ, KI, KJ) -= ws.U.middleCols(i * KJ, KJ);
+    if (k != l) H.block(l * KI, k * KJ, KI, KJ) -= ws.U.middleCols(i * KJ, KJ);
   }
   return value;
 }
@@ -196,7 +237,8 @@ double AdhesionTerm::pair_value(const BasisTable& tI, int e, const Positions& XI
   InteractionElement I, J;
   prepare(tI, e, XI, false, I);
   prepare(tJ, f, XJ, false, J);
-  return pair_energy(I, J);
+  PairWorkspace ws;
+  return pair_energy(I, J, ws);
 }
 
 PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, const Positions& XI, const BasisTable& tJ,
@@ -220,7 +262,7 @@ PairDerivatives AdhesionTerm::pair_derivatives(const BasisTable& tI, int e, cons
   element_hessian(tJ, f, J, HJ);
   out.H_II = interleaved(HI, KI, KI);
   out.H_JJ = interleaved(HJ, KJ, KJ);
-  out.H_IJ = interleaved(H, KI, KJ);
+  out.H_IJ = H.size() ? interleaved(H, KI, KJ) : Eigen::MatrixXd::Zero(3 * KI, 3 * KJ);
   return out;
 }
 

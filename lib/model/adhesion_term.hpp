@@ -30,6 +30,11 @@ struct InteractionPoint {
 struct InteractionElement {
   int num_controls = 0;
   std::vector<InteractionPoint> points;
+  // The points' positions again, contiguous (the distance tests run over them), and the ball
+  // around them: point pairs are only visited where the balls come within the cut-off.
+  Eigen::Matrix<double, Eigen::Dynamic, 3> x;  // points x 3
+  Eigen::Vector3d centre;
+  double radius = 0;
   Eigen::MatrixXd N;  // points x K: B_a(x_q)
   Eigen::MatrixXd B;  // points x 3K: dJ_q / dX_(a, k) at column k K + a
   // Partner sums (above), accumulated by add_pair.
@@ -41,6 +46,8 @@ struct InteractionElement {
 // Scratch matrices of add_pair, reused between calls (no allocation per pair).
 struct PairWorkspace {
   Eigen::MatrixXd Phi, Psi[3], Omega[3], Khat[6], T, U;
+  Eigen::ArrayXd r2, r, phi, dphi, d2phi;  // one point against all partner points
+  std::vector<int> near;                   // the partner points within the cut-off
 };
 
 // The pair energy's derivatives in the element dofs, in table order (index 3 a + k): the
@@ -60,10 +67,12 @@ class AdhesionTerm {
   // cleared (second: with d2J, needed for Hessians).
   void prepare(const BasisTable& t, int e, const Positions& X, bool second, InteractionElement& out) const;
   // Adds the pair (I, J) to both elements' partner sums (K only when both were prepared with
-  // second derivatives) and returns its energy. With H_IJ, also writes the cell-cell block d2W / dX_I dX_J (3 K_I x 3 K_J, component-blocked).
+  // second derivatives) and returns its energy. With H_IJ, also writes the cell-cell block
+  // d2W / dX_I dX_J (3 K_I x 3 K_J, component-blocked), or leaves it empty (size 0) when no
+  // point pair lies within the cut-off.
   double add_pair(InteractionElement& I, InteractionElement& J, PairWorkspace& ws, Eigen::MatrixXd* H_IJ) const;
   // The energy of a pair (no sums, no derivatives).
-  double pair_energy(const InteractionElement& I, const InteractionElement& J) const;
+  double pair_energy(const InteractionElement& I, const InteractionElement& J, PairWorkspace& ws) const;
   // Gradient (3K) and Hessian (3K x 3K, added to) of all pairs an element took part in, from
   // its partner sums.
   void element_gradient(const InteractionElement& E, Eigen::Ref<Eigen::VectorXd> g) const;
@@ -76,6 +85,10 @@ class AdhesionTerm {
                                    const Positions& XJ, bool hessian) const;
 
  private:
+  // The partner points of point q of I within the cut-off, with phi and its derivatives
+  // there (in ws: near, r, phi, dphi, d2phi); returns how many.
+  int near_points(const InteractionElement& I, int q, const InteractionElement& J, PairWorkspace& ws) const;
+
   AdhesionPotential phi_;
 };
 

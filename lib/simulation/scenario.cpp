@@ -108,6 +108,8 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
     if (ls.krylov_dimension < 1 || ls.krylov_dimension > 500) in.fail("krylov_dimension", "must be in [1, 500]");
     s.ida.delta_cj_lsetup = in.get<double>("jacobian_cj_change", s.ida.delta_cj_lsetup);
     if (!(s.ida.delta_cj_lsetup > 0 && s.ida.delta_cj_lsetup < 1)) in.fail("jacobian_cj_change", "must be in (0, 1)");
+    s.ida.suppress_algebraic = in.get<bool>("suppress_algebraic", s.ida.suppress_algebraic);
+    s.ida.stop_at_outputs = in.get<bool>("stop_at_outputs", s.ida.stop_at_outputs);
     s.euler.linear_solver = ls;
     in.finish();
   }

@@ -7,3 +7,6 @@ target_link_libraries(bench_assembly PRIVATE activesurf_assembly activesurf_warn
 
 add_executable(bench_adhesion bench_adhesion.cpp)
 target_link_libraries(bench_adhesion PRIVATE activesurf_assembly activesurf_warnings)
+
+add_executable(bench_linear_solvers bench_linear_solvers.cpp)
+target_link_libraries(bench_linear_solvers PRIVATE activesurf_assembly activesurf_warnings)

@@ -1,49 +1,21 @@
-// Adhesion cost: (1) one doublet of fitted spheres at the optimal gap d*, per mesh level: the
+// Adhesion cost: one doublet of fitted spheres at the optimal gap d*, per mesh level: the
 // contact search, the adhesion part of a residual and of a Jacobian, and the full residual
-// and Jacobian; (2) clusters of 2, 8 and 27 cells on a cubic lattice at level 2: residual +
-// Jacobian per cell (the cost is linear in the number of contacts, docs/performance.md).
+// and Jacobian (clusters of many cells: bench_linear_solvers).
 // Usage: bench_adhesion [max_level]
 #include <cstdio>
 #include <cstdlib>
 
-#include "assembly/cell_factory.hpp"
-#include "assembly/mechanics_system.hpp"
-#include "subdivision/quadrature.hpp"
+#include "bench_cluster.hpp"
 #include "bench_timing.hpp"
 
 using namespace activesurf;
 using bench::Clock;
 using bench::seconds_since;
 using bench::time_per_call;
+using bench::Cluster;
+using bench::make_cluster;
 
 namespace {
-
-struct Cluster {
-  std::unique_ptr<MechanicsSystem> system;
-  std::vector<double> y, yp;
-};
-
-// Unit cells (volume-constrained, l~ = width, r_min = 3 l, D~ = 0.1) centred on the lattice
-// points, a distance 2 + d* apart.
-Cluster make_cluster(const std::vector<Eigen::Vector3d>& lattice, int level, double width, int subdivisions) {
-  const double r_min = 3 * width;
-  const AdhesionPotential phi(0.1 / (r_min * width), width, r_min);
-  CellParameters p;
-  p.kappa = 0.01;
-  p.friction = 1e-3;
-  std::vector<CellModel> models;
-  AdhesionModel adhesion{AdhesionTerm(phi), subdivided_rule(triangle_rule(12), subdivisions), width};
-  Cluster c;
-  for (const auto& x : lattice) {
-    const SphereCell cell = make_sphere_cell(level, 1.0, (2 + phi.equilibrium_separation()) * x, p);
-    models.push_back(cell.model);
-    c.y.insert(c.y.end(), cell.positions.data(), cell.positions.data() + cell.positions.size());
-    c.y.push_back(2.0);  // pressure
-  }
-  c.system = std::make_unique<MechanicsSystem>(std::move(models), std::move(adhesion));
-  c.yp.assign(c.y.size(), 0.01);
-  return c;
-}
 
 // Seconds for the first contact build, which includes the sparsity pattern, and for a
 // forced rebuild that finds the same pairs and only searches.
@@ -83,23 +55,5 @@ int main(int argc, char** argv) {
                 s.size(), s.contacts().size(), t_pattern, t_search, t_adh_res, t_adh_jac, t_res, t_jac);
   }
 
-  std::printf("\nclusters on a cubic lattice, level 2, l~ = 0.1\n");
-  std::printf("%6s %9s %12s %10s %11s %11s %16s\n", "cells", "el.pairs", "+pattern[s]", "search[s]", "residual[s]",
-              "jacobian[s]", "(res+jac)/cell[s]");
-  for (int n : {2, 8, 27}) {
-    std::vector<Eigen::Vector3d> lattice;
-    const int side = n == 2 ? 2 : (n == 8 ? 2 : 3);
-    for (int i = 0; i < side; ++i)
-      for (int j = 0; j < (n == 2 ? 1 : side); ++j)
-        for (int k = 0; k < (n == 2 ? 1 : side); ++k) lattice.emplace_back(i, j, k);
-    Cluster c = make_cluster(lattice, 2, 0.1, 0);
-    MechanicsSystem& s = *c.system;
-    const auto [t_pattern, t_search] = time_contacts(s, c.y);
-    std::vector<double> F(s.size()), values(s.pattern().nnz());
-    const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); });
-    const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); });
-    std::printf("%6d %9zu %12.4f %10.4f %11.4f %11.4f %16.4f\n", n, s.contacts().size(), t_pattern, t_search, t_res,
-                t_jac, (t_res + t_jac) / n);
-  }
   return 0;
 }

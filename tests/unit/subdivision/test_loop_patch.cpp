@@ -54,7 +54,8 @@ TEST(LoopPatch, IrregularPatchHasValencePlusSixControlsAndIsLevelIndependent) {
   EXPECT_EQ(patch.controls().size(), 5u + 6u);
   for (const auto& s : random_points(20)) {
     const PatchShape B = patch.evaluate(s);
-    EXPECT_LT((patch.evaluate(s, 5) - B).cwiseAbs().maxCoeff(), 1e-12);
+    // Round-off relative to the largest entry (the second derivatives reach ~10).
+    EXPECT_LT((patch.evaluate(s, 5) - B).cwiseAbs().maxCoeff(), 1e-12 * B.cwiseAbs().maxCoeff());
   }
 }
 

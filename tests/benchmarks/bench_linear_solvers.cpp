@@ -1,0 +1,113 @@
+// Linear solvers behind the factory (docs/performance.md): (1) one cell per mesh level: the
+// factorisation (a setup after the first, which also analyses the pattern) and one solve of
+// IDA's Jacobian system with each solver; (2) clusters of 2, 8 and 27 adhering cells on a
+// cubic lattice: residual, Jacobian and factorisation + solve per cell, with each solver.
+// Krylov solves use IDA's stopping test (WRMS norm with rtol 1e-6, atol 1e-8 weights,
+// 0.05 x the Newton tolerance 0.33).
+// Usage: bench_linear_solvers [max_level [max_klu_level [cluster_level cluster_width cluster_subdivisions]]]
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+
+#include "assembly/linear_solvers.hpp"
+#include "bench_cluster.hpp"
+#include "bench_timing.hpp"
+
+using namespace activesurf;
+using bench::Clock;
+using bench::seconds_since;
+using bench::time_per_call;
+
+namespace {
+
+struct SolveTiming {
+  double analyse_and_factor = 0, factor = 0, solve = 0;
+  int iterations = 0;
+};
+
+SolveTiming time_solver(const MechanicsSystem& s, const std::vector<double>& y, const std::vector<double>& yp,
+                        LinearSolverKind kind) {
+  SundialsContext ctx;
+  const int n = s.size();
+  VectorHandle x(n, ctx), b(n, ctx), w(n, ctx);
+  LinearSolverOptions o;
+  o.kind = kind;
+  LinearSolverSlot slot(o, ctx);
+  slot.update(s, x.v);
+  s.matrix(0.0, y.data(), yp.data(), 1.0, 10.0, SUNSparseMatrix_Data(slot.matrix()));
+  s.residual(0.0, y.data(), yp.data(), b.data());
+  for (int i = 0; i < n; ++i) w.data()[i] = 1.0 / (1e-6 * std::abs(y[i]) + 1e-8);
+  const SUNLinearSolver ls = slot.solver();
+  const bool iterative = SUNLinSolGetType(ls) != SUNLINEARSOLVER_DIRECT;
+  const double tol = iterative ? std::sqrt(static_cast<double>(n)) * 0.05 * 0.33 : 0.0;
+  if (iterative) SUNLinSolSetScalingVectors(ls, w.v, w.v);
+  SolveTiming t;
+  auto t0 = Clock::now();
+  check_sundials(SUNLinSolSetup(ls, slot.matrix()), "SUNLinSolSetup");
+  t.analyse_and_factor = seconds_since(t0);
+  t.factor = time_per_call([&] { check_sundials(SUNLinSolSetup(ls, slot.matrix()), "SUNLinSolSetup"); }, 0.5);
+  t.solve = time_per_call([&] {
+    N_VConst(0.0, x.v);
+    check_sundials(SUNLinSolSolve(ls, slot.matrix(), x.v, b.v, tol), "SUNLinSolSolve");
+  }, 0.3);
+  t.iterations = iterative ? SUNLinSolNumIters(ls) : 0;
+  return t;
+}
+
+const LinearSolverKind kinds[] = {LinearSolverKind::klu, LinearSolverKind::umfpack, LinearSolverKind::krylov};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int max_level = argc > 1 ? std::atoi(argv[1]) : 5;
+  const int max_klu = argc > 2 ? std::atoi(argv[2]) : 4;
+  const int cluster_level = argc > 5 ? std::atoi(argv[3]) : 2;
+  const double cluster_width = argc > 5 ? std::atof(argv[4]) : 0.1;
+  const int cluster_subdivisions = argc > 5 ? std::atoi(argv[5]) : 0;
+
+  std::printf("one cell (tension pattern, bending, friction, volume constrained): IDA's Jacobian, c_j = 10\n");
+  std::printf("%5s %8s %10s %8s %12s %12s %10s %6s\n", "level", "dofs", "nnz", "solver", "first[s]", "factor[s]",
+              "solve[s]", "iters");
+  for (int level = 2; level <= max_level; ++level) {
+    CellParameters p;
+    p.tension_pattern = {{0, 0, 2 * std::sqrt(std::numbers::pi)}, {2, 1, 0.25}, {3, -2, 0.44}};
+    p.kappa = 0.1;
+    p.spontaneous_curvature = 1.0;
+    p.friction = 4.0;
+    const SphereCell cell = make_sphere_cell(level, 1.0, Eigen::Vector3d::Zero(), p);
+    const MechanicsSystem sys({cell.model});
+    std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());
+    y.push_back(1.5);
+    const std::vector<double> yp(sys.size(), 0.01);
+    for (LinearSolverKind k : kinds) {
+      if (k == LinearSolverKind::klu && level > max_klu) continue;
+      const SolveTiming t = time_solver(sys, y, yp, k);
+      std::printf("%5d %8d %10ld %8s %12.4f %12.4f %10.5f %6d\n", level, sys.size(), static_cast<long>(sys.pattern().nnz()),
+                  linear_solver_name(k).c_str(), t.analyse_and_factor, t.factor, t.solve, t.iterations);
+      std::fflush(stdout);
+    }
+  }
+
+  std::printf("\nclusters on a cubic lattice at d*, level %d, l~ = %.3g, %d subdivisions: seconds per cell\n",
+              cluster_level, cluster_width, cluster_subdivisions);
+  std::printf("%6s %9s %8s %11s %11s %8s %11s %10s %6s %14s\n", "cells", "contacts", "el.pairs", "residual", "jacobian",
+              "solver", "factor", "solve", "iters", "res+jac+f+s");
+  for (int n : {2, 8, 27}) {
+    bench::Cluster c = bench::make_cluster(bench::cubic_lattice(n), cluster_level, cluster_width, cluster_subdivisions);
+    MechanicsSystem& s = *c.system;
+    s.update_contacts(c.y.data(), true);
+    const int contacts = static_cast<int>(s.block_pattern()->couplings().size());
+    std::vector<double> F(s.size()), values(s.pattern().nnz());
+    const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); }) / n;
+    const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); }) / n;
+    for (LinearSolverKind k : kinds) {
+      const SolveTiming t = time_solver(s, c.y, c.yp, k);
+      std::printf("%6d %9d %8zu %11.5f %11.5f %8s %11.5f %10.5f %6d %14.5f\n", n, contacts, s.contacts().size(), t_res,
+                  t_jac, linear_solver_name(k).c_str(), t.factor / n, t.solve / n, t.iterations,
+                  t_res + t_jac + (t.factor + t.solve) / n);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

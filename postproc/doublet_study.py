@@ -3,12 +3,12 @@ yaml/doublet.yaml or yaml/asymmetric_doublet.yaml with --set overrides, one run 
 (reused when its file exists), and plots the final states.
 
   adhesion     contact fraction and pressure vs D~ for several (l~, kappa~, level), with the
-               spherical-cap theory (beta from zeta of Eq. 37) beside them
+               spherical-cap theory (beta from zeta of Eq. 37) beside them (--fine: level 4 too)
   asymmetry    centre positions X_1, X_2 vs alpha = (g1 - g2) / (g1 + g2) at fixed D~
   convergence  pressure error vs mesh size h against the finest level, for several D~
 
 Usage: /usr/bin/python3 postproc/doublet_study.py STUDY [--driver build/drivers/activesurf-run]
-       [--dir study_runs] [--jobs 2] [--png FILE] [--quick] [--equilibrium-speed 1e-3]
+       [--dir study_runs] [--jobs 2] [--png FILE] [--quick] [--fine] [--equilibrium-speed 1e-3]
 Each run's file is DIR/<study>_<parameters>.h5; the table is printed and written as CSV.
 """
 import argparse
@@ -98,6 +98,8 @@ def study_adhesion(args):
     sets = [(0.1, 1e-2, 2, 0), (0.02, 1e-2, 3, 1)]
     if not args.quick:
         sets += [(0.1, 1e-1, 2, 0), (0.05, 1e-2, 3, 0)]
+    if args.fine:  # the paper's narrow potential resolved by the mechanics mesh itself
+        sets += [(0.02, 1e-2, 4, 0)]
     d_values = [0.05, 0.1, 0.15]
     points = [(f"adhesion_l{w}_k{k}_L{L}_s{sub}_D{D}", "yaml/doublet.yaml", overrides(D, w, k, L, subdivisions=sub),
                {"d_tilde": D, "width": w, "kappa": k, "level": L}) for (w, k, L, sub) in sets for D in d_values]
@@ -197,6 +199,7 @@ def main():
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--png", default=None)
     p.add_argument("--quick", action="store_true", help="fewer, coarser points")
+    p.add_argument("--fine", action="store_true", help="adhesion: add l~ = 0.02 at level 4 (minutes per point)")
     p.add_argument("--equilibrium-speed", type=float, default=1e-3,
                    help="stop a run once every vertex is slower (on coarse meshes a slow tangential creep keeps "
                         "vertex speeds near 1e-3 after the shape has settled; runs then go to t_end)")

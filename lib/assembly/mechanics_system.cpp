@@ -24,6 +24,11 @@ struct MechanicsSystem::Workspace {
   std::vector<std::pair<int, int>> pair_slots;
   std::vector<int> pair_coupling;  // coupling block of each pair
   std::vector<std::vector<InteractionElement>> elements;
+  // The state (and pattern) those elements' geometry, with second derivatives, was computed
+  // for: IDA asks for the Jacobian at the state of the residual it just evaluated, and the
+  // Jacobian then reuses the interaction points instead of computing them again.
+  std::vector<double> geometry_state;
+  int geometry_pattern = -1;
   PairWorkspace pair;
   Eigen::MatrixXd H;
   Eigen::VectorXd g;
@@ -168,16 +173,31 @@ bool MechanicsSystem::update_contacts(const double* y, bool force) {
   return !(pattern().row_ptr == old.row_ptr && pattern().cols == old.cols);
 }
 
+void MechanicsSystem::prepare_interaction_elements(const double* y, bool curvature_sums) const {
+  Workspace& w = *work_;
+  const bool same_state = w.geometry_pattern == pattern_version_ && w.geometry_state.size() == std::size_t(size()) &&
+                          std::equal(y, y + size(), w.geometry_state.begin());
+  for (int c = 0; c < num_cells(); ++c) {
+    const ConstMap X(y + first_dof(c), 3, cell(c).num_vertices());
+    for (std::size_t i = 0; i < w.involved[c].size(); ++i) {
+      InteractionElement& E = w.elements[c][i];
+      if (same_state) AdhesionTerm::clear_sums(E, curvature_sums);
+      else adhesion_->term.prepare(*cells_[c]->interaction_table, w.involved[c][i], X, true, E);
+      if (!curvature_sums) E.K.clear();
+    }
+  }
+  if (!same_state) {
+    w.geometry_state.assign(y, y + size());
+    w.geometry_pattern = pattern_version_;
+  }
+}
+
 void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, BlockValues* blocks) const {
   if (!adhesion_ || pairs_.empty()) return;
   Workspace& w = *work_;
   const AdhesionTerm& term = adhesion_->term;
   const bool hessian = blocks != nullptr && alpha != 0;
-  for (int c = 0; c < num_cells(); ++c) {
-    const ConstMap X(y + first_dof(c), 3, cell(c).num_vertices());
-    for (std::size_t i = 0; i < w.involved[c].size(); ++i)
-      term.prepare(*cells_[c]->interaction_table, w.involved[c][i], X, hessian, w.elements[c][i]);
-  }
+  prepare_interaction_elements(y, hessian);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const ElementPair& p = pairs_[k];
     InteractionElement& A = w.elements[p.cell_i][w.pair_slots[k].first];
@@ -289,11 +309,7 @@ std::vector<double> MechanicsSystem::adhesion_energy_shares(const double* y) con
   std::vector<double> share(num_cells(), 0.0);
   if (!adhesion_) return share;
   Workspace& w = *work_;
-  for (int c = 0; c < num_cells(); ++c) {
-    const ConstMap X(y + first_dof(c), 3, cell(c).num_vertices());
-    for (std::size_t i = 0; i < w.involved[c].size(); ++i)
-      adhesion_->term.prepare(*cells_[c]->interaction_table, w.involved[c][i], X, false, w.elements[c][i]);
-  }
+  prepare_interaction_elements(y, false);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const ElementPair& p = pairs_[k];
     const double e = adhesion_->term.pair_energy(w.elements[p.cell_i][w.pair_slots[k].first],

@@ -117,6 +117,10 @@ class MechanicsSystem {
     std::shared_ptr<const BasisTable> interaction_table;  // with adhesion
   };
   void rebuild_layout();
+  // The interaction points of every element in contact at state y, with their second
+  // derivatives, computed only when y differs from the last call's (curvature_sums: whether
+  // the pair loop will accumulate the Hessian's curvature sums).
+  void prepare_interaction_elements(const double* y, bool curvature_sums) const;
   void build_pattern();
   void assemble(double t, const double* y, const double* ydot, const std::vector<IncrementalDissipation>* phi,
                 double* F, double alpha, double beta, double* values) const;

@@ -123,7 +123,6 @@ void IdaIntegrator::create_memory(double t0) {
   check(IDASetDeltaCjLSetup(mem_, options_.delta_cj_lsetup), "IDASetDeltaCjLSetup", t0);
   if (options_.max_step > 0) check(IDASetMaxStep(mem_, options_.max_step), "IDASetMaxStep", t0);
   if (options_.min_step > 0) check(IDASetMinStep(mem_, options_.min_step), "IDASetMinStep", t0);
-  // Pressures are Lagrange multipliers: excluded from the local error test unless asked.
   if (options_.suppress_algebraic) check(IDASetSuppressAlg(mem_, SUNTRUE), "IDASetSuppressAlg", t0);
   events_changed_ = true;
 }

@@ -18,10 +18,13 @@ struct IdaOptions {
   long max_steps = 100000;  // between two output times
   LinearSolverOptions linear_solver{};
   // IDASetDeltaCjLSetup: IDA re-forms the Jacobian when c_j has changed by more than this
-  // relative amount since the last one (SUNDIALS' default 0.25; docs/performance.md).
-  double delta_cj_lsetup = 0.25;
+  // relative amount since the last one. SUNDIALS' default is 0.25; 0.5 needs 30-70 % fewer
+  // Jacobians for errors within a factor 2 (doublet and spheroid, docs/performance.md).
+  double delta_cj_lsetup = 0.5;
   // Exclude the algebraic unknowns (pressures) from the local error test (IDASetSuppressAlg).
-  bool suppress_algebraic = true;
+  // SUNDIALS discourages it for index-1 systems, and measured it buys nothing here (~10 %
+  // fewer steps, pressures then not error-controlled): off.
+  bool suppress_algebraic = false;
   // advance_to lands IDA exactly on each output time (IDASetStopTime), or lets it step past
   // and returns the state interpolated there (no step is shortened for an output).
   bool stop_at_outputs = true;

@@ -67,10 +67,15 @@ void AdhesionTerm::prepare(const BasisTable& t, int e, const Positions& X, bool 
   for (int q = 0; q < nq; ++q) out.x.row(q) = out.points[q].x.transpose();
   out.centre = out.x.colwise().mean().transpose();
   out.radius = (out.x.rowwise() - out.centre.transpose()).rowwise().norm().maxCoeff();
-  out.A.setZero(nq);
-  out.m.setZero(3, nq);
-  if (second) out.K.assign(nq, Eigen::Matrix3d::Zero());
-  else out.K.clear();
+  clear_sums(out, second);
+}
+
+void AdhesionTerm::clear_sums(InteractionElement& E, bool second) {
+  const int nq = static_cast<int>(E.points.size());
+  E.A.setZero(nq);
+  E.m.setZero(3, nq);
+  if (second) E.K.assign(nq, Eigen::Matrix3d::Zero());
+  else E.K.clear();
 }
 
 int AdhesionTerm::near_points(const InteractionElement& I, int q, const InteractionElement& J,

@@ -66,6 +66,8 @@ class AdhesionTerm {
   // Interaction points and their dof-space pieces of element e at positions X, partner sums
   // cleared (second: with d2J, needed for Hessians).
   void prepare(const BasisTable& t, int e, const Positions& X, bool second, InteractionElement& out) const;
+  // Clears the partner sums only (the geometry is reused for another pass at the same state).
+  static void clear_sums(InteractionElement& E, bool second);
   // Adds the pair (I, J) to both elements' partner sums (K only when both were prepared with
   // second derivatives) and returns its energy. With H_IJ, also writes the cell-cell block
   // d2W / dX_I dX_J (3 K_I x 3 K_J, component-blocked), or leaves it empty (size 0) when no

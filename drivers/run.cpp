@@ -68,8 +68,12 @@ int main(int argc, char** argv) {
     });
     if (tty) std::fprintf(stderr, "\n");
     for (const auto& e : sim.events()) std::printf("%s\n", e.c_str());
-    std::printf("%s\n%s\nwrote %s\n", outcome.message.c_str(), sim.statistics().summary().c_str(),
-                scenario.output.c_str());
+    std::printf("%s\n%s\n", outcome.message.c_str(), sim.statistics().summary().c_str());
+    if (sim.system().has_adhesion())
+      std::printf("contact list searched %ld times, sparsity pattern built %d times (linear solver: %s)\n",
+                  sim.system().contact_builds(), sim.system().pattern_version(),
+                  linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size())).c_str());
+    std::printf("wrote %s\n", scenario.output.c_str());
     switch (outcome.status) {
       case Simulation::Outcome::solver_failure: return 3;
       case Simulation::Outcome::surfaces_intersect: return 4;

@@ -17,6 +17,7 @@ struct CouplingBlock {
   int num_entries() const { return static_cast<int>(cols.size()); }
   // Entry index of the block (a, b), or -1 when it is not in the pattern.
   int find(int a, int b) const;
+  bool operator==(const CouplingBlock&) const = default;
 };
 
 // The coupling block of cells I and J for the element pairs (e of I, f of J) that interact:

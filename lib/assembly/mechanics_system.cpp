@@ -115,8 +115,12 @@ void MechanicsSystem::build_pattern() {
   }
   w.pair_coupling.clear();
   for (const auto& p : pairs_) w.pair_coupling.push_back(coupling_of.at({p.cell_i, p.cell_j}));
-  blocks_ = std::make_shared<const BlockPattern>(layout_, std::move(patterns), std::move(couplings));
-  ++pattern_version_;
+  // New contact pairs often couple the same vertices (pairs entering and leaving within the
+  // skin): then the pattern, and every matrix and solver built for it, stays.
+  if (!blocks_ || blocks_->layout().epoch != layout_.epoch || blocks_->couplings() != couplings) {
+    blocks_ = std::make_shared<const BlockPattern>(layout_, std::move(patterns), std::move(couplings));
+    ++pattern_version_;
+  }
 
   // Elements taking part in contacts, and each pair's two positions in those lists.
   w.involved.assign(num_cells(), {});
@@ -166,11 +170,12 @@ bool MechanicsSystem::update_contacts(const double* y, bool force) {
     surfaces.push_back({cells_[c]->interaction_table.get(), ConstMap(y + first_dof(c), 3, cell(c).num_vertices())});
   auto pairs = find_contact_pairs(surfaces, adhesion_->term.potential().cutoff() + adhesion_->skin);
   y_at_contacts_.assign(y, y + size());
+  ++contact_builds_;
   if (pairs == pairs_) return false;
-  const SparsePattern old = pattern();
+  const int version = pattern_version_;
   pairs_ = std::move(pairs);
   build_pattern();
-  return !(pattern().row_ptr == old.row_ptr && pattern().cols == old.cols);
+  return pattern_version_ != version;
 }
 
 void MechanicsSystem::prepare_interaction_elements(const double* y, bool curvature_sums) const {

@@ -63,8 +63,10 @@ class MechanicsSystem {
   // The Jacobian's structure: per-cell blocks, coupling blocks and the global CSR pattern.
   const SparsePattern& pattern() const { return blocks_->global(); }
   std::shared_ptr<const BlockPattern> block_pattern() const { return blocks_; }
-  // Incremented whenever the pattern is rebuilt (cells or contacts changed).
+  // Incremented whenever the pattern changes (cells, or contacts that couple other vertices).
   int pattern_version() const { return pattern_version_; }
+  // How often the contact list has been searched (a measure of the skin's cost).
+  long contact_builds() const { return contact_builds_; }
 
   // F(t, y, ydot).
   void residual(double t, const double* y, const double* ydot, double* F) const;
@@ -136,6 +138,7 @@ class MechanicsSystem {
   std::vector<ElementPair> pairs_;
   std::vector<double> y_at_contacts_;  // state at the last contact-list build
   int pattern_version_ = 0;
+  long contact_builds_ = 0;
   struct Workspace;
   std::unique_ptr<Workspace> work_;  // buffers reused between evaluations
 };

@@ -91,8 +91,10 @@ int main(int argc, char** argv) {
 
   std::printf("\nclusters on a cubic lattice at d*, level %d, l~ = %.3g, %d subdivisions: seconds per cell\n",
               cluster_level, cluster_width, cluster_subdivisions);
-  std::printf("%6s %9s %8s %11s %11s %8s %11s %10s %6s %14s\n", "cells", "contacts", "el.pairs", "residual", "jacobian",
-              "solver", "factor", "solve", "iters", "res+jac+f+s");
+  // Per cell, and per cell-or-contact: with adhesion the work grows with the contacts too (a
+  // cell of the 27-cell cluster has 4 neighbours, one of the doublet 1).
+  std::printf("%6s %9s %8s %11s %11s %8s %11s %10s %6s %14s %14s\n", "cells", "contacts", "el.pairs", "residual",
+              "jacobian", "solver", "factor", "solve", "iters", "res+jac+f+s", "per cell+cont");
   for (int n : {2, 8, 27}) {
     bench::Cluster c = bench::make_cluster(bench::cubic_lattice(n), cluster_level, cluster_width, cluster_subdivisions);
     MechanicsSystem& s = *c.system;
@@ -102,10 +104,12 @@ int main(int argc, char** argv) {
     const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); }) / n;
     const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); }) / n;
     for (LinearSolverKind k : kinds) {
+      if (k == LinearSolverKind::klu && n > 8) continue;  // minutes: KLU fills in across the contacts
       const SolveTiming t = time_solver(s, c.y, c.yp, k);
-      std::printf("%6d %9d %8zu %11.5f %11.5f %8s %11.5f %10.5f %6d %14.5f\n", n, contacts, s.contacts().size(), t_res,
-                  t_jac, linear_solver_name(k).c_str(), t.factor / n, t.solve / n, t.iterations,
-                  t_res + t_jac + (t.factor + t.solve) / n);
+      const double per_cell = t_res + t_jac + (t.factor + t.solve) / n;
+      std::printf("%6d %9d %8zu %11.5f %11.5f %8s %11.5f %10.5f %6d %14.5f %14.5f\n", n, contacts, s.contacts().size(),
+                  t_res, t_jac, linear_solver_name(k).c_str(), t.factor / n, t.solve / n, t.iterations, per_cell,
+                  per_cell * n / (n + contacts));
       std::fflush(stdout);
     }
   }

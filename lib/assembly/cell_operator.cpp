@@ -3,16 +3,6 @@
 #include <stdexcept>
 
 namespace activesurf {
-namespace {
-
-Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
-
-}  // namespace
-
 std::vector<const PointTerm*> energy_terms(const CellModel& model) {
   std::vector<const PointTerm*> terms = {&model.tension};
   if (model.bending.kappa() > 0) terms.push_back(&model.bending);

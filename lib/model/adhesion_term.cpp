@@ -1,15 +1,11 @@
 #include "model/adhesion_term.hpp"
 
+#include "model/invariant_chain.hpp"
+
 #include <cmath>
 
 namespace activesurf {
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return S;
-}
 
 // J = |m|, m = a x b. dm = -[b]x da + [a]x db; d2J = dm^T (I - n n^T) dm / J + 2 n . (da x db).
 void geometry_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, bool second, InteractionPoint& g) {
@@ -19,10 +15,10 @@ void geometry_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, bool second
   g.dJ << b.cross(n), n.cross(a);
   if (second) {
     Eigen::Matrix<double, 3, 6> M;
-    M << -skew(b), skew(a);
+    M << -cross_matrix(b), cross_matrix(a);
     g.d2J = M.transpose() * (Eigen::Matrix3d::Identity() - n * n.transpose()) * M / g.J;
-    g.d2J.block<3, 3>(0, 3) -= skew(n);
-    g.d2J.block<3, 3>(3, 0) += skew(n);
+    g.d2J.block<3, 3>(0, 3) -= cross_matrix(n);
+    g.d2J.block<3, 3>(3, 0) += cross_matrix(n);
   }
 }
 

@@ -1,14 +1,13 @@
 #pragma once
 #include "model/element_integrator.hpp"
 #include "model/invariant_chain.hpp"
-#include "model/point_term.hpp"
 
 namespace activesurf {
 
 // Helfrich bending: E = int kappa/2 (H - C0)^2 dS with H = g^ij C_ij, C_ij = -n . d_i e_j
 // (H = 2/R on a sphere with the outward normal). Its first variation is the t_e, m_e pair of
 // paper Eq. 3. Invariants: the metric g_ij and b_ij = J C_ij = -d_i e_j . (e_1 x e_2).
-class BendingTerm : public PointTerm {
+class BendingTerm : public InvariantTerm<BendingTerm, TermRole::energy> {
  public:
   BendingTerm(double kappa, double spontaneous_curvature);
   double kappa() const { return kappa_; }
@@ -30,15 +29,6 @@ class BendingTerm : public PointTerm {
     const T d = H - c0_;
     return 0.5 * kappa_ * d * d * J;
   }
-  template <typename T>
-  T density(const PointVariables<T>& z, int e, int q) const {
-    return of_invariants(invariants_of(z, invariants), e, q);
-  }
-
-  void add_point(const PointVariables<double>& z, int e, int q, double w, PointSums& out) const override {
-    add_invariant_chain<TermRole::energy>(*this, z, e, q, w, out);
-  }
-  double point_value(const PointVariables<double>& z, int e, int q) const override { return density(z, e, q); }
 
  private:
   double kappa_, c0_;

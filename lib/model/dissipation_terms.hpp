@@ -1,7 +1,6 @@
 #pragma once
 #include "model/element_integrator.hpp"
 #include "model/invariant_chain.hpp"
-#include "model/point_term.hpp"
 
 namespace activesurf {
 
@@ -12,7 +11,7 @@ namespace activesurf {
 // element_derivatives (element_integrator.hpp) the velocity part of the gradient is the
 // residual M(X) V, the (V, V) Hessian block is M(X) and the (V, X) block d(M(X) V)/dX.
 // Invariants: the metric g_ij, e_i . d_j v (whose symmetric part is v_ij) and |v|^2.
-class DissipationTerm : public PointTerm {
+class DissipationTerm : public InvariantTerm<DissipationTerm, TermRole::dissipation> {
  public:
   DissipationTerm(double viscosity, double friction);
   double viscosity() const { return eta_; }
@@ -39,15 +38,6 @@ class DissipationTerm : public PointTerm {
     const T contraction = (p11 * p11 + 2.0 * p12 * p21 + p22 * p22) / (J2 * J2);
     return (eta_ * contraction + 0.5 * xi_ * u[7]) * sqrt(J2);
   }
-  template <typename T>
-  T density(const PointVariables<T>& z, int e, int q) const {
-    return of_invariants(invariants_of(z, invariants), e, q);
-  }
-
-  void add_point(const PointVariables<double>& z, int e, int q, double w, PointSums& out) const override {
-    add_invariant_chain<TermRole::dissipation>(*this, z, e, q, w, out);
-  }
-  double point_value(const PointVariables<double>& z, int e, int q) const override { return density(z, e, q); }
 
  private:
   double eta_, xi_;

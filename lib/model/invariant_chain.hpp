@@ -4,6 +4,7 @@
 
 #include "model/jet.hpp"
 #include "model/point_sums.hpp"
+#include "model/point_term.hpp"
 #include "model/point_variables.hpp"
 
 namespace activesurf {
@@ -40,15 +41,16 @@ std::array<T, N> invariants_of(const PointVariables<T>& z, const std::array<Inva
 //   dissipation: F += dF/dz_v (velocity slots only), H += alpha d2F/dz_v dz_x + beta d2F/dz_v dz_v.
 enum class TermRole { energy, dissipation };
 
-namespace detail {
-
-inline Eigen::Vector3d vec(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
-
+// [v]x: the matrix of the cross product, [v]x w = v x w.
 inline Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
   Eigen::Matrix3d S;
   S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
   return S;
 }
+
+namespace detail {
+
+inline Eigen::Vector3d vec(const Vec3<double>& v) { return {v[0], v[1], v[2]}; }
 
 // Position of each slot in a term's active-slot list (-1 when absent).
 template <std::size_t S>
@@ -121,9 +123,9 @@ void add_invariant_chain(const Term& term, const PointVariables<double>& z, int 
     } else {
       // d2(a . b x c): block (a, b) = -[c]x, (b, c) = -[a]x, (c, a) = -[b]x, and transposes.
       const int A = 3 * pos[v.a], B = 3 * pos[v.b], C = 3 * pos[v.c];
-      const Eigen::Matrix3d ca = f * detail::cross_matrix(detail::vec(z.slot[v.a]));
-      const Eigen::Matrix3d cb = f * detail::cross_matrix(detail::vec(z.slot[v.b]));
-      const Eigen::Matrix3d cc = f * detail::cross_matrix(detail::vec(z.slot[v.c]));
+      const Eigen::Matrix3d ca = f * cross_matrix(detail::vec(z.slot[v.a]));
+      const Eigen::Matrix3d cb = f * cross_matrix(detail::vec(z.slot[v.b]));
+      const Eigen::Matrix3d cc = f * cross_matrix(detail::vec(z.slot[v.c]));
       H.template block<3, 3>(A, B) -= cc;
       H.template block<3, 3>(B, A) += cc;
       H.template block<3, 3>(B, C) -= ca;
@@ -145,5 +147,24 @@ void add_invariant_chain(const Term& term, const PointVariables<double>& z, int 
     }
   }
 }
+
+// The shape every term written in invariants shares: Derived provides active_slots,
+// invariants and of_invariants; this gives the plain density (the reference path,
+// element_integrator.hpp) and the PointTerm interface (the chain rule above).
+template <typename Derived, TermRole Role>
+class InvariantTerm : public PointTerm {
+ public:
+  template <typename T>
+  T density(const PointVariables<T>& z, int e, int q) const {
+    return self().of_invariants(invariants_of(z, Derived::invariants), e, q);
+  }
+  void add_point(const PointVariables<double>& z, int e, int q, double w, PointSums& out) const override {
+    add_invariant_chain<Role>(self(), z, e, q, w, out);
+  }
+  double point_value(const PointVariables<double>& z, int e, int q) const override { return density(z, e, q); }
+
+ private:
+  const Derived& self() const { return static_cast<const Derived&>(*this); }
+};
 
 }  // namespace activesurf

@@ -3,7 +3,6 @@
 
 #include "model/element_integrator.hpp"
 #include "model/invariant_chain.hpp"
-#include "model/point_term.hpp"
 
 namespace activesurf {
 
@@ -12,7 +11,7 @@ namespace activesurf {
 // (uniform, or sampled from a spherical-harmonic pattern on the initial sphere), carried
 // with the material points because the basis table is Lagrangian.
 // Density gamma |e_1 x e_2| = gamma sqrt(det g), written in the metric invariants.
-class TensionTerm : public PointTerm {
+class TensionTerm : public InvariantTerm<TensionTerm, TermRole::energy> {
  public:
   TensionTerm(const BasisTable& table, double uniform_gamma);
   TensionTerm(const BasisTable& table, std::vector<double> gamma_at_points);
@@ -25,15 +24,6 @@ class TensionTerm : public PointTerm {
     using std::sqrt;
     return gamma_[static_cast<std::size_t>(e) * points_ + q] * sqrt(g[0] * g[2] - g[1] * g[1]);
   }
-  template <typename T>
-  T density(const PointVariables<T>& z, int e, int q) const {
-    return of_invariants(invariants_of(z, invariants), e, q);
-  }
-
-  void add_point(const PointVariables<double>& z, int e, int q, double w, PointSums& out) const override {
-    add_invariant_chain<TermRole::energy>(*this, z, e, q, w, out);
-  }
-  double point_value(const PointVariables<double>& z, int e, int q) const override { return density(z, e, q); }
 
  private:
   int points_;

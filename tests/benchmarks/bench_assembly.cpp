@@ -7,6 +7,7 @@
 
 #include "assembly/cell_factory.hpp"
 #include "assembly/flow_solve.hpp"
+#include "bench_cluster.hpp"
 #include "bench_timing.hpp"
 
 using namespace activesurf;
@@ -21,12 +22,7 @@ int main(int argc, char** argv) {
   std::printf("%5s %8s %9s %10s %12s %12s %14s %14s %12s %10s\n", "level", "N_v", "dofs", "nnz", "residual[s]",
               "jacobian[s]", "res qp/s", "jac qp/s", "KLU fact[s]", "solve[s]");
   for (int level = lo; level <= hi; ++level) {
-    CellParameters p;
-    p.tension_pattern = {{0, 0, 2 * std::sqrt(std::numbers::pi)}, {2, 1, 0.25}, {3, -2, 0.44}};
-    p.kappa = 0.1;
-    p.spontaneous_curvature = 1.0;
-    p.friction = 4.0;
-    const SphereCell cell = make_sphere_cell(level, 1.0, Eigen::Vector3d::Zero(), p);
+    const SphereCell cell = make_sphere_cell(level, 1.0, Eigen::Vector3d::Zero(), bench::patterned_cell_parameters());
     const MechanicsSystem sys({cell.model});
     const int n = sys.size();
     std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());

@@ -1,7 +1,9 @@
 #pragma once
-// Cells on fitted unit spheres for the benchmarks: volume-constrained, bending and friction
+// Cells for the benchmarks. Clusters: fitted unit spheres, volume-constrained, bending and friction
 // as in the doublet scenario, adhering with l~ = width, r_min = 3 l, D~ = 0.1, centred on
 // lattice points 2 + d* apart (the optimal gap).
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "assembly/cell_factory.hpp"
@@ -33,6 +35,17 @@ inline Cluster make_cluster(const std::vector<Eigen::Vector3d>& lattice, int lev
   }
   c.yp.assign(c.y.size(), 0.01);
   return c;
+}
+
+// One cell of the single-cell benchmarks: a tension pattern, bending with spontaneous
+// curvature, friction, volume constrained.
+inline activesurf::CellParameters patterned_cell_parameters() {
+  activesurf::CellParameters p;
+  p.tension_pattern = {{0, 0, 2 * std::sqrt(std::numbers::pi)}, {2, 1, 0.25}, {3, -2, 0.44}};
+  p.kappa = 0.1;
+  p.spontaneous_curvature = 1.0;
+  p.friction = 4.0;
+  return p;
 }
 
 // n = 2 (a doublet along x), 8 (2 x 2 x 2) or 27 (3 x 3 x 3) lattice points.

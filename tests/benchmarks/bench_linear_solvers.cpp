@@ -70,12 +70,7 @@ int main(int argc, char** argv) {
   std::printf("%5s %8s %10s %8s %12s %12s %10s %6s\n", "level", "dofs", "nnz", "solver", "first[s]", "factor[s]",
               "solve[s]", "iters");
   for (int level = 2; level <= max_level; ++level) {
-    CellParameters p;
-    p.tension_pattern = {{0, 0, 2 * std::sqrt(std::numbers::pi)}, {2, 1, 0.25}, {3, -2, 0.44}};
-    p.kappa = 0.1;
-    p.spontaneous_curvature = 1.0;
-    p.friction = 4.0;
-    const SphereCell cell = make_sphere_cell(level, 1.0, Eigen::Vector3d::Zero(), p);
+    const SphereCell cell = make_sphere_cell(level, 1.0, Eigen::Vector3d::Zero(), bench::patterned_cell_parameters());
     const MechanicsSystem sys({cell.model});
     std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());
     y.push_back(1.5);

@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "assembly/flow_solve.hpp"  // fill_pattern
+#include "integrators/sundials_messages.hpp"
 
 namespace activesurf {
 
@@ -36,8 +37,10 @@ SolverStatistics& SolverStatistics::operator+=(const SolverStatistics& o) {
 
 void IdaIntegrator::check(int code, const char* call, double t) const {
   if (code >= 0) return;
-  std::string msg = std::string(call) + " failed at t = " + std::to_string(t) + ": " + IDAGetReturnFlagName(code);
+  std::string msg = std::string(call) + " failed at t = " + std::to_string(t) + ": " +
+                    take_flag_name(IDAGetReturnFlagName(code));
   if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
+  else if (!sundials_message_.empty()) msg += " (" + sundials_message_ + ")";
   throw SolverError(msg);
 }
 
@@ -112,6 +115,7 @@ void IdaIntegrator::attach_linear_solver(double t) {
 
 void IdaIntegrator::create_memory(double t0) {
   mem_ = check_created(IDACreate(ctx_), "IDACreate");
+  check(IDASetErrHandlerFn(mem_, keep_sundials_message, &sundials_message_), "IDASetErrHandlerFn", t0);
   check(IDAInit(mem_, residual, t0, y_nv_->v, yp_nv_->v), "IDAInit", t0);
   check(IDASetUserData(mem_, this), "IDASetUserData", t0);
   check(IDASStolerances(mem_, options_.relative_tolerance, options_.absolute_tolerance), "IDASStolerances", t0);
@@ -140,15 +144,15 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
     id_nv_ = std::make_unique<VectorHandle>(n, ctx_);
     const auto id = system_.differential_mask();
     std::copy(id.begin(), id.end(), id_nv_->data());
-    yp_.clear();
   }
   const bool new_solver = linear_.update(system_, y_nv_->v);
-  // IDACalcIC below finds ydot and the pressures; at fixed positions F is linear in them,
-  // so any guess converges at once: take the last velocities when the layout is the same (a
-  // restart after an event), else rest.
-  std::copy(y0.begin(), y0.end(), y_nv_->data());
-  if (static_cast<int>(yp_.size()) == n) std::copy(yp_.begin(), yp_.end(), yp_nv_->data());
-  else std::fill(yp_nv_->data(), yp_nv_->data() + n, 0.0);
+  // The consistent ydot and pressures, solved exactly: F is linear in them at fixed positions.
+  // IDACalcIC alone is not enough: it returns without applying its first Newton step when
+  // that step is small in IDA's weighted norm (a state near rest, as after a restart), and
+  // would keep the guess. Given the solution it confirms it in one residual evaluation.
+  const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_, options_.linear_solver);
+  std::copy(flow.y.begin(), flow.y.end(), y_nv_->data());
+  std::copy(flow.ydot.begin(), flow.ydot.end(), yp_nv_->data());
   if (!mem_) {
     create_memory(t0);
   } else {

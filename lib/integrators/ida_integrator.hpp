@@ -77,6 +77,7 @@ class IdaIntegrator : public Integrator {
   // the earlier runs are kept here.
   SolverStatistics banked_;
   std::string callback_error_;  // what a throwing callback said, reported after IDA fails
+  std::string sundials_message_;  // IDA's own last error message (its handler keeps it here)
   double t_ = 0;
   std::vector<double> y_, yp_;
 };

@@ -7,19 +7,23 @@
 #include <exception>
 
 #include "assembly/flow_solve.hpp"
+#include "integrators/sundials_messages.hpp"
 
 namespace activesurf {
 namespace {
 
 using ConstMap = Eigen::Map<const Eigen::Matrix3Xd>;
 
-void check_kin(int code, const char* call, double t) {
-  if (code < 0)
-    throw SolverError(std::string(call) + " failed in the Euler step to t = " + std::to_string(t) + ": " +
-                      KINGetReturnFlagName(code));
-}
-
 }  // namespace
+
+void SemiImplicitEuler::check_kin(int code, const char* call, double t) const {
+  if (code >= 0) return;
+  std::string msg = std::string(call) + " failed in the Euler step to t = " + std::to_string(t) + ": " +
+                    take_flag_name(KINGetReturnFlagName(code));
+  if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
+  else if (!sundials_message_.empty()) msg += " (" + sundials_message_ + ")";
+  throw SolverError(msg);
+}
 
 SemiImplicitEuler::SemiImplicitEuler(const MechanicsSystem& system, EulerOptions options)
     : system_(system), options_(options), linear_(options.linear_solver, ctx_) {
@@ -52,6 +56,7 @@ void SemiImplicitEuler::initialize(double t0, const std::vector<double>& y0) {
     }
     linear_.update(system_, u_->v);
     kin_ = check_created(KINCreate(ctx_), "KINCreate");
+    check_kin(KINSetErrHandlerFn(kin_, keep_sundials_message, &sundials_message_), "KINSetErrHandlerFn", t0);
     check_kin(KINInit(kin_, kin_residual, u_->v), "KINInit", t0);
     check_kin(KINSetUserData(kin_, this), "KINSetUserData", t0);
     attach_linear_solver();
@@ -130,7 +135,8 @@ int SemiImplicitEuler::kin_residual(N_Vector u, N_Vector G, void* self) {
   auto* me = static_cast<SemiImplicitEuler*>(self);
   try {
     me->step_residual(N_VGetArrayPointer(u), N_VGetArrayPointer(G));
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    me->callback_error_ = e.what();
     return -1;
   }
   const double* g = N_VGetArrayPointer(G);
@@ -145,7 +151,8 @@ int SemiImplicitEuler::kin_jacobian(N_Vector u, N_Vector, SUNMatrix J, void* sel
     fill_pattern(me->system_.pattern(), J);
     me->step_jacobian(N_VGetArrayPointer(u), SUNSparseMatrix_Data(J));
     return 0;
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    me->callback_error_ = e.what();
     return -1;
   }
 }

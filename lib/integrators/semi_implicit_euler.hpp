@@ -44,6 +44,7 @@ class SemiImplicitEuler : public Integrator {
  private:
   void step(double dt);
   void attach_linear_solver();
+  void check_kin(int code, const char* call, double t) const;
   static int kin_residual(N_Vector u, N_Vector G, void* self);
   static int kin_jacobian(N_Vector u, N_Vector G, SUNMatrix J, void* self, N_Vector, N_Vector);
 
@@ -59,6 +60,8 @@ class SemiImplicitEuler : public Integrator {
   std::vector<double> y_, yp_;
   SolverStatistics stats_;
   std::vector<EventFunction> events_;
+  std::string callback_error_;    // what a throwing callback said, reported after KINSOL fails
+  std::string sundials_message_;  // KINSOL's own last error message (its handler keeps it here)
 };
 
 }  // namespace activesurf

@@ -38,6 +38,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(GTest REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(CLI11 REQUIRED)  # command lines of the drivers (header-only, libcli11-dev)
 # UMFPACK (SuiteSparse) and METIS ship no CMake configs in Debian 12: located directly.
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_path(UMFPACK_INCLUDE_DIR suitesparse/umfpack.h REQUIRED)

@@ -1,63 +1,71 @@
-// Runs a scenario. Usage:
-//   activesurf-run SCENARIO.yaml [--set key.path=value ...] [--output FILE.h5] [--restart FILE.h5[:frame]]
+// Runs a scenario: activesurf-run SCENARIO.yaml [--set key.path=value ...] [--output FILE.h5]
+// [--restart FILE.h5[:frame]] [--force]; --help lists the options and the exit codes.
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
 
+#include "simulation/output_path.hpp"
 #include "simulation/simulation.hpp"
+#include "io/text_parse.hpp"
 
 using namespace activesurf;
 
 namespace {
 
-[[noreturn]] void usage(const char* self, const std::string& problem) {
-  std::fprintf(stderr, "activesurf-run: %s\nusage: %s SCENARIO.yaml [--set key.path=value ...] [--output FILE.h5] "
-               "[--restart FILE.h5[:frame]]\n", problem.c_str(), self);
-  std::exit(2);
+struct RestartSource {
+  std::string path;
+  int frame = -1;  // negative counts from the end
+};
+
+// FILE.h5[:frame]; the frame must be a whole integer ("1.5" or "1e1" are refused).
+RestartSource parse_restart(const std::string& text) {
+  RestartSource r{text, -1};
+  if (const auto colon = text.rfind(':'); colon != std::string::npos) {
+    r.path = text.substr(0, colon);
+    r.frame = parse_integer(text.substr(colon + 1), "--restart " + text + ": the frame after ':'");
+  }
+  return r;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("Simulates a scenario of interacting active surfaces and writes an HDF5 trajectory "
+               "with an XDMF sidecar.", "activesurf-run");
   std::string scenario_file, output, restart;
   std::vector<std::string> overrides;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usage(argv[0], a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--set") overrides.push_back(value());
-    else if (a == "--output") output = value();
-    else if (a == "--restart") restart = value();
-    else if (!a.empty() && a[0] == '-') usage(argv[0], "unknown option " + a);
-    else if (scenario_file.empty()) scenario_file = a;
-    else usage(argv[0], "more than one scenario file");
+  bool force = false;
+  app.add_option("scenario", scenario_file, "the scenario (YAML, docs/yaml-reference.md)")->required();
+  app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all();
+  app.add_option("--output", output, "trajectory file, replacing the scenario's 'output'");
+  app.add_option("--restart", restart, "continue from frame N (default: the last) of an earlier run, FILE.h5[:N]");
+  app.add_flag("--force", force, "replace an existing output file (never an input file)");
+  app.footer("Exit codes: 0 done (t_end or at rest), 1 bad input, 2 bad command line, 3 solver failure, "
+             "4 surfaces intersect, 5 output could not be written (earlier frames kept).");
+  // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported and
+  // exits 5 with the earlier frames intact, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "activesurf-run: %s (see --help)\n", e.what());
+    return 2;
   }
-  if (scenario_file.empty()) usage(argv[0], "no scenario file");
   try {
     Scenario scenario = read_scenario(scenario_file, overrides);
     if (!output.empty()) scenario.output = output;
+    const RestartSource source = restart.empty() ? RestartSource{} : parse_restart(restart);
+    check_output_path(scenario.output, {scenario_file, source.path}, force);
     Simulation sim(scenario);
     for (const auto& w : sim.warnings()) std::fprintf(stderr, "activesurf-run: warning: %s\n", w.c_str());
-    if (!restart.empty()) {
-      int frame = -1;
-      std::string path = restart;
-      if (const auto colon = restart.rfind(':'); colon != std::string::npos) {
-        path = restart.substr(0, colon);
-        try {
-          frame = std::stoi(restart.substr(colon + 1));
-        } catch (const std::exception&) {
-          throw std::runtime_error(restart + ": the frame after ':' must be an integer");
-        }
-      }
-      sim.restart_from(path, frame);
-    }
+    if (!restart.empty()) sim.restart_from(source.path, source.frame);
     const bool tty = isatty(fileno(stderr));
     const auto t0 = std::chrono::steady_clock::now();
     const Simulation::Outcome outcome = sim.run([&](const Simulation::Progress& p) {
@@ -68,16 +76,19 @@ int main(int argc, char** argv) {
     });
     if (tty) std::fprintf(stderr, "\n");
     for (const auto& e : sim.events()) std::printf("%s\n", e.c_str());
-    std::printf("%s\n%s\n", outcome.message.c_str(), sim.statistics().summary().c_str());
+    const bool done = outcome.status == Simulation::Outcome::reached_end || outcome.status == Simulation::Outcome::equilibrium;
+    if (done) std::printf("%s\n", outcome.message.c_str());
+    else std::fprintf(stderr, "activesurf-run: %s\n", outcome.message.c_str());
+    std::printf("%s\n", sim.statistics().summary().c_str());
     if (sim.system().has_adhesion())
       std::printf("contact list searched %ld times, sparsity pattern built %d times (linear solver: %s)\n",
                   sim.system().contact_builds(), sim.system().pattern_version(),
                   linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size())).c_str());
-    std::printf("wrote %s\n", scenario.output.c_str());
     switch (outcome.status) {
       case Simulation::Outcome::solver_failure: return 3;
       case Simulation::Outcome::surfaces_intersect: return 4;
-      default: return 0;
+      case Simulation::Outcome::output_failure: return 5;
+      default: std::printf("wrote %s\n", scenario.output.c_str()); return 0;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "activesurf-run: %s\n", e.what());

@@ -6,4 +6,4 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh"
 build_dir="${ACTIVESURF_BUILD_DIR:-$here/build}"
 cd "$here"
-"$build_dir/drivers/activesurf-run" yaml/doublet.yaml --output "$build_dir/doublet.h5"
+"$build_dir/drivers/activesurf-run" yaml/doublet.yaml --output "$build_dir/doublet.h5" --force  # replaced on every run

@@ -64,10 +64,21 @@ target_link_libraries(test_sphere_flow PRIVATE activesurf_assembly)
 activesurf_test(test_integrators unit/integrators/test_ida_relaxation.cpp unit/integrators/test_euler.cpp
   unit/integrators/test_shared_terms.cpp unit/integrators/test_linear_solver_choice.cpp)
 target_link_libraries(test_integrators PRIVATE activesurf_integrators)
-activesurf_test(test_simulation unit/simulation/test_restart.cpp)
+activesurf_test(test_simulation unit/simulation/test_restart.cpp unit/simulation/test_xdmf_writer.cpp)
 target_link_libraries(test_simulation PRIVATE activesurf_simulation)
 activesurf_test(test_doublet verification/test_doublet.cpp COST 1000)  # ~2.5 min
 target_link_libraries(test_doublet PRIVATE activesurf_simulation)
+# The Python reader on a file the C++ writer wrote: every column (reference_trajectory.hpp).
+add_executable(write_reference_trajectory support/write_reference_trajectory.cpp)
+target_link_libraries(write_reference_trajectory PRIVATE activesurf_io activesurf_warnings)
+target_include_directories(write_reference_trajectory PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME reference_trajectory_written
+  COMMAND write_reference_trajectory ${CMAKE_CURRENT_BINARY_DIR}/reference_trajectory.h5)
+set_tests_properties(reference_trajectory_written PROPERTIES FIXTURES_SETUP reference_trajectory)
+add_test(NAME python_reader_every_column
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_python_reader.py
+          ${CMAKE_CURRENT_BINARY_DIR}/reference_trajectory.h5 ${PROJECT_SOURCE_DIR}/postproc)
+set_tests_properties(python_reader_every_column PROPERTIES FIXTURES_REQUIRED reference_trajectory)
 add_test(NAME driver_run_end_to_end
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_run_driver.py
           $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc)

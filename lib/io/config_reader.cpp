@@ -1,6 +1,8 @@
 #include "io/config_reader.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 
 namespace activesurf {
@@ -52,7 +54,15 @@ T ConfigSection::convert(const std::string& key, const YAML::Node& value) const 
   if (is_list ? !value.IsSequence() : !value.IsScalar())
     fail(key, std::string("expected ") + type_name<T>());
   try {
-    return value.as<T>();
+    const T out = value.as<T>();
+    // yaml-cpp reads .inf and .nan as numbers; no setting of ours means them.
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(out)) fail(key, "expected a finite number, got '" + value.Scalar() + "'");
+    } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+      for (double v : out)
+        if (!std::isfinite(v)) fail(key, "expected finite numbers, got '" + std::to_string(v) + "'");
+    }
+    return out;
   } catch (const YAML::Exception&) {
     fail(key, std::string("expected ") + type_name<T>() + ", got '" +
                   (value.IsScalar() ? value.Scalar() : std::string("a structure")) + "'");
@@ -104,7 +114,11 @@ std::vector<ConfigSection> ConfigSection::list(const std::string& key) {
 
 double ConfigSection::require_positive(const std::string& key) {
   const double v = require<double>(key);
-  if (!(v > 0)) fail(key, "must be positive, got " + std::to_string(v));
+  if (!(v > 0)) {
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%g", v);
+    fail(key, std::string("must be positive, got ") + shown);
+  }
   return v;
 }
 

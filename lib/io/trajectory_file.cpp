@@ -1,10 +1,20 @@
 #include "io/trajectory_file.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 namespace activesurf {
 namespace {
+
+// HDF5 closes every open file at process exit, flushing its metadata cache. After a failed
+// write (full disk, file-size limit) that flush is what breaks the file: it records an end
+// of file beyond the data on disk (unreadable: "truncated file") and can crash in the
+// library's termination. Without the exit handler a failed writer simply never flushes
+// again, and the file keeps what the last successful flush wrote (every complete frame).
+// Every other HDF5 object of ours is closed by its owner, so nothing else relies on it.
+const bool kNoHdf5ExitHandler = (H5dont_atexit(), true);
 
 constexpr int kStatistics = 8;
 
@@ -33,7 +43,8 @@ void append_row(const std::string& path, hid_t set, int frame, const void* data,
   H5Sget_simple_extent_dims(space0, dims.data(), nullptr);
   H5Sclose(space0);
   dims[0] = static_cast<hsize_t>(frame) + 1;
-  if (H5Dset_extent(set, dims.data()) < 0) fail(path, "cannot extend a dataset");
+  if (H5Dset_extent(set, dims.data()) < 0)
+    throw TrajectoryWriteError(path + ": cannot extend the datasets for frame " + std::to_string(frame));
   const hid_t space = H5Dget_space(set);
   std::vector<hsize_t> start(rank, 0), count = dims;
   start[0] = static_cast<hsize_t>(frame);
@@ -43,7 +54,11 @@ void append_row(const std::string& path, hid_t set, int frame, const void* data,
   const herr_t status = H5Dwrite(set, type, mem, space, H5P_DEFAULT, data);
   H5Sclose(mem);
   H5Sclose(space);
-  if (status < 0 || H5Dflush(set) < 0) fail(path, "cannot write a frame");
+  if (status < 0 || H5Dflush(set) < 0) {
+    const int error = errno;
+    throw TrajectoryWriteError(path + ": cannot write frame " + std::to_string(frame) +
+                               (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string()));
+  }
 }
 
 void string_attribute(hid_t file, const std::string& name, const std::string& value) {
@@ -92,18 +107,25 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<Ce
 }
 
 TrajectoryWriter::~TrajectoryWriter() {
+  if (failed_) return;  // closing would flush the failed frame's metadata: see kNoHdf5ExitHandler
   for (hid_t d : datasets_) H5Dclose(d);
   if (file_ >= 0) H5Fclose(file_);
 }
 
 void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<double>& statistics) {
   if (frame.cells.size() != vertices_.size()) fail(path_, "frame has the wrong number of cells");
+  for (std::size_t c = 0; c < frame.cells.size(); ++c)
+    if (frame.cells[c].positions.size() != 3 * std::size_t(vertices_[c]) ||
+        frame.cells[c].velocities.size() != frame.cells[c].positions.size())
+      fail(path_, "frame has the wrong vertex count");
   std::vector<double> stats(kStatistics, 0.0);
   std::copy_n(statistics.begin(), std::min<std::size_t>(kStatistics, statistics.size()), stats.begin());
+  if (failed_) fail(path_, "an earlier frame could not be written; the file is closed to further frames");
+  failed_ = true;  // until this frame is complete
+  errno = 0;
   // Cell data first, time last: a reader that sees a time sees its whole frame.
   for (std::size_t c = 0; c < frame.cells.size(); ++c) {
     const CellFrame& cf = frame.cells[c];
-    if (static_cast<int>(cf.positions.size()) != 3 * vertices_[c]) fail(path_, "frame has the wrong vertex count");
     append_row(path_, datasets_[2 + 3 * c], frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
     append_row(path_, datasets_[3 + 3 * c], frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
     const double scalars[6] = {cf.pressure, cf.volume, cf.area, cf.energy, cf.adhesion_energy, cf.contact_area};
@@ -111,6 +133,7 @@ void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<do
   }
   append_row(path_, datasets_[1], frames_, stats.data(), H5T_NATIVE_DOUBLE);
   append_row(path_, datasets_[0], frames_, &frame.time, H5T_NATIVE_DOUBLE);
+  failed_ = false;
   ++frames_;
 }
 
@@ -169,12 +192,15 @@ int trajectory_frame_count(const std::string& path) {
 
 TrajectoryFrame read_trajectory_frame(const std::string& path, int frame) {
   const int count = trajectory_frame_count(path);
+  const int requested = frame;
   if (frame < 0) frame += count;
   if (frame < 0 || frame >= count)
-    fail(path, "has " + std::to_string(count) + " frames; frame " + std::to_string(frame) + " does not exist");
+    fail(path, "has " + std::to_string(count) + " frames (0 to " + std::to_string(count - 1) + ", or -1 to -" +
+                   std::to_string(count) + " from the end); frame " + std::to_string(requested) + " does not exist");
   const ReadFile f(path);
   TrajectoryFrame out;
   out.time = read_row(path, f.id, "/time", frame).at(0);
+  out.statistics = read_row(path, f.id, "/statistics", frame);
   for (int c = 0;; ++c) {
     const std::string g = "/cells/" + std::to_string(c);
     if (H5Lexists(f.id, g.c_str(), H5P_DEFAULT) <= 0) break;

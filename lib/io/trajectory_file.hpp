@@ -1,6 +1,7 @@
 #pragma once
 #include <hdf5.h>
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,16 @@ struct CellFrame {
 struct TrajectoryFrame {
   double time = 0;
   std::vector<CellFrame> cells;
+  // The /statistics row as read back (steps, residual evaluations, Jacobian evaluations,
+  // linear setups, nonlinear iterations, nonlinear failures, error-test failures, last step);
+  // the writer takes it as a separate argument.
+  std::vector<double> statistics;
+};
+
+// A frame could not be written (full disk, file-size limit, I/O error). The file keeps every
+// earlier frame, readable; the writer refuses further frames and does not flush again.
+struct TrajectoryWriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // HDF5 trajectory written in SWMR mode (single writer, multiple readers): every dataset is
@@ -43,6 +54,7 @@ class TrajectoryWriter {
   hid_t file_ = -1;
   std::string path_;
   int frames_ = 0;
+  bool failed_ = false;  // a frame was started and not completed
   std::vector<int> vertices_;
   std::vector<hid_t> datasets_;  // time, statistics, then per cell positions, velocities, scalars
 };

@@ -1,10 +1,15 @@
 #include "simulation/scenario.hpp"
 
-#include "geometry/surface_integrals.hpp"
+#include <algorithm>
 
+#include "geometry/surface_integrals.hpp"
+#include "io/text_parse.hpp"
 
 namespace activesurf {
 namespace {
+
+// A level-6 cell (40,962 vertices) resolves spherical harmonics up to degree ~ sqrt(N) = 200.
+constexpr int kMaxHarmonicDegree = 200;
 
 Eigen::Vector3d vec3(ConfigSection& c, const std::string& key, const Eigen::Vector3d& fallback) {
   if (!c.has(key)) return fallback;
@@ -42,7 +47,11 @@ CellSpec read_cell(ConfigSection& c, int default_points) {
   if (c.has("tension_pattern")) {
     for (auto& term : c.list("tension_pattern")) {
       HarmonicCoefficient h{term.require<int>("A"), term.require<int>("a"), term.require<double>("value")};
-      if (h.A < 0 || std::abs(h.a) > h.A) term.fail("a", "need 0 <= |a| <= A");
+      // Degrees beyond what any mesh resolves (and beyond which evaluating them costs
+      // minutes) are a typo, not a pattern.
+      if (h.A < 0 || h.A > kMaxHarmonicDegree)
+        term.fail("A", "must be in [0, " + std::to_string(kMaxHarmonicDegree) + "], got " + std::to_string(h.A));
+      if (std::abs(h.a) > h.A) term.fail("a", "need 0 <= |a| <= A");
       term.finish();
       p.tension_pattern.push_back(h);
     }
@@ -54,9 +63,9 @@ CellSpec read_cell(ConfigSection& c, int default_points) {
     if (!(p.pressure.tau_volume > 0)) c.fail("volume_relaxation_time", "must be positive");
   } else {
     try {
-      p.pressure.imposed = std::stod(pressure);
+      p.pressure.imposed = parse_number(pressure, "pressure");
     } catch (const std::exception&) {
-      c.fail("pressure", "expected 'constrained' or a number, got '" + pressure + "'");
+      c.fail("pressure", "expected 'constrained' or a finite number, got '" + pressure + "'");
     }
     p.pressure.constrained = false;
     if (c.has("volume_relaxation_time"))
@@ -158,6 +167,17 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
   }
   for (auto& cell : cfg.list("cells")) s.cells.push_back(read_cell(cell, points));
   if (s.cells.empty()) cfg.fail("cells", "at least one cell is required");
+  // Friction with the medium is what fixes a cell's rigid motion; without it (and without an
+  // adhering neighbour) the DAE is singular and IDA only shrinks its step.
+  const bool any_friction = std::any_of(s.cells.begin(), s.cells.end(), [](const CellSpec& c) {
+    return c.parameters.friction > 0;
+  });
+  for (std::size_t k = 0; k < s.cells.size(); ++k)
+    if (s.cells[k].parameters.friction == 0 && (s.adhesion_depth == 0 || !any_friction))
+      cfg.fail("cells[" + std::to_string(k) + "].friction",
+               s.adhesion_depth == 0 ? "must be positive: without adhesion nothing else fixes the cell's rigid motion"
+                                     : "must be positive for at least one cell: nothing else fixes the aggregate's "
+                                       "rigid motion");
   s.output = cfg.get<std::string>("output", "run.h5");
   cfg.finish();
   return s;

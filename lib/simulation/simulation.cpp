@@ -78,6 +78,14 @@ void Simulation::restart_from(const std::string& h5_path, int frame) {
     if (sys.pressure_dof(c) >= 0) built_.y0[sys.pressure_dof(c)] = f.cells[c].pressure;
   }
   t0_ = f.time;
+  // The source's counters carry on in the new file's /statistics and in statistics().
+  const auto& r = f.statistics;
+  earlier_ = SolverStatistics{};
+  if (r.size() >= 7) {
+    earlier_.steps = long(r[0]), earlier_.residual_evaluations = long(r[1]), earlier_.jacobian_evaluations = long(r[2]);
+    earlier_.linear_setups = long(r[3]), earlier_.nonlinear_iterations = long(r[4]);
+    earlier_.nonlinear_failures = long(r[5]), earlier_.error_test_failures = long(r[6]);
+  }
 }
 
 TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const {
@@ -171,6 +179,14 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   const MechanicsSystem& sys = *built_.system;
   if (const std::string hit = intersections(built_.y0); !hit.empty())
     return {Outcome::surfaces_intersect, "the initial surfaces intersect (" + hit + "): move the cells apart"};
+  // Consistent initial conditions first: a state IDA cannot start from leaves no empty file.
+  built_.system->update_contacts(built_.y0.data(), true);
+  try {
+    integrator_->initialize(t0_, built_.y0);
+  } catch (const SolverError& e) {
+    return {Outcome::solver_failure, std::string("cannot start the integration: ") + e.what() + "; nothing was written"};
+  }
+  last_reparametrisation_ = t0_;
   std::vector<TrajectoryWriter::CellTopology> topo;
   std::vector<int> nv, nt;
   for (int c = 0; c < sys.num_cells(); ++c) {
@@ -188,25 +204,36 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
                            {"layout", "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions "
                                       "(F x N x 3), velocities (F x N x 3), scalars (F x 6: pressure, volume, "
                                       "area, energy, adhesion energy share, contact area)}"}});
-  std::string xdmf = scenario_.output;
-  xdmf = (xdmf.size() > 3 && xdmf.substr(xdmf.size() - 3) == ".h5" ? xdmf.substr(0, xdmf.size() - 3) : xdmf) + ".xdmf";
+  const std::string xdmf = xdmf_sidecar_path(scenario_.output);
   std::vector<double> times;
   auto stats_row = [&] {
-    const SolverStatistics s = integrator_->statistics();
+    const SolverStatistics s = statistics();
     return std::vector<double>{double(s.steps), double(s.residual_evaluations), double(s.jacobian_evaluations),
                                double(s.linear_setups), double(s.nonlinear_iterations), double(s.nonlinear_failures),
                                double(s.error_test_failures), s.last_step};
   };
-  auto output = [&](double t) {
+  const std::function<void(double)> output = [&](double t) {
     writer.append(frame_at(t, integrator_->state(), integrator_->state_derivative()), stats_row());
     times.push_back(t);
     write_xdmf(xdmf, scenario_.output, times, nv, nt);
   };
 
-  built_.system->update_contacts(built_.y0.data(), true);
-  integrator_->initialize(t0_, built_.y0);
-  last_reparametrisation_ = t0_;
-  output(t0_);
+  try {
+    output(t0_);
+    return advance(writer, times, output, progress);
+  } catch (const TrajectoryWriteError& e) {
+    const int kept = static_cast<int>(times.size());
+    return {Outcome::output_failure, std::string(e.what()) + "; " +
+                                         (kept > 0 ? "frames 0 to " + std::to_string(kept - 1) + " (t = " +
+                                                         std::to_string(times.back()) + ") are complete in "
+                                                   : "no frame is in ") + scenario_.output};
+  }
+}
+
+Simulation::Outcome Simulation::advance(const TrajectoryWriter& writer, const std::vector<double>& times,
+                                        const std::function<void(double)>& output,
+                                        const std::function<void(const Progress&)>& progress) {
+  const MechanicsSystem& sys = *built_.system;
   const double dt_out = scenario_.output_interval;
   for (int k = 1;; ++k) {
     const double t_out = std::min(t0_ + k * dt_out, scenario_.t_end);
@@ -220,7 +247,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
                                            ") in " + scenario_.output};
     }
     output(t_out);
-    if (progress) progress({t_out, scenario_.t_end, integrator_->statistics().steps});
+    if (progress) progress({t_out, scenario_.t_end, statistics().steps});
     if (const std::string hit = intersections(integrator_->state()); !hit.empty())
       return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
                                                "); that state is frame " + std::to_string(writer.frames() - 1) + " in " +

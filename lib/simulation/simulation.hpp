@@ -17,7 +17,8 @@ namespace activesurf {
 // between: a distorted mesh (reparametrisation) and an expiring contact list (adhesion).
 // After every frame the limit surfaces are checked for intersections (with themselves or
 // another cell): a run that intersects stops there, the offending frame saved. A solver
-// failure leaves every frame written so far in the file and is reported with the time reached.
+// failure leaves every frame written so far in the file and is reported with the time reached;
+// so does a frame that cannot be written (full disk): the earlier frames stay readable.
 class Simulation {
  public:
   explicit Simulation(Scenario scenario);
@@ -30,13 +31,18 @@ class Simulation {
     long steps;
   };
   struct Outcome {
-    enum Status { reached_end, equilibrium, solver_failure, surfaces_intersect } status;
+    enum Status { reached_end, equilibrium, solver_failure, surfaces_intersect, output_failure } status;
     std::string message;  // one line
   };
   Outcome run(const std::function<void(const Progress&)>& progress = {});
 
   const MechanicsSystem& system() const { return *built_.system; }
-  SolverStatistics statistics() const { return integrator_->statistics(); }
+  // The integrator's counters, continuing those of the restart source (when restarted).
+  SolverStatistics statistics() const {
+    SolverStatistics s = integrator_->statistics();
+    s += earlier_;
+    return s;
+  }
   // One line per event that changed the state (reparametrisations), in order.
   const std::vector<std::string>& events() const { return events_; }
   // Doubtful settings found at construction (e.g. a potential narrower than the spacing of
@@ -44,6 +50,9 @@ class Simulation {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  // The output loop after the first frame: integrate, write, check, stop at rest or t_end.
+  Outcome advance(const TrajectoryWriter& writer, const std::vector<double>& times,
+                  const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const;
   // Applies the reparametrisation event if due; returns a log line ("" when not applied).
   std::string maybe_reparametrise(double t);
@@ -60,6 +69,7 @@ class Simulation {
   BuiltSystem built_;
   std::unique_ptr<Integrator> integrator_;
   double t0_ = 0;
+  SolverStatistics earlier_;  // the restart source's counters at its frame
   double last_reparametrisation_ = 0;
   std::vector<std::string> events_, warnings_;
   std::map<CellId, LimitTessellator> tessellators_;  // per cell id (meshes fixed for a cell's life)

@@ -1,6 +1,8 @@
 #include "simulation/xdmf_writer.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -25,9 +27,19 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const 
                 const std::vector<int>& vertices_per_cell, const std::vector<int>& triangles_per_cell) {
   const std::string h5 = std::filesystem::path(h5_path).filename().string();  // relative to the sidecar
   const std::string tmp = xdmf_path + ".tmp";
+  // Written beside and renamed into place only when complete: a failed write (full disk)
+  // leaves the previous sidecar, which describes the frames before this one.
+  auto failed = [&](const char* what) {
+    const int error = errno;
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw TrajectoryWriteError(xdmf_path + ": cannot " + what + " the XDMF sidecar" +
+                               (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string()));
+  };
+  errno = 0;
   {
     std::ofstream out(tmp);
-    if (!out) throw std::runtime_error(xdmf_path + ": cannot write XDMF sidecar");
+    if (!out) failed("create");
     const int frames = static_cast<int>(times.size());
     out << "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
         << "<Grid Name=\"trajectory\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -48,8 +60,20 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const 
       out << "</Grid>\n";
     }
     out << "</Grid>\n</Domain>\n</Xdmf>\n";
+    out.close();
+    if (!out) failed("write");
   }
-  std::filesystem::rename(tmp, xdmf_path);
+  std::error_code renamed;
+  std::filesystem::rename(tmp, xdmf_path, renamed);
+  if (renamed) {
+    errno = renamed.value();
+    failed("replace");
+  }
+}
+
+std::string xdmf_sidecar_path(const std::string& h5_path) {
+  const bool h5 = h5_path.size() > 3 && h5_path.compare(h5_path.size() - 3, 3, ".h5") == 0;
+  return (h5 ? h5_path.substr(0, h5_path.size() - 3) : h5_path) + ".xdmf";
 }
 
 }  // namespace activesurf

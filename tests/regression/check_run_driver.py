@@ -6,6 +6,7 @@ parses and references datasets and slabs that exist.
 Usage: check_run_driver.py DRIVER POSTPROC_DIR
 """
 import os
+import resource
 import signal
 import subprocess
 import sys
@@ -35,6 +36,13 @@ BAD = [
     (GOOD + "adhesion: {depth: 1.0, width: 0.1, skin: 0}\n", "adhesion.skin: must be positive"),
     (GOOD + "adhesion: {depth: -1.0, width: 0.1}\n", "adhesion.depth: must be >= 0"),
     (GOOD + "adhesion: {depth: 1.0, width: 0.1, quadrature_subdivisions: 5}\n", "adhesion.quadrature_subdivisions: must be 0, 1, 2 or 3"),
+    (GOOD.replace("end: 2.0", "end: .inf"), "time.end: expected a finite number, got '.inf'"),
+    (GOOD.replace("viscosity: 1.0", "viscosity: inf"), "cells[0].viscosity: expected a number, got 'inf'"),
+    (GOOD.replace("[1.3, 0.877, 0.877]", "[1.3, .nan, 0.877]"), "cells[0].semi_axes: expected finite numbers"),
+    (GOOD.replace("friction: 0.3", "pressure: \"1abc\""), "cells[0].pressure: expected 'constrained' or a finite number, got '1abc'"),
+    (GOOD.replace("friction: 0.3", "friction: 0"), "cells[0].friction: must be positive: without adhesion nothing else fixes"),
+    (GOOD.replace("friction: 0.3", "friction: 0.3, tension_pattern: [{A: 2147483647, a: 0, value: 1}]"),
+     "cells[0].tension_pattern[0].A: must be in [0, 200], got 2147483647"),
 ]
 
 OVERLAPPING = """time: {end: 1.0, output_interval: 0.25}
@@ -116,7 +124,8 @@ def main():
             f.write(OVERLAPPING)
         r = run(driver, [overlap, "--output", os.path.join(tmp, "o.h5")])
         checks["overlapping cells: exit 4 naming the intersection"] = (
-            r.returncode == 4 and "initial surfaces intersect (cell 0 element" in r.stdout)
+            r.returncode == 4 and "initial surfaces intersect (cell 0 element" in r.stderr
+            and not os.path.exists(os.path.join(tmp, "o.h5")) and "wrote" not in r.stdout)
 
         # Adhesion far past the buckling threshold (D~ = 1) on a level-1 mesh: the surfaces
         # fold through themselves; the run stops with exit 4 at that frame, which is saved.
@@ -124,7 +133,7 @@ def main():
         r = run(driver, [os.path.join(os.path.dirname(postproc), "yaml", "doublet.yaml"), "--output", folded,
                          "--set", "cells.0.level=1", "--set", "cells.1.level=1", "--set", "adhesion.depth=33.3",
                          "--set", "time.end=2", "--set", "time.output_interval=0.05"])
-        stopped_at = r.stdout.split("intersect at t = ")[1].split()[0] if "intersect at t = " in r.stdout else "nan"
+        stopped_at = r.stderr.split("intersect at t = ")[1].split()[0] if "intersect at t = " in r.stderr else "nan"
         saved = Trajectory(folded) if os.path.exists(folded) else None
         checks["intersection mid-run: exit 4, the frame saved"] = (
             r.returncode == 4 and saved is not None and abs(saved.time[-1] - float(stopped_at)) < 1e-9
@@ -135,6 +144,76 @@ def main():
                          os.path.join(tmp, "narrow.h5"), "--set", "adhesion.width=0.04", "--set", "time.end=0.001"])
         checks["under-resolved potential: warned, run"] = (
             r.returncode == 0 and "warning: cell 0: its interaction points lie ~0.0572 apart" in r.stderr)
+
+        # No data loss through the output path: inputs are never overwritten, an existing
+        # trajectory only with --force, and unusable paths are named with the reason.
+        scenario_text = open(good).read()
+        r = run(driver, [good, "--output", good, "--force"])
+        checks["--output equal to the scenario: refused, scenario intact"] = (
+            r.returncode == 1 and "would overwrite the input file" in r.stderr and open(good).read() == scenario_text)
+        frames_before = Trajectory(out).frames
+        with open(good.replace("good.yaml", "self.yaml"), "w") as f:
+            f.write(GOOD + f"output: {out}\n")
+        r = run(driver, [good.replace("good.yaml", "self.yaml"), "--restart", out + ":1"])
+        checks["restart into its own source: refused, source intact"] = (
+            r.returncode == 1 and "would overwrite the input file" in r.stderr and Trajectory(out).frames == frames_before)
+        r = run(driver, [good, "--set", "time.end=0.25", "--output", out])
+        checks["existing trajectory without --force: refused, intact"] = (
+            r.returncode == 1 and "exists (pass --force" in r.stderr and Trajectory(out).frames == frames_before)
+        again = os.path.join(tmp, "again.h5")
+        run(driver, [good, "--set", "time.end=0.25", "--output", again])
+        r = run(driver, [good, "--set", "time.end=0.5", "--output", again, "--force"])
+        checks["--force replaces an existing trajectory"] = r.returncode == 0 and Trajectory(again).frames == 3
+        for target, reason in [(os.path.join(tmp, "nodir", "x.h5"), "no such directory"), (tmp, "it is a directory"),
+                               (os.path.join(good, "x.h5"), "is not a directory")]:
+            r = run(driver, [good, "--output", target])
+            lines = r.stderr.strip().splitlines()
+            checks[f"unusable output path: {reason}"] = r.returncode == 1 and len(lines) == 1 and reason in lines[0]
+
+        # Restart frames are whole integers; out-of-range frames are reported as given.
+        for frame in ["1.5", "1e1", "x"]:
+            r = run(driver, [good, "--restart", f"{out}:{frame}", "--output", os.path.join(tmp, "r.h5")])
+            checks[f"restart frame '{frame}' refused"] = r.returncode == 1 and f"expected an integer, got '{frame}'" in r.stderr
+        r = run(driver, [good, "--restart", f"{out}:-9", "--output", os.path.join(tmp, "r.h5")])
+        checks["restart frame -9 of 3: named as given"] = r.returncode == 1 and "frame -9 does not exist" in r.stderr
+
+        # A restart starts from the consistent velocities (not rest) and continues the counters.
+        source = Trajectory(out)
+        r = run(driver, [good, "--set", "time.end=1.0", "--restart", out, "--output", os.path.join(tmp, "cont.h5")])
+        cont = Trajectory(os.path.join(tmp, "cont.h5"))
+        v_src, v_new = source.cells[0]["velocities"][-1], cont.cells[0]["velocities"][0]
+        checks["restart frame 0: velocities of the source's frame (1 %)"] = (
+            r.returncode == 0 and abs(v_new - v_src).max() < 1e-2 * abs(v_src).max())
+        checks["restart /statistics continue the source's counters"] = (
+            r.returncode == 0 and cont.statistics[0][0] == source.statistics[-1][0]
+            and (cont.statistics[1:, 0] > source.statistics[-1][0]).all())
+
+        # A state IDA cannot start from: exit 3, one line, and no empty trajectory left.
+        nostart = os.path.join(tmp, "nostart.h5")
+        r = run(driver, [good, "--set", "cells.0.tension=1e300", "--output", nostart])
+        lines = r.stderr.strip().splitlines()
+        checks["IDACalcIC failure: exit 3, one line, no file"] = (
+            r.returncode == 3 and len(lines) == 1 and "cannot start the integration: IDACalcIC failed" in lines[0]
+            and not os.path.exists(nostart))
+
+        # A file-size limit reached mid-run: exit 5 naming the frames kept, all of them readable.
+        limited = os.path.join(tmp, "limited.h5")
+        r = subprocess.run([driver, good, "--set", "time.end=1000", "--set", "time.output_interval=0.05",
+                            "--output", limited], capture_output=True, text=True, timeout=120,
+                           preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (150000, 150000)))
+        kept = int(r.stderr.split("frames 0 to ")[1].split()[0]) + 1 if "frames 0 to " in r.stderr else -1
+        tr = Trajectory(limited) if r.returncode == 5 else None
+        checks["file-size limit: exit 5, every completed frame readable"] = (
+            tr is not None and kept > 3 and tr.frames == kept and tr.cells[0]["positions"].shape[0] == kept
+            and bool((tr.time[1:] > tr.time[:-1]).all()) and "File too large" in r.stderr)
+        sidecar = ET.parse(os.path.join(tmp, "limited.xdmf")).getroot() if tr is not None else None
+        checks["file-size limit: the sidecar names only frames in the file"] = (
+            sidecar is not None and len(sidecar.findall(".//Grid[@GridType='Uniform']")) <= kept)
+
+        r = run(driver, ["--help"])
+        checks["--help lists --force and the exit codes"] = r.returncode == 0 and "--force" in r.stdout and "5 output" in r.stdout
+        r = run(driver, [good, "--output"])
+        checks["option without its value: usage error, exit 2"] = r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
 
         # Restart from a mismatched mesh.
         r = run(driver, [good, "--set", "cells.0.level=2", "--restart", out, "--output", os.path.join(tmp, "z.h5")])

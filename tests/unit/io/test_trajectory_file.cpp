@@ -3,43 +3,32 @@
 #include <fstream>
 
 #include "io/trajectory_file.hpp"
+#include "support/reference_trajectory.hpp"
 
 using namespace activesurf;
 
-namespace {
-TrajectoryFrame frame(double t, int n) {
-  TrajectoryFrame f;
-  f.time = t;
-  for (int c = 0; c < 2; ++c) {
-    CellFrame cf;
-    for (int i = 0; i < 3 * n; ++i) {
-      cf.positions.push_back(t + c + 0.001 * i);
-      cf.velocities.push_back(-t - 0.01 * i);
-    }
-    cf.pressure = 2 + t, cf.volume = 4 + c, cf.area = 12 + t, cf.energy = 13 - t;
-    f.cells.push_back(cf);
-  }
-  return f;
-}
-}  // namespace
+namespace ref = reference_trajectory;
 
-TEST(TrajectoryFile, FramesRoundTripExactly) {
+TEST(TrajectoryFile, EveryColumnRoundTripsExactly) {
   const std::string path = ::testing::TempDir() + "traj_roundtrip.h5";
-  {
-    TrajectoryWriter w(path, {{4, {0, 1, 2, 0, 2, 3}}, {4, {0, 1, 2, 0, 2, 3}}}, {{"code", "test"}});
-    for (int k = 0; k < 3; ++k) w.append(frame(0.5 * k, 4), {double(k), 1, 2, 3});
-  }
-  EXPECT_EQ(trajectory_frame_count(path), 3);
+  ref::write(path);
+  EXPECT_EQ(trajectory_frame_count(path), ref::kFrames);
   for (int k : {0, 1, 2, -1}) {
+    const int frame = k < 0 ? ref::kFrames + k : k;
     const TrajectoryFrame r = read_trajectory_frame(path, k);
-    const TrajectoryFrame e = frame(0.5 * (k < 0 ? 2 : k), 4);
+    const TrajectoryFrame e = ref::frame(frame);
     EXPECT_EQ(r.time, e.time);
-    ASSERT_EQ(r.cells.size(), 2u);
-    for (int c = 0; c < 2; ++c) {
+    EXPECT_EQ(r.statistics, ref::statistics(frame));
+    ASSERT_EQ(r.cells.size(), std::size_t(ref::kCells));
+    for (int c = 0; c < ref::kCells; ++c) {
       EXPECT_EQ(r.cells[c].positions, e.cells[c].positions);
       EXPECT_EQ(r.cells[c].velocities, e.cells[c].velocities);
       EXPECT_EQ(r.cells[c].pressure, e.cells[c].pressure);
+      EXPECT_EQ(r.cells[c].volume, e.cells[c].volume);
+      EXPECT_EQ(r.cells[c].area, e.cells[c].area);
       EXPECT_EQ(r.cells[c].energy, e.cells[c].energy);
+      EXPECT_EQ(r.cells[c].adhesion_energy, e.cells[c].adhesion_energy);
+      EXPECT_EQ(r.cells[c].contact_area, e.cells[c].contact_area);
     }
   }
 }
@@ -59,8 +48,10 @@ TEST(TrajectoryFile, UnreadableOrForeignFilesAndMissingFramesGiveClearErrors) {
   EXPECT_NE(message(text, 0).find("cannot open as an HDF5 file"), std::string::npos);
   const std::string path = ::testing::TempDir() + "traj_short.h5";
   {
-    TrajectoryWriter w(path, {{4, {0, 1, 2}}, {4, {0, 1, 2}}}, {});
-    w.append(frame(0, 4), {});
+    TrajectoryWriter w(path, {{ref::kVertices, {0, 1, 2}}, {ref::kVertices, {0, 1, 2}}}, {});
+    w.append(ref::frame(0), {});
   }
-  EXPECT_NE(message(path, 5).find("has 1 frames; frame 5 does not exist"), std::string::npos);
+  EXPECT_NE(message(path, 5).find("has 1 frames (0 to 0, or -1 to -1 from the end); frame 5 does not exist"),
+            std::string::npos);
+  EXPECT_NE(message(path, -3).find("frame -3 does not exist"), std::string::npos);  // as given, not -2
 }

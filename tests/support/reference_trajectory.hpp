@@ -1,0 +1,54 @@
+#pragma once
+// A trajectory in which every value is a known function of (frame, cell, vertex or column),
+// written by the C++ writer and read back by the C++ reader (test_trajectory_file.cpp) and
+// by the Python reader users call (regression/check_python_reader.py, same formulas), so
+// that every column of the format is checked on both sides.
+#include <string>
+#include <vector>
+
+#include "io/trajectory_file.hpp"
+
+namespace activesurf::reference_trajectory {
+
+inline constexpr int kFrames = 3, kCells = 2, kVertices = 4, kScalars = 6, kStatistics = 8;
+inline const std::vector<int> kTriangles = {0, 1, 2, 0, 2, 3};
+inline const char* kConfiguration = "time: {end: 1.0}";
+
+// Dyadic fractions only: every value is exact in binary, whatever the compiler contracts
+// into fused multiply-adds, so both readers can compare with ==.
+inline double time(int k) { return 0.5 * k; }
+inline double position(int k, int c, int i) { return 0.5 * k + c + i / 1024.0; }  // i over 3 N entries
+inline double velocity(int k, int c, int i) { return -0.5 * k - 0.25 * c - i / 512.0; }
+// Column s of the scalars: pressure, volume, area, energy, adhesion energy, contact area.
+inline double scalar(int k, int c, int s) { return 1 + s + 0.125 * k + c / 64.0; }
+inline double statistic(int k, int j) { return 10.0 * j + k + (j == 7 ? 0.25 : 0); }
+
+inline TrajectoryFrame frame(int k) {
+  TrajectoryFrame f;
+  f.time = time(k);
+  for (int c = 0; c < kCells; ++c) {
+    CellFrame cf;
+    for (int i = 0; i < 3 * kVertices; ++i) {
+      cf.positions.push_back(position(k, c, i));
+      cf.velocities.push_back(velocity(k, c, i));
+    }
+    cf.pressure = scalar(k, c, 0), cf.volume = scalar(k, c, 1), cf.area = scalar(k, c, 2);
+    cf.energy = scalar(k, c, 3), cf.adhesion_energy = scalar(k, c, 4), cf.contact_area = scalar(k, c, 5);
+    f.cells.push_back(cf);
+  }
+  return f;
+}
+
+inline std::vector<double> statistics(int k) {
+  std::vector<double> s;
+  for (int j = 0; j < kStatistics; ++j) s.push_back(statistic(k, j));
+  return s;
+}
+
+inline void write(const std::string& path) {
+  std::vector<TrajectoryWriter::CellTopology> cells(kCells, {kVertices, kTriangles});
+  TrajectoryWriter w(path, cells, {{"configuration", kConfiguration}, {"code", "reference"}});
+  for (int k = 0; k < kFrames; ++k) w.append(frame(k), statistics(k));
+}
+
+}  // namespace activesurf::reference_trajectory

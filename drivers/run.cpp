@@ -63,6 +63,13 @@ int main(int argc, char** argv) {
     if (!output.empty()) scenario.output = output;
     const RestartSource source = restart.empty() ? RestartSource{} : parse_restart(restart);
     check_output_path(scenario.output, {scenario_file, source.path}, force);
+    // Fine meshes take minutes to set up and factorise: say so before going quiet.
+    if (const double gb = estimated_memory_gb(scenario); gb > 1.0) {
+      const double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) / 1e9;
+      std::fprintf(stderr, "activesurf-run: %ld unknowns: expect ~%.1f GB of memory%s; setting up, which takes a while\n",
+                   scenario_unknowns(scenario), gb,
+                   gb > physical ? (" (more than this machine's " + std::to_string(int(physical)) + " GB)").c_str() : "");
+    }
     Simulation sim(scenario);
     for (const auto& w : sim.warnings()) std::fprintf(stderr, "activesurf-run: warning: %s\n", w.c_str());
     if (!restart.empty()) sim.restart_from(source.path, source.frame);

@@ -1,8 +1,11 @@
 #include "io/config_reader.hpp"
 
+#include "io/text_parse.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 namespace activesurf {
@@ -27,6 +30,14 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+// A mapping key as text; YAML allows lists and mappings as keys ("? [a, b]"), no setting does.
+std::string key_name(const YAML::Node& key, const std::string& file, const std::string& path) {
+  if (!key.IsScalar())
+    throw ConfigError(file + ": " + (path.empty() ? std::string("top level") : path) +
+                      ": a key must be a plain name, not a " + (key.IsSequence() ? "list" : "mapping"));
+  return key.Scalar();
 }
 
 }  // namespace
@@ -76,7 +87,7 @@ T ConfigSection::require(const std::string& key) {
   if (!v) {
     // A misspelt key is the usual cause: name it.
     std::vector<std::string> present;
-    for (const auto& kv : node_) present.push_back(kv.first.as<std::string>());
+    for (const auto& kv : node_) present.push_back(key_name(kv.first, file_, path_));
     const std::string near = closest_match(key, present);
     fail(key, "required value is missing" + (near.empty() ? std::string() : " (found '" + key_path(near) + "': misspelt?)"));
   }
@@ -125,7 +136,7 @@ double ConfigSection::require_positive(const std::string& key) {
 void ConfigSection::finish() const {
   std::vector<std::string> known(read_.begin(), read_.end());
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = key_name(kv.first, file_, path_);
     if (read_.count(key)) continue;
     const std::string hint = closest_match(key, known);
     fail(key, "unknown key" + (hint.empty() ? std::string() : " (did you mean '" + key_path(hint) + "'?)"));
@@ -151,21 +162,29 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
     const bool last = k + 1 == keys.size();
     YAML::Node next;
     if (node.IsSequence()) {
-      std::size_t index = 0;
+      int index = -1;
       try {
-        index = std::stoul(keys[k]);
+        index = parse_integer(keys[k], "index");
       } catch (const std::exception&) {
-        throw ConfigError(file + ": --set " + path + ": '" + keys[k] + "' must be a list index");
       }
-      if (index >= node.size())
+      if (index < 0) throw ConfigError(file + ": --set " + path + ": '" + keys[k] + "' must be a list index");
+      if (std::size_t(index) >= node.size())
         throw ConfigError(file + ": --set " + path + ": index " + keys[k] + " is beyond the list");
       next = node[index];
     } else {
+      if (!node.IsMap())
+        throw ConfigError(file + ": --set " + path + ": '" + keys[k - 1] + "' is a value, not a section");
       if (!last && !node[keys[k]])
         throw ConfigError(file + ": --set " + path + ": there is no section '" + keys[k] + "'");
       next = node[keys[k]];
     }
-    if (last) next = YAML::Load(value);
+    if (last) {
+      try {
+        next = YAML::Load(value);
+      } catch (const YAML::ParserException& e) {
+        throw ConfigError(file + ": --set " + assignment + ": malformed value: " + e.msg);
+      }
+    }
     node.reset(next);
   }
 }
@@ -179,6 +198,8 @@ std::string resolved_yaml(const ConfigSection& root) {
 }
 
 ConfigSection load_config(const std::string& file, const std::vector<std::string>& overrides) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(file, ignored)) throw ConfigError(file + ": is a directory, not a scenario file");
   std::ifstream in(file);
   if (!in) throw ConfigError(file + ": cannot open file");
   YAML::Node root;

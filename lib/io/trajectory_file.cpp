@@ -143,12 +143,29 @@ struct ReadFile {
   hid_t id;
   explicit ReadFile(const std::string& path) {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-    if (id < 0) id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    // SWMR reading (a file still being written, or left by a killed run) retries a metadata
+    // read whose checksum fails, 100 times by default for every object: on a damaged file
+    // that is minutes per open. A closed file opens without it; otherwise few retries.
+    id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0) {
+      const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+      H5Pset_metadata_read_attempts(fapl, 4);
+      id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl);
+      H5Pclose(fapl);
+    }
     if (id < 0) fail(path, "cannot open as an HDF5 file");
   }
   ~ReadFile() { H5Fclose(id); }
 };
+
+// A dataset of a trajectory: missing means another kind of file, unreadable a damaged one.
+hid_t open_dataset(const std::string& path, hid_t file, const std::string& name) {
+  const htri_t exists = H5Lexists(file, name.c_str(), H5P_DEFAULT);
+  if (exists == 0) fail(path, "not an activesurf trajectory (no dataset " + name + ")");
+  const hid_t set = exists > 0 ? H5Dopen2(file, name.c_str(), H5P_DEFAULT) : -1;
+  if (set < 0) fail(path, "is damaged: cannot read " + name);
+  return set;
+}
 
 std::vector<hsize_t> dims_of(hid_t set) {
   const hid_t space = H5Dget_space(set);
@@ -159,8 +176,7 @@ std::vector<hsize_t> dims_of(hid_t set) {
 }
 
 std::vector<double> read_row(const std::string& path, hid_t file, const std::string& name, int frame) {
-  const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-  if (set < 0) fail(path, "not an activesurf trajectory (no dataset " + name + ")");
+  const hid_t set = open_dataset(path, file, name);
   auto dims = dims_of(set);
   std::vector<hsize_t> start(dims.size(), 0), count = dims;
   start[0] = static_cast<hsize_t>(frame);
@@ -183,8 +199,7 @@ std::vector<double> read_row(const std::string& path, hid_t file, const std::str
 
 int trajectory_frame_count(const std::string& path) {
   const ReadFile f(path);
-  const hid_t set = H5Dopen2(f.id, "/time", H5P_DEFAULT);
-  if (set < 0) fail(path, "not an activesurf trajectory (no /time dataset)");
+  const hid_t set = open_dataset(path, f.id, "/time");
   const auto d = dims_of(set);
   H5Dclose(set);
   return static_cast<int>(d.at(0));

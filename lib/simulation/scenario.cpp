@@ -77,7 +77,9 @@ CellSpec read_cell(ConfigSection& c, int default_points) {
 
 }  // namespace
 
-Scenario read_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+namespace {
+
+Scenario read_validated_scenario(const std::string& file, const std::vector<std::string>& overrides) {
   ConfigSection cfg = load_config(file, overrides);
   Scenario s;
   s.resolved = resolved_yaml(cfg);
@@ -182,6 +184,28 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
   cfg.finish();
   return s;
 }
+
+}  // namespace
+
+Scenario read_scenario(const std::string& file, const std::vector<std::string>& overrides) {
+  // Our checks name the key; anything yaml-cpp itself still objects to is named by the file.
+  try {
+    return read_validated_scenario(file, overrides);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file + ": " + e.msg);
+  }
+}
+
+long scenario_unknowns(const Scenario& s) {
+  long n = 0;
+  for (const CellSpec& c : s.cells) {
+    const long vertices = 10L * (1L << (2 * c.level)) + 2;  // icosphere refined `level` times
+    n += 3 * vertices + (c.parameters.pressure.constrained ? 1 : 0);
+  }
+  return n;
+}
+
+double estimated_memory_gb(const Scenario& s) { return 45e3 * double(scenario_unknowns(s)) / 1e9; }
 
 std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisTable& table,
                                               const Eigen::Matrix3Xd& material) {

@@ -57,4 +57,10 @@ std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisT
                                               const Eigen::Matrix3Xd& material);
 BuiltSystem build_system(const Scenario& s);
 
+// Unknowns of the DAE (3 per control vertex, one pressure per volume-constrained cell) and
+// a peak-memory estimate from the measured ~45 kB per unknown of a single-cell IDA run with
+// UMFPACK (levels 4 and 5: 0.39 GB, 1.3 GB; the sparse LU factors dominate).
+long scenario_unknowns(const Scenario& s);
+double estimated_memory_gb(const Scenario& s);
+
 }  // namespace activesurf

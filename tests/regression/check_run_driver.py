@@ -43,6 +43,15 @@ BAD = [
     (GOOD.replace("friction: 0.3", "friction: 0"), "cells[0].friction: must be positive: without adhesion nothing else fixes"),
     (GOOD.replace("friction: 0.3", "friction: 0.3, tension_pattern: [{A: 2147483647, a: 0, value: 1}]"),
      "cells[0].tension_pattern[0].A: must be in [0, 200], got 2147483647"),
+    ("? [a, b]\n: 1\n" + GOOD, "top level: a key must be a plain name, not a list"),
+    (GOOD.replace("end: 2.0", "end: *nowhere"), "malformed YAML at line 1"),
+]
+
+# Overrides that yaml-cpp alone would report without the file or the key.
+BAD_SETS = [
+    ("time.end.x=1", "--set time.end.x: 'end' is a value, not a section"),
+    ("time.end=[1", "--set time.end=[1: malformed value: end of sequence flow not found"),
+    ("cells.1x.radius=1", "--set cells.1x.radius: '1x' must be a list index"),
 ]
 
 OVERLAPPING = """time: {end: 1.0, output_interval: 0.25}
@@ -76,6 +85,14 @@ def main():
         good = os.path.join(tmp, "good.yaml")
         with open(good, "w") as f:
             f.write(GOOD)
+        for assignment, expected in BAD_SETS:
+            r = run(driver, [good, "--set", assignment, "--output", os.path.join(tmp, "x.h5")])
+            lines = r.stderr.strip().splitlines()
+            checks[f"bad --set: {expected}"] = (
+                r.returncode == 1 and len(lines) == 1 and lines[0].startswith(f"activesurf-run: {good}: ")
+                and expected in lines[0])
+        r = run(driver, [tmp, "--output", os.path.join(tmp, "x.h5")])
+        checks["a directory as the scenario"] = r.returncode == 1 and f"{tmp}: is a directory, not a scenario file" in r.stderr
         r = run(driver, [good, "--set", "time.end=0.5", "--set", "cells.0.tensoin=2", "--output", os.path.join(tmp, "y.h5")])
         checks["--set with a misspelt key is an unknown key"] = r.returncode != 0 and "cells[0].tensoin: unknown key" in r.stderr
         r = run(driver, [good, "--restart", os.path.join(tmp, "missing.h5"), "--output", os.path.join(tmp, "y.h5")])
@@ -169,6 +186,22 @@ def main():
             r = run(driver, [good, "--output", target])
             lines = r.stderr.strip().splitlines()
             checks[f"unusable output path: {reason}"] = r.returncode == 1 and len(lines) == 1 and reason in lines[0]
+
+        # A damaged restart file (metadata overwritten): refused at once, not retried for minutes.
+        import shutil
+        for offset in (100, 600):
+            damaged = os.path.join(tmp, f"damaged{offset}.h5")
+            shutil.copy(out, damaged)
+            with open(damaged, "r+b") as f:
+                f.seek(offset)
+                f.write(b"\xff" * 8)
+            try:
+                r = run(driver, [good, "--restart", damaged, "--output", os.path.join(tmp, "r.h5")], timeout=30)
+                lines = r.stderr.strip().splitlines()
+                ok = r.returncode == 1 and len(lines) == 1 and f"damaged{offset}.h5: " in lines[0]
+            except subprocess.TimeoutExpired:
+                ok = False
+            checks[f"damaged restart file (bytes at {offset}): one-line error"] = ok
 
         # Restart frames are whole integers; out-of-range frames are reported as given.
         for frame in ["1.5", "1e1", "x"]:

@@ -8,7 +8,7 @@ yaml/doublet.yaml or yaml/asymmetric_doublet.yaml with --set overrides, one run 
   convergence  pressure error vs mesh size h against the finest level, for several D~
 
 Usage: /usr/bin/python3 postproc/doublet_study.py STUDY [--driver build/drivers/activesurf-run]
-       [--dir study_runs] [--jobs 2] [--png FILE] [--quick] [--fine] [--equilibrium-speed 1e-3]
+       [--dir study_runs] [--jobs 2] [--png FILE] [--quick] [--fine] [--equilibrium-speed 1e-4]
 Each run's file is DIR/<study>_<parameters>.h5; the table is printed and written as CSV.
 """
 import argparse
@@ -200,9 +200,9 @@ def main():
     p.add_argument("--png", default=None)
     p.add_argument("--quick", action="store_true", help="fewer, coarser points")
     p.add_argument("--fine", action="store_true", help="adhesion: add l~ = 0.02 at level 4 (minutes per point)")
-    p.add_argument("--equilibrium-speed", type=float, default=1e-3,
-                   help="stop a run once every vertex is slower (on coarse meshes a slow tangential creep keeps "
-                        "vertex speeds near 1e-3 after the shape has settled; runs then go to t_end)")
+    p.add_argument("--equilibrium-speed", type=float, default=1e-4,
+                   help="stop a run once the shape moves slower (normal speed of the limit surfaces, rigid "
+                        "motions removed; tangential creep does not count)")
     args = p.parse_args()
     args.png = args.png or f"doublet_{args.study}.png"
     if not os.access(args.driver, os.X_OK):

@@ -8,7 +8,7 @@
 time:
   end: 30.0
   output_interval: 0.5
-  equilibrium_speed: 3.0e-3
+  equilibrium_speed: 3.0e-4  # shape at rest (docs/user-guide.md)
 integrator:
   method: ida
   relative_tolerance: 1.0e-4

@@ -17,11 +17,11 @@
 time:
   end: 30.0
   output_interval: 0.5
-  # Rest: every control vertex slower than this. On this coarse mesh a slow tangential
-  # creep of the vertices (~1e-3, not a rigid motion; the discrete interaction points
-  # re-registering) persists long after the shape has settled (contact fraction and
-  # pressure then change by < 1e-4 per tau), so the threshold sits above it.
-  equilibrium_speed: 3.0e-3
+  # Rest: no point of either limit surface moves normal to itself faster than this, each
+  # cell's rigid motion removed (docs/user-guide.md). The slow tangential creep of the
+  # vertices on this coarse mesh (~1e-3) does not count; at 3e-4 the contact area and the
+  # pressure change by < 1e-3 per tau.
+  equilibrium_speed: 3.0e-4
 integrator:
   method: ida
   relative_tolerance: 1.0e-4

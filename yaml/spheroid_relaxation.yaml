@@ -4,7 +4,7 @@
 time:
   end: 10.0                  # tau
   output_interval: 0.5       # tau
-  equilibrium_speed: 1.0e-6  # stop when every control vertex moves slower (l / tau); 0: off
+  equilibrium_speed: 1.0e-5  # stop when the shape moves slower (l / tau, normal, rigid motion removed); 0: off
 integrator:
   method: ida                # ida (adaptive BDF) or euler (fixed dt, reference)
   relative_tolerance: 1.0e-6

@@ -2,6 +2,7 @@ add_library(activesurf_geometry
   surface_point.cpp
   surface_integrals.cpp
   limit_positions.cpp
+  shape_speed.cpp
   sphere_fit.cpp
   sphere_convergence.cpp
   contact_search.cpp

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <set>
 
+#include "geometry/limit_positions.hpp"
+#include "geometry/shape_speed.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "geometry/surface_intersections.hpp"
 #include "mesh/mesh_quality.hpp"
@@ -86,6 +88,19 @@ void Simulation::restart_from(const std::string& h5_path, int frame) {
     earlier_.linear_setups = long(r[3]), earlier_.nonlinear_iterations = long(r[4]);
     earlier_.nonlinear_failures = long(r[5]), earlier_.error_test_failures = long(r[6]);
   }
+}
+
+double Simulation::shape_speed(const std::vector<double>& y, const std::vector<double>& yp) {
+  const MechanicsSystem& sys = *built_.system;
+  double fastest = 0;
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const TriangleMesh& mesh = *sys.cell(c).mesh;
+    const auto& limit = limit_matrices_.try_emplace(sys.cell_id(c), limit_position_matrix(mesh)).first->second;
+    const int n = sys.cell(c).num_vertices(), off = sys.first_dof(c);
+    fastest = std::max(fastest, activesurf::shape_speed(mesh, limit, Eigen::Map<const Eigen::Matrix3Xd>(y.data() + off, 3, n),
+                                                        Eigen::Map<const Eigen::Matrix3Xd>(yp.data() + off, 3, n)));
+  }
+  return fastest;
 }
 
 TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const {
@@ -254,13 +269,13 @@ Simulation::Outcome Simulation::advance(const TrajectoryWriter& writer, const st
                                                scenario_.output};
     handle_events(t_out);
     if (scenario_.equilibrium_speed > 0) {
-      double vmax = 0;
-      for (int c = 0; c < sys.num_cells(); ++c)
-        for (int i = 0; i < 3 * sys.cell(c).num_vertices(); ++i)
-          vmax = std::max(vmax, std::abs(integrator_->state_derivative()[sys.first_dof(c) + i]));
-      if (vmax < scenario_.equilibrium_speed)
-        return {Outcome::equilibrium,
-                "equilibrium at t = " + std::to_string(t_out) + " (max vertex speed " + std::to_string(vmax) + ")"};
+      const double speed = shape_speed(integrator_->state(), integrator_->state_derivative());
+      if (speed < scenario_.equilibrium_speed) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "equilibrium at t = %g (shape speed %.3g < %.3g)", t_out, speed,
+                      scenario_.equilibrium_speed);
+        return {Outcome::equilibrium, buf};
+      }
     }
   }
   return {Outcome::reached_end, "reached t_end = " + std::to_string(scenario_.t_end)};

@@ -1,4 +1,5 @@
 #pragma once
+#include <Eigen/SparseCore>
 #include <functional>
 #include <map>
 #include <memory>
@@ -12,8 +13,9 @@
 namespace activesurf {
 
 // Runs a scenario: integrates to every output time (IDA stop times or Euler steps), writes
-// a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (max
-// control-vertex speed below the scenario's tolerance). Events stop the integrator in
+// a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (the
+// shape at rest: no cell's limit surface moves normal to itself, rigid motion removed,
+// faster than the scenario's tolerance). Events stop the integrator in
 // between: a distorted mesh (reparametrisation) and an expiring contact list (adhesion).
 // After every frame the limit surfaces are checked for intersections (with themselves or
 // another cell): a run that intersects stops there, the offending frame saved. A solver
@@ -62,6 +64,8 @@ class Simulation {
   std::string intersections(const std::vector<double>& y);
   // The integrator's event functions for the current cells (layout independent).
   void set_event_functions();
+  // The equilibrium test: the fastest normal, non-rigid motion of any cell's limit surface.
+  double shape_speed(const std::vector<double>& y, const std::vector<double>& yp);
   // Largest I_e (paper Eq. 29) over every cell's control triangles.
   double worst_mesh_quality(const double* y) const;
 
@@ -73,6 +77,7 @@ class Simulation {
   double last_reparametrisation_ = 0;
   std::vector<std::string> events_, warnings_;
   std::map<CellId, LimitTessellator> tessellators_;  // per cell id (meshes fixed for a cell's life)
+  std::map<CellId, Eigen::SparseMatrix<double>> limit_matrices_;  // the same: control -> limit points
 };
 
 }  // namespace activesurf

@@ -131,9 +131,15 @@ def main():
         r = run(driver, [good, "--set", "time.end=50", "--set", "time.equilibrium_speed=1.0e-3", "--output", eq])
         t_last = Trajectory(eq).time[-1] if r.returncode == 0 else 1e9
         checks["equilibrium stop before t_end"] = r.returncode == 0 and "equilibrium at t" in r.stdout and t_last < 50
-        if r.returncode == 0:
-            v = Trajectory(eq).cells[0]["velocities"][-1]
-            checks["at equilibrium every vertex is slower than the tolerance"] = abs(v).max() < 1.0e-3
+        shown = float(r.stdout.split("shape speed ")[1].split()[0]) if "shape speed " in r.stdout else 1e9
+        checks["at equilibrium the shape speed is below the tolerance"] = shown < 1.0e-3
+        # A restart from a frame before the stop stops at the same frame, for the same reason.
+        eq2 = os.path.join(tmp, "eq2.h5")
+        r2 = run(driver, [good, "--set", "time.end=50", "--set", "time.equilibrium_speed=1.0e-3",
+                          "--restart", eq + ":2", "--output", eq2])
+        checks["restarted run stops at rest at the same time"] = (
+            r2.returncode == 0 and "equilibrium at t" in r2.stdout and Trajectory(eq2).time[-1] == t_last
+            and abs(Trajectory(eq2).cells[0]["positions"][-1] - Trajectory(eq).cells[0]["positions"][-1]).max() < 1e-5)
 
         # Cells placed through each other: refused with the intersection guard's exit code 4.
         overlap = os.path.join(tmp, "overlap.yaml")

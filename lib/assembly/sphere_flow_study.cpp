@@ -55,6 +55,8 @@ SphereFlowLevel run_sphere_flow_level(int level, const SphereFlowSetup& setup, S
   const BasisTable& table = *cell.model.table;
   out.error = relative_l2_velocity_error(table, cell.positions, out.velocities,
                                          [&](const Eigen::Vector3d& x) { return exact.velocity(x); });
+  out.low_mode_error = relative_low_mode_velocity_error(
+      table, cell.positions, out.velocities, [&](const Eigen::Vector3d& x) { return exact.velocity(x); }, 8);
   const Eigen::Matrix3Xd driven = out.velocities - Eigen::Map<const Eigen::Matrix3Xd>(base.ydot.data(), 3, n);
   out.gradient_error = relative_l2_velocity_error(table, cell.positions, driven, [&](const Eigen::Vector3d& x) {
     return Eigen::Vector3d(exact.velocity(x) - exact_base.velocity(x));

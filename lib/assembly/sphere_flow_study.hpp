@@ -24,6 +24,7 @@ struct SphereFlowLevel {
   double h = 0;               // mean control-mesh edge length
   double error = 0;           // relative L2 error of the velocity
   double gradient_error = 0;  // relative L2 error of the tension-gradient-driven velocity
+  double low_mode_error = 0;  // the full error's part in vector harmonics of degree <= 8
   Eigen::Matrix3Xd positions, velocities;
   std::vector<Triangle> triangles;
 };

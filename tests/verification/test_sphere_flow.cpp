@@ -31,27 +31,60 @@ SphereFlowSetup paper_setup(double kappa_tilde) {
 
 }  // namespace
 
-class SphereFlow : public ::testing::TestWithParam<double> {};
+struct Study {
+  std::vector<double> h, gradient, full, low;
+};
 
-TEST_P(SphereFlow, TensionGradientDrivenFlowConvergesQuadratically) {
+Study refine(double kappa_tilde) {
   SundialsContext ctx;
-  std::vector<double> h, err, full;
+  Study s;
   for (int level = 2; level <= 4; ++level) {
-    const SphereFlowLevel r = run_sphere_flow_level(level, paper_setup(GetParam()), ctx);
-    h.push_back(r.h), err.push_back(r.gradient_error), full.push_back(r.error);
-    std::printf("kappa~ %.1f level %d  h/l %.4f  gradient-driven error %.3e  full error %.3e\n", GetParam(),
-                level, r.h, r.gradient_error, r.error);
+    const SphereFlowLevel r = run_sphere_flow_level(level, paper_setup(kappa_tilde), ctx);
+    s.h.push_back(r.h), s.gradient.push_back(r.gradient_error), s.full.push_back(r.error);
+    s.low.push_back(r.low_mode_error);
+    std::printf("kappa~ %.1f level %d  h/l %.4f  gradient-driven %.3e  full %.3e  full, degrees <= 8 %.3e\n",
+                kappa_tilde, level, r.h, r.gradient_error, r.error, r.low_mode_error);
   }
-  const auto orders = observed_orders(h, err);
-  for (double o : orders) std::printf("  observed order %.2f\n", o);
-  EXPECT_GE(*std::min_element(orders.begin(), orders.end()), 1.8);
-  EXPECT_LT(err.back(), 5e-4);  // the bound at level 4 (2562 vertices, h/l = 0.075)
-  if (GetParam() == 0.0) {
-    // Without bending the full error converges too, limited to ~first order by the
-    // curvature defect of the 12 valence-5 neighbourhoods.
-    EXPECT_LT(full.back(), full[1]);
-    EXPECT_LT(full.back(), 1e-3);
-  }
+  return s;
 }
 
-INSTANTIATE_TEST_SUITE_P(Kappa, SphereFlow, ::testing::Values(0.0, 0.1, 1.0));
+double slowest_order(const std::vector<double>& h, const std::vector<double>& error) {
+  const auto orders = observed_orders(h, error);
+  for (double o : orders) std::printf("  observed order %.2f\n", o);
+  return *std::min_element(orders.begin(), orders.end());
+}
+
+// The flow the tension gradient drives (the numerical flow minus that of the same discrete
+// sphere under the uniform tension alone) converges at second order; bending enters only
+// the uniform balance on a sphere (Eq. 35), so it is the same for every kappa.
+TEST(SphereFlowGradientDriven, ConvergesQuadraticallyAndDoesNotDependOnBending) {
+  const Study s = refine(0.0);
+  EXPECT_GE(slowest_order(s.h, s.gradient), 1.8);
+  EXPECT_LT(s.gradient.back(), 5e-4);  // the bound at level 4 (2562 vertices, h/l = 0.075)
+  SundialsContext ctx;
+  const double stiff = run_sphere_flow_level(3, paper_setup(1.0), ctx).gradient_error;
+  EXPECT_NEAR(stiff / s.gradient[1], 1.0, 1e-6);
+}
+
+// Without bending the whole error converges, limited to ~first order in L2 by the curvature
+// defect of the 12 valence-5 neighbourhoods; its low modes converge faster.
+TEST(SphereFlowGradientDriven, WithoutBendingTheFullErrorConverges) {
+  const Study s = refine(0.0);
+  EXPECT_LT(s.full.back(), s.full[1]);
+  EXPECT_LT(s.full.back(), 1e-3);
+  EXPECT_GE(slowest_order(s.h, s.low), 1.8);
+}
+
+// With bending the full L2 error grows at the mesh scale (docs/sphere-flow.md), but every
+// mode of degree <= 8 of it converges at second order, with a bound that grows with kappa.
+class SphereFlow : public ::testing::TestWithParam<double> {};
+
+TEST_P(SphereFlow, LowModesOfTheFullErrorConvergeQuadraticallyWithBending) {
+  const double kappa_tilde = GetParam();
+  const Study s = refine(kappa_tilde);
+  EXPECT_GE(slowest_order(s.h, s.low), 1.8);
+  EXPECT_LT(s.low.back(), 2.5e-3 * kappa_tilde);  // measured 2.3e-4 (0.1), 1.7e-3 (1)
+  EXPECT_GT(s.low.back(), 1e-4 * kappa_tilde);    // and it is the bending that drives it
+}
+
+INSTANTIATE_TEST_SUITE_P(Kappa, SphereFlow, ::testing::Values(0.1, 1.0));

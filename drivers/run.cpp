@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "\rt = %-10.4g of %-10.4g steps %-8ld ETA %6.0f s", p.time, p.t_end, p.steps, eta);
     });
     if (tty) std::fprintf(stderr, "\n");
-    for (const auto& e : sim.events()) std::printf("%s\n", e.c_str());
+    for (const auto& e : sim.events()) std::printf("%s\n", e.describe().c_str());
     const bool done = outcome.status == Simulation::Outcome::reached_end || outcome.status == Simulation::Outcome::equilibrium;
     if (done) std::printf("%s\n", outcome.message.c_str());
     else std::fprintf(stderr, "activesurf-run: %s\n", outcome.message.c_str());

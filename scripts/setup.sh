@@ -29,6 +29,9 @@ if ((${#missing[@]})); then
   "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# ACTIVESURF_SETUP_PACKAGES_ONLY=1: stop here (scripts that configure their own build).
+[[ "${ACTIVESURF_SETUP_PACKAGES_ONLY:-0}" == 1 ]] && exit 0
+
 jobs="${ACTIVESURF_JOBS:-$(nproc)}"
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" >/dev/null
 cmake --build "$build_dir" -j"$jobs"

@@ -1,7 +1,9 @@
 #include "io/trajectory_file.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -11,10 +13,17 @@ namespace {
 // HDF5 closes every open file at process exit, flushing its metadata cache. After a failed
 // write (full disk, file-size limit) that flush is what breaks the file: it records an end
 // of file beyond the data on disk (unreadable: "truncated file") and can crash in the
-// library's termination. Without the exit handler a failed writer simply never flushes
-// again, and the file keeps what the last successful flush wrote (every complete frame).
-// Every other HDF5 object of ours is closed by its owner, so nothing else relies on it.
-const bool kNoHdf5ExitHandler = (H5dont_atexit(), true);
+// library's termination. So HDF5's own exit handler is replaced by one that shuts the
+// library down only if no trajectory write failed; after a failure the writer's file is
+// never flushed again and keeps what the last successful flush wrote (every complete frame).
+std::atomic<bool> a_write_failed{false};
+const bool kHdf5ExitHandler = [] {
+  H5dont_atexit();  // before HDF5 initialises: this runs during static initialisation
+  std::atexit([] {
+    if (!a_write_failed) H5close();
+  });
+  return true;
+}();
 
 constexpr int kStatistics = 8;
 
@@ -43,8 +52,10 @@ void append_row(const std::string& path, hid_t set, int frame, const void* data,
   H5Sget_simple_extent_dims(space0, dims.data(), nullptr);
   H5Sclose(space0);
   dims[0] = static_cast<hsize_t>(frame) + 1;
-  if (H5Dset_extent(set, dims.data()) < 0)
+  if (H5Dset_extent(set, dims.data()) < 0) {
+    a_write_failed = true;
     throw TrajectoryWriteError(path + ": cannot extend the datasets for frame " + std::to_string(frame));
+  }
   const hid_t space = H5Dget_space(set);
   std::vector<hsize_t> start(rank, 0), count = dims;
   start[0] = static_cast<hsize_t>(frame);
@@ -56,6 +67,7 @@ void append_row(const std::string& path, hid_t set, int frame, const void* data,
   H5Sclose(space);
   if (status < 0 || H5Dflush(set) < 0) {
     const int error = errno;
+    a_write_failed = true;
     throw TrajectoryWriteError(path + ": cannot write frame " + std::to_string(frame) +
                                (error != 0 ? std::string(" (") + std::strerror(error) + ")" : std::string()));
   }
@@ -107,7 +119,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<Ce
 }
 
 TrajectoryWriter::~TrajectoryWriter() {
-  if (failed_) return;  // closing would flush the failed frame's metadata: see kNoHdf5ExitHandler
+  if (failed_) return;  // closing would flush the failed frame's metadata: see kHdf5ExitHandler
   for (hid_t d : datasets_) H5Dclose(d);
   if (file_ >= 0) H5Fclose(file_);
 }

@@ -124,16 +124,28 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
   return f;
 }
 
-std::string Simulation::maybe_reparametrise(double t) {
+std::string ReparametrisationEvent::describe() const {
+  std::string out = "reparametrisation at t = " + std::to_string(time) + ":";
+  for (const Cell& c : cells) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf, " cell %ld max I %.2f -> %.2f in %d steps (volume %+.1e, area %+.1e)%s",
+                  static_cast<long>(c.id), c.max_I_before, c.max_I_after, c.iterations, c.volume_change,
+                  c.area_change, c.accepted ? "" : " REJECTED: shape changed by more than 1e-3, mesh kept");
+    out += buf;
+  }
+  return out;
+}
+
+std::optional<ReparametrisationEvent> Simulation::maybe_reparametrise(double t) {
   const double threshold = scenario_.reparametrisation_threshold, period = scenario_.reparametrisation_period;
-  if (threshold <= 0 && period <= 0) return "";
+  if (threshold <= 0 && period <= 0) return std::nullopt;
   MechanicsSystem& sys = *built_.system;
   std::vector<double> y = integrator_->state();
   // At a located event the worst I_e equals the threshold to IDA's root tolerance.
   const bool due = (period > 0 && t - last_reparametrisation_ >= period - 1e-12) ||
                    (threshold > 0 && worst_mesh_quality(y.data()) > threshold * (1 - 1e-6));
-  if (!due) return "";
-  std::string log = "reparametrisation at t = " + std::to_string(t) + ":";
+  if (!due) return std::nullopt;
+  ReparametrisationEvent event{t, {}};
   for (int c = 0; c < sys.num_cells(); ++c) {
     const CellModel& m = sys.cell(c);
     const CellId id = sys.cell_id(c);
@@ -145,12 +157,7 @@ std::string Simulation::maybe_reparametrise(double t) {
     const double dV = after.volume / before.volume - 1, dA = after.area / before.area - 1;
     // A reparametrisation must not change the shape: refuse one that visibly does.
     const bool accepted = std::abs(dV) <= 1e-3 && std::abs(dA) <= 1e-3 && r.energy_after < r.energy_before;
-    char buf[320];
-    std::snprintf(buf, sizeof buf, " cell %ld max I %.2f -> %.2f in %d steps (volume %+.1e, area %+.1e)%s",
-                  static_cast<long>(id),
-                  r.max_I_before, r.max_I_after, r.iterations, dV, dA,
-                  accepted ? "" : " REJECTED: shape changed by more than 1e-3, mesh kept");
-    log += buf;
+    event.cells.push_back({id, r.max_I_before, r.max_I_after, r.iterations, dV, dA, accepted});
     if (!accepted) continue;
     X = moved;
     built_.material[id] = material;
@@ -159,14 +166,14 @@ std::string Simulation::maybe_reparametrise(double t) {
   // The state changed without changing size: restart IDA (IDAReInit + IDACalcIC).
   integrator_->initialize(t, y);
   last_reparametrisation_ = t;
-  return log;
+  return event;
 }
 
 void Simulation::handle_events(double t) {
   // A new contact list changes the residual by nothing (pairs enter and leave beyond the
   // cut-off) and the pattern perhaps: the integrators rebuild their linear solver and go on.
   built_.system->update_contacts(integrator_->state().data());
-  if (const std::string log = maybe_reparametrise(t); !log.empty()) events_.push_back(log);
+  if (auto event = maybe_reparametrise(t)) events_.push_back(std::move(*event));
 }
 
 std::string Simulation::intersections(const std::vector<double>& y) {

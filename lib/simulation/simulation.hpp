@@ -3,6 +3,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "geometry/limit_tessellation.hpp"
@@ -11,6 +12,21 @@
 #include "simulation/scenario.hpp"
 
 namespace activesurf {
+
+// A reparametrisation event, as data: when, and per cell what it did (the driver prints
+// describe(); tests read the fields).
+struct ReparametrisationEvent {
+  double time = 0;
+  struct Cell {
+    CellId id;
+    double max_I_before, max_I_after;  // worst triangle quality (paper Eq. 29) before and after
+    int iterations;
+    double volume_change, area_change;  // relative
+    bool accepted;                      // false: the shape changed by more than 1e-3, mesh kept
+  };
+  std::vector<Cell> cells;
+  std::string describe() const;  // one line
+};
 
 // Runs a scenario: integrates to every output time (IDA stop times or Euler steps), writes
 // a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (the
@@ -45,8 +61,8 @@ class Simulation {
     s += earlier_;
     return s;
   }
-  // One line per event that changed the state (reparametrisations), in order.
-  const std::vector<std::string>& events() const { return events_; }
+  // The events that changed the state (reparametrisations), in order.
+  const std::vector<ReparametrisationEvent>& events() const { return events_; }
   // Doubtful settings found at construction (e.g. a potential narrower than the spacing of
   // the interaction points), one line each; the run goes ahead.
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -56,8 +72,8 @@ class Simulation {
   Outcome advance(const TrajectoryWriter& writer, const std::vector<double>& times,
                   const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const;
-  // Applies the reparametrisation event if due; returns a log line ("" when not applied).
-  std::string maybe_reparametrise(double t);
+  // Applies the reparametrisation event if due, and says what it did.
+  std::optional<ReparametrisationEvent> maybe_reparametrise(double t);
   // After an integrator event: refresh the contact list, reparametrise if due.
   void handle_events(double t);
   // "" when the limit surfaces do not intersect, else a description of the first crossings.
@@ -75,7 +91,8 @@ class Simulation {
   double t0_ = 0;
   SolverStatistics earlier_;  // the restart source's counters at its frame
   double last_reparametrisation_ = 0;
-  std::vector<std::string> events_, warnings_;
+  std::vector<ReparametrisationEvent> events_;
+  std::vector<std::string> warnings_;
   std::map<CellId, LimitTessellator> tessellators_;  // per cell id (meshes fixed for a cell's life)
   std::map<CellId, Eigen::SparseMatrix<double>> limit_matrices_;  // the same: control -> limit points
 };

@@ -9,6 +9,8 @@ import argparse
 import h5py
 import numpy as np
 
+from activesurf.figures import save_and_report
+
 from activesurf.convergence import observed_orders
 
 
@@ -42,7 +44,8 @@ def read_level(path, case, level):
 
 
 def plot_convergence(cases, png, radius=1.0):
-    """Error against h/l on log axes (paper Fig. 3D), with an h^2 guide; writes a PNG."""
+    """Error against h/l on log axes (paper Fig. 3D), with an h^2 guide; writes a PNG and
+    returns the drawn lines (activesurf.figures)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -61,8 +64,7 @@ def plot_convergence(cases, png, radius=1.0):
     ax.set_ylabel("relative L2 velocity error")
     ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    return save_and_report(fig, png)
 
 
 def main(argv=None):

@@ -5,6 +5,8 @@ import argparse
 import h5py
 import numpy as np
 
+from activesurf.figures import save_and_report
+
 COLUMNS = ["method", "parameter", "final_error", "trajectory_error", "pressure_error", "wall_seconds",
            "steps", "residual_evaluations", "jacobian_evaluations", "factorisations"]
 
@@ -25,6 +27,8 @@ def read_work_precision(path):
 
 
 def plot_work_precision(study, png, error="trajectory_error"):
+    """Error against wall time (left) and factorisations (right) per method; writes a PNG and
+    returns the drawn lines (activesurf.figures)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -43,8 +47,7 @@ def plot_work_precision(study, png, error="trajectory_error"):
         ax.set_ylabel(error.replace("_", " "))
         ax.legend()
     fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    return save_and_report(fig, png)
 
 
 def main(argv=None):

@@ -41,9 +41,17 @@ def test_reader_rejects_a_file_without_cases(tmp_path):
         read_sphere_flow(path)
 
 
-def test_plot_writes_a_png(tmp_path):
+def test_plot_draws_the_file_s_errors_against_h(tmp_path):
     path = tmp_path / "flow.h5"
     write_file(path)
     png = tmp_path / "fig.png"
-    plot_convergence(read_sphere_flow(path), png)
+    drawn = plot_convergence(read_sphere_flow(path), png)
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    h = np.array([0.3, 0.15])
+    for kappa in (0.0, 1.0):
+        x, y = drawn[(0, f"full, kappa~={kappa:g}")]
+        assert np.array_equal(x, h) and np.allclose(y, (1 + kappa) * h**2)
+        x, y = drawn[(0, f"gradient-driven, kappa~={kappa:g}")]
+        assert np.array_equal(x, h) and np.allclose(y, h**2)
+    x, y = drawn[(0, "h^2")]
+    assert np.allclose(y / y[0], (h / h[0]) ** 2)

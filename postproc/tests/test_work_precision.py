@@ -27,7 +27,10 @@ def test_reader_rejects_other_files(tmp_path):
         read_work_precision(tmp_path / "x.h5")
 
 
-def test_plot_writes_a_png(tmp_path):
+def test_plot_draws_error_against_wall_time_and_factorisations(tmp_path):
     write(tmp_path / "wp.h5")
-    plot_work_precision(read_work_precision(tmp_path / "wp.h5"), tmp_path / "wp.png")
+    drawn = plot_work_precision(read_work_precision(tmp_path / "wp.h5"), tmp_path / "wp.png")
     assert (tmp_path / "wp.png").read_bytes()[:4] == b"\x89PNG"
+    assert np.array_equal(drawn[(0, "ida")][0], [1.0, 2.0]) and np.array_equal(drawn[(0, "ida")][1], [2e-3, 2e-5])
+    assert np.array_equal(drawn[(1, "ida")][0], [30, 40])
+    assert np.array_equal(drawn[(0, "euler")][0], [10.0]) and np.array_equal(drawn[(1, "euler")][1], [8e-3])

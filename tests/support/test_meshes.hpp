@@ -20,6 +20,17 @@ inline Eigen::Matrix3Xd perturbed_sphere(const ControlMesh& ico, double amplitud
   return X;
 }
 
+// A 3 x n matrix of uniform values in [-1, 1] from its own seed: unlike Eigen's Random (the
+// process-wide std::rand), the same whatever tests ran before or were filtered out.
+inline Eigen::Matrix3Xd seeded_random(Eigen::Index n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> d(-1, 1);
+  Eigen::Matrix3Xd M(3, n);
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (int k = 0; k < 3; ++k) M(k, a) = d(gen);
+  return M;
+}
+
 // Points uniformly distributed in the reference triangle.
 inline std::vector<Eigen::Vector2d> random_points(int n, unsigned seed = 11) {
   std::mt19937 gen(seed);

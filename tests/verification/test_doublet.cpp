@@ -3,7 +3,8 @@
 // never interpenetrate (intersection detector at every output time, and on the final state),
 // come to rest mirror-symmetric with equal pressures, and adhere more (larger contact
 // fraction, lower pressure) as D~ grows over three values below the buckling threshold,
-// within a few per cent of the spherical-cap theory (Eqs. 36-39). l~ = 0.1 so that the
+// within 8 % of the spherical-cap theory's contact fraction (measured +5, -5, -7 %) and
+// 0.5 % of its pressure (measured -0.3, -0.2, +0.2 %) (Eqs. 36-39). l~ = 0.1 so that the
 // level-2 mesh resolves the potential (the interaction points lie ~0.06 apart).
 #include <gtest/gtest.h>
 
@@ -115,6 +116,15 @@ double cap_contact_fraction(double d_tilde) {
   return s2 / (2 * s2 + (1 + c) * (1 + c));
 }
 
+// The cap theory's pressure 2 gamma / R (gamma = 1): R from the cell's volume 4 pi / 3, a
+// sphere of radius R cut by the contact plane at distance R cos theta from its centre.
+double cap_pressure(double d_tilde) {
+  const double beta = AdhesionPotential(1.0, kWidth, kRmin).beta();
+  const double c = 1 - 0.5 * beta * d_tilde;
+  const double R = std::cbrt((4.0 / 3.0) / (4.0 / 3.0 - (1 - c) * (1 - c) * (2 + c) / 3.0));
+  return 2 / R;
+}
+
 }  // namespace
 
 TEST(Doublet, AdheresWithoutInterpenetratingToASymmetricEquilibriumThatGrowsWithAdhesion) {
@@ -128,7 +138,8 @@ TEST(Doublet, AdheresWithoutInterpenetratingToASymmetricEquilibriumThatGrowsWith
     EXPECT_EQ(r.status, Simulation::Outcome::reached_end) << "D~ = " << d_tilde;  // never intersected
     EXPECT_TRUE(r.final_state_clean);
     EXPECT_GT(r.contact_fraction, 0.5 * theory);                   // a patch formed
-    EXPECT_NEAR(r.contact_fraction, theory, 0.12 * theory);         // close to the cap theory
+    EXPECT_NEAR(r.contact_fraction, theory, 0.08 * theory);         // close to the cap theory
+    EXPECT_NEAR(r.pressure[0], cap_pressure(d_tilde), 5e-3 * cap_pressure(d_tilde));
     EXPECT_LT(r.contact_change, 0.01);                              // at rest
     EXPECT_LT(r.pressure_change, 1e-3);
     EXPECT_NEAR(r.pressure[0], r.pressure[1], 1e-9 * r.pressure[0]);  // equal pressures

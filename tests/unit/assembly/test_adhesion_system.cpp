@@ -4,6 +4,7 @@
 
 #include "assembly/cell_factory.hpp"
 #include "assembly/mechanics_system.hpp"
+#include "support/test_meshes.hpp"
 
 using namespace activesurf;
 
@@ -22,7 +23,7 @@ Doublet doublet(double gap, bool with_adhesion) {
   p.friction = 0.2;
   for (int c = 0; c < 2; ++c) {
     d.cells.push_back(make_sphere_cell(1, 1.0, Eigen::Vector3d((2.0 + gap) * c, 0.0, 0.0), p));
-    d.cells.back().positions += 0.02 * Eigen::Matrix3Xd::Random(3, d.cells.back().positions.cols());
+    d.cells.back().positions += 0.02 * activesurf::testing::seeded_random(d.cells.back().positions.cols(), 107 + static_cast<unsigned>(d.cells.size()));
   }
   std::optional<AdhesionModel> adhesion;
   if (with_adhesion)

@@ -7,6 +7,7 @@
 #include "assembly/cell_factory.hpp"
 #include "assembly/flow_solve.hpp"
 #include "assembly/mechanics_system.hpp"
+#include "support/test_meshes.hpp"
 
 using namespace activesurf;
 
@@ -37,7 +38,7 @@ TEST(MechanicsSystem, SparseJacobianEqualsFiniteDifferencesOfTheResidual) {
   params.friction = 0.6;
   params.pressure.tau_volume = 0.8;
   SphereCell cell = make_sphere_cell(1, 1.0, Eigen::Vector3d(0.1, 0.2, -0.3), params);
-  cell.positions += 0.05 * Eigen::Matrix3Xd::Random(3, cell.positions.cols());
+  cell.positions += 0.05 * activesurf::testing::seeded_random(cell.positions.cols(), 105);
   const MechanicsSystem sys({cell.model});
   const int n = sys.size();
   std::vector<double> y = state_of(cell, 1.7), yp(n);

@@ -12,6 +12,7 @@
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "subdivision/box_spline.hpp"
+#include "support/test_meshes.hpp"
 
 using namespace activesurf;
 
@@ -41,7 +42,7 @@ double max_normal_distance(const BasisTable& table, const Eigen::Matrix3Xd& A, c
 
 TEST(MeshEnergy, GradientMatchesFiniteDifferences) {
   const ControlMesh ico = make_icosphere(1);
-  Eigen::Matrix3Xd X = ico.positions + 0.05 * Eigen::Matrix3Xd::Random(3, ico.positions.cols());
+  Eigen::Matrix3Xd X = ico.positions + 0.05 * activesurf::testing::seeded_random(ico.positions.cols(), 106);
   const double mean = mean_triangle_area(ico.mesh, X);
   const MeshEnergy f = mesh_energy(ico.mesh, X, 1.3, 0.7, mean);
   const double h = 1e-6;

@@ -9,6 +9,7 @@
 #include "mesh/icosphere.hpp"
 #include "model/adhesion_term.hpp"
 #include "subdivision/quadrature.hpp"
+#include "support/test_meshes.hpp"
 
 using namespace activesurf;
 
@@ -92,9 +93,9 @@ struct TwoCells {
   AdhesionTerm term{AdhesionPotential(0.8, 0.1, 0.3)};
   int e = -1, f = -1;
   TwoCells() {
-    XI = fit_sphere(ico.mesh, ico.positions, 1.0) + 0.03 * Eigen::Matrix3Xd::Random(3, ico.positions.cols());
+    XI = fit_sphere(ico.mesh, ico.positions, 1.0) + 0.03 * activesurf::testing::seeded_random(ico.positions.cols(), 102);
     XJ = fit_sphere(ico.mesh, ico.positions, 1.0, Eigen::Vector3d(2.3, 0.05, -0.02));
-    XJ += 0.03 * Eigen::Matrix3Xd::Random(3, ico.positions.cols());
+    XJ += 0.03 * activesurf::testing::seeded_random(ico.positions.cols(), 103);
     // The interacting pair with the largest energy.
     double best = 0;
     for (int a = 0; a < table.num_elements(); ++a)

@@ -17,7 +17,7 @@ namespace {
 struct Fixture {
   ControlMesh ico = make_icosphere(2);
   Eigen::Matrix3Xd X = activesurf::testing::perturbed_sphere(ico, 0.08, 9);
-  Eigen::Matrix3Xd V = Eigen::Matrix3Xd::Random(3, ico.mesh.num_vertices());
+  Eigen::Matrix3Xd V = activesurf::testing::seeded_random(ico.mesh.num_vertices(), 104);
   BasisTable table{ico.mesh, triangle_rule(6)};
 };
 

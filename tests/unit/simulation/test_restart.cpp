@@ -62,10 +62,14 @@ TEST(ReparametrisationEvent, PeriodicReparametrisationKeepsVolumeAndRestartsTheI
   s.output = ::testing::TempDir() + "reparam_event.h5";
   Simulation sim(s);
   sim.run();
-  ASSERT_EQ(sim.events().size(), 2u);  // at t = 0.5 and t = 1.0
+  ASSERT_EQ(sim.events().size(), 2u);
+  EXPECT_DOUBLE_EQ(sim.events()[0].time, 0.5);
+  EXPECT_DOUBLE_EQ(sim.events()[1].time, 1.0);
   for (const auto& e : sim.events()) {
-    std::printf("%s\n", e.c_str());
-    EXPECT_EQ(e.find("REJECTED"), std::string::npos);
+    std::printf("%s\n", e.describe().c_str());
+    ASSERT_EQ(e.cells.size(), 1u);
+    EXPECT_TRUE(e.cells[0].accepted);
+    EXPECT_LT(e.cells[0].max_I_after, e.cells[0].max_I_before);
   }
   const auto first = read_trajectory_frame(s.output, 0), last = read_trajectory_frame(s.output, -1);
   EXPECT_NEAR(last.cells[0].volume / first.cells[0].volume, 1.0, 1e-4);
@@ -86,10 +90,9 @@ TEST(ReparametrisationEvent, MeshQualityThresholdIsLocatedByRootFinding) {
   Simulation sim(s);
   sim.run();
   ASSERT_FALSE(sim.events().empty());
-  const std::string& first = sim.events().front();
-  std::printf("%s\n", first.c_str());
-  const double t_event = std::stod(first.substr(first.find("t = ") + 4));
-  EXPECT_GT(t_event, 0.0);
-  EXPECT_NE(std::fmod(t_event, 1.0), 0.0);  // not at an output time
-  EXPECT_NE(first.find("max I 6.30"), std::string::npos);  // located where I_e = threshold
+  const ReparametrisationEvent& first = sim.events().front();
+  std::printf("%s\n", first.describe().c_str());
+  EXPECT_GT(first.time, 0.0);
+  EXPECT_GT(std::abs(std::remainder(first.time, 1.0)), 1e-3);  // not at an output time
+  EXPECT_NEAR(first.cells.at(0).max_I_before, 6.3, 1e-4);     // located where I_e = threshold
 }

@@ -1,21 +1,24 @@
 // Geometry report: convergence of a fitted Loop sphere (area, volume, mean curvature) over
-// icosphere levels. Usage: activesurf-geometry SCENARIO.yaml
+// icosphere levels. Usage: activesurf-geometry SCENARIO.yaml (--help for more)
 #include <cstdio>
 #include <exception>
 #include <string>
 
+#include "command_line.hpp"
 #include "geometry/sphere_convergence.hpp"
 #include "io/config_reader.hpp"
 
 using namespace activesurf;
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s SCENARIO.yaml\n", argv[0]);
-    return 2;
-  }
+  CLI::App app("Convergence of a fitted Loop sphere's area, volume and mean curvature over icosphere levels.",
+               "activesurf-geometry");
+  std::string file;
+  app.add_option("scenario", file, "YAML with radius, levels, quadrature_points (docs/user-guide.md)")->required();
+  app.footer("Exit codes: 0 done, 1 bad input, 2 bad command line.");
+  if (const auto code = parse_command_line(app, argc, argv)) return *code;
   try {
-    ConfigSection cfg = load_config(argv[1]);
+    ConfigSection cfg = load_config(file);
     const double radius = cfg.require_positive("radius");
     const auto levels = cfg.require<std::vector<int>>("levels");
     const int points = cfg.get<int>("quadrature_points", 6);

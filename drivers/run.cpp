@@ -2,7 +2,6 @@
 // [--restart FILE.h5[:frame]] [--force]; --help lists the options and the exit codes.
 #include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -10,8 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "simulation/output_path.hpp"
 #include "simulation/simulation.hpp"
+#include "simulation/xdmf_writer.hpp"
+#include "command_line.hpp"
 #include "io/text_parse.hpp"
 
 using namespace activesurf;
@@ -51,18 +51,12 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported and
   // exits 5 with the earlier frames intact, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::fprintf(stderr, "activesurf-run: %s (see --help)\n", e.what());
-    return 2;
-  }
+  if (const auto code = parse_command_line(app, argc, argv)) return *code;
   try {
     Scenario scenario = read_scenario(scenario_file, overrides);
     if (!output.empty()) scenario.output = output;
     const RestartSource source = restart.empty() ? RestartSource{} : parse_restart(restart);
-    check_output_path(scenario.output, {scenario_file, source.path}, force);
+    check_trajectory_output(scenario.output, {scenario_file, source.path}, force);
     // Fine meshes take minutes to set up and factorise: say so before going quiet.
     if (const double gb = estimated_memory_gb(scenario); gb > 1.0) {
       const double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) / 1e9;

@@ -1,6 +1,6 @@
 // Single-cell flow validation (paper Sec. 3.1): for each bending modulus and mesh level, the
 // instantaneous flow of a sphere with a tension pattern against the analytic solution.
-// Usage: activesurf-flow SCENARIO.yaml [--output FILE.h5]
+// Usage: activesurf-flow SCENARIO.yaml [--output FILE.h5] [--force] (--help for more)
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -8,9 +8,11 @@
 #include <string>
 
 #include "assembly/sphere_flow_study.hpp"
+#include "command_line.hpp"
 #include "geometry/sphere_convergence.hpp"
 #include "io/config_reader.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/output_file.hpp"
 
 using namespace activesurf;
 
@@ -48,7 +50,9 @@ Scenario read_scenario(const std::string& file) {
   s.output = cfg.get<std::string>("output", "sphere_flow.h5");
   for (auto& term : cfg.list("tension_pattern")) {
     HarmonicCoefficient c{term.require<int>("A"), term.require<int>("a"), term.require<double>("value")};
-    if (c.A < 0 || std::abs(c.a) > c.A) term.fail("a", "need 0 <= |a| <= A");
+    if (c.A < 0 || c.A > kMaxPatternDegree)
+      term.fail("A", "must be in [0, " + std::to_string(kMaxPatternDegree) + "], got " + std::to_string(c.A));
+    if (std::abs(c.a) > c.A) term.fail("a", "need 0 <= |a| <= A");
     term.finish();
     ph.tension.push_back(c);
   }
@@ -66,16 +70,22 @@ std::string file_text(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("Instantaneous flow of a sphere with a tension pattern against the analytic solution "
+               "(paper Sec. 3.1), for each bending modulus and mesh level.", "activesurf-flow");
+  std::string file, output;
+  bool force = false;
+  app.add_option("scenario", file, "the study (YAML, docs/sphere-flow.md)")->required();
+  app.add_option("--output", output, "HDF5 file, replacing the scenario's 'output'");
+  app.add_flag("--force", force, "replace an existing output file (never the scenario)");
+  app.footer("Exit codes: 0 done, 1 bad input, 2 bad command line.");
+  if (const auto code = parse_command_line(app, argc, argv)) return *code;
   try {
-    if (argc != 2 && !(argc == 4 && std::string(argv[2]) == "--output")) {
-      std::fprintf(stderr, "usage: %s SCENARIO.yaml [--output FILE.h5]\n", argv[0]);
-      return 2;
-    }
-    Scenario s = read_scenario(argv[1]);
-    if (argc == 4) s.output = argv[3];
+    Scenario s = read_scenario(file);
+    if (!output.empty()) s.output = output;
+    check_output_file(s.output, {file}, force);
 
     Hdf5File out = Hdf5File::create(s.output);
-    out.attribute("/", "scenario", file_text(argv[1]));
+    out.attribute("/", "scenario", file_text(file));
     out.attribute("/", "code", std::string("activesurf-flow ") + ACTIVESURF_VERSION);
     out.attribute("/", "layout", "case_<k>/level_<L>/{positions,velocities} (N x 3), triangles (T x 3); "
                                  "case_<k>/convergence (levels x 4: level, h, error, gradient_error)");

@@ -1,7 +1,7 @@
 // Adaptive (IDA) against fixed-step (semi-implicit Euler) integration of one scenario:
 // errors against a tight-tolerance IDA reference, and what each costs.
-// Usage: activesurf-workprecision SCENARIO.yaml [--set key=value ...]
-//          [--tolerances 1e-3,1e-4,...] [--time-steps 0.1,0.05,...] [--reference 1e-10] [--output FILE.h5]
+// Usage: activesurf-workprecision SCENARIO.yaml [--set key=value ...] [--tolerances 1e-3,1e-4,...]
+//          [--time-steps 0.1,0.05,...] [--reference 1e-10] [--output FILE.h5] [--force] (--help for more)
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -9,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "io/hdf5_file.hpp"
+#include "io/output_file.hpp"
+#include "io/text_parse.hpp"
 #include "simulation/work_precision.hpp"
 
 using namespace activesurf;
@@ -20,13 +23,7 @@ std::vector<double> number_list(const std::string& option, const std::string& te
   std::vector<double> out;
   std::stringstream ss(text);
   for (std::string item; std::getline(ss, item, ',');) {
-    try {
-      std::size_t used = 0;
-      out.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw std::runtime_error(option + ": '" + item + "' is not a number");
-    }
+    out.push_back(parse_number(item, option));
     if (!(out.back() > 0)) throw std::runtime_error(option + ": values must be positive");
   }
   return out;
@@ -35,23 +32,25 @@ std::vector<double> number_list(const std::string& option, const std::string& te
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app("Adaptive (IDA) against fixed-step (semi-implicit Euler) integration of one scenario: errors "
+               "against a tight-tolerance IDA reference, and what each costs.", "activesurf-workprecision");
+  std::string file, output = "work_precision.h5", tolerances = "1e-3,1e-4,1e-5,1e-6,1e-7",
+                    steps = "0.2,0.1,0.05,0.025,0.0125", reference_text = "1e-10";
+  std::vector<std::string> overrides;
+  bool force = false;
+  app.add_option("scenario", file, "the scenario (YAML, docs/yaml-reference.md)")->required();
+  app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all();
+  app.add_option("--tolerances", tolerances, "IDA relative tolerances, comma-separated")->capture_default_str();
+  app.add_option("--time-steps", steps, "Euler time steps, comma-separated")->capture_default_str();
+  app.add_option("--reference", reference_text, "relative tolerance of the IDA reference run")->capture_default_str();
+  app.add_option("--output", output, "HDF5 table of the study")->capture_default_str();
+  app.add_flag("--force", force, "replace an existing output file (never the scenario)");
+  app.footer("Exit codes: 0 done, 1 bad input, 2 bad command line.");
+  if (const auto code = parse_command_line(app, argc, argv)) return *code;
   try {
-    std::string file, output = "work_precision.h5";
-    std::vector<std::string> overrides;
-    std::vector<double> tols = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7}, dts = {0.2, 0.1, 0.05, 0.025, 0.0125};
-    double reference = 1e-10;
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      if (i + 1 >= argc && a.rfind("--", 0) == 0) throw std::runtime_error(a + " needs a value");
-      if (a == "--set") overrides.push_back(argv[++i]);
-      else if (a == "--tolerances") tols = number_list(a, argv[++i]);
-      else if (a == "--time-steps") dts = number_list(a, argv[++i]);
-      else if (a == "--reference") reference = number_list(a, argv[++i]).at(0);
-      else if (a == "--output") output = argv[++i];
-      else if (a.rfind("--", 0) == 0) throw std::runtime_error("unknown option " + a);
-      else file = a;
-    }
-    if (file.empty()) throw std::runtime_error("usage: activesurf-workprecision SCENARIO.yaml [options]");
+    const std::vector<double> tols = number_list("--tolerances", tolerances), dts = number_list("--time-steps", steps);
+    const double reference = number_list("--reference", reference_text).at(0);
+    check_output_file(output, {file}, force);
     const Scenario scenario = read_scenario(file, overrides);
     const WorkPrecisionStudy study = run_work_precision(scenario, tols, dts, reference);
 

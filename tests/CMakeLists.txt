@@ -42,6 +42,10 @@ add_test(NAME python_postproc
 set_tests_properties(python_postproc PROPERTIES ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # Driver behaviour on bad input: a one-line error and a non-zero exit.
+add_test(NAME drivers_command_line
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_command_line.py
+          $<TARGET_FILE:activesurf-geometry> $<TARGET_FILE:activesurf-flow> $<TARGET_FILE:activesurf-run>
+          $<TARGET_FILE:activesurf-workprecision>)
 add_test(NAME driver_geometry_bad_input
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_bad_input.py geometry
           $<TARGET_FILE:activesurf-geometry>)

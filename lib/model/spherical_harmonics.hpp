@@ -18,6 +18,10 @@ struct HarmonicValue {
 
 HarmonicValue real_spherical_harmonic(int A, int a, const Eigen::Vector3d& direction);
 
+// The highest degree a tension pattern may have: a level-6 cell (40,962 vertices) resolves
+// degrees up to ~sqrt(N) = 200; beyond, a degree is a typo (and evaluating it takes minutes).
+inline constexpr int kMaxPatternDegree = 200;
+
 // A field sum_{A,a} c_Aa Y_A^a(x / |x|) given by its coefficients.
 struct HarmonicCoefficient {
   int A, a;

@@ -3,7 +3,6 @@ add_library(activesurf_simulation
   scenario.cpp
   simulation.cpp
   xdmf_writer.cpp
-  output_path.cpp
   work_precision.cpp)
 target_link_libraries(activesurf_simulation
   PUBLIC activesurf_integrators activesurf_events activesurf_io

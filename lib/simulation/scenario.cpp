@@ -8,9 +8,6 @@
 namespace activesurf {
 namespace {
 
-// A level-6 cell (40,962 vertices) resolves spherical harmonics up to degree ~ sqrt(N) = 200.
-constexpr int kMaxHarmonicDegree = 200;
-
 Eigen::Vector3d vec3(ConfigSection& c, const std::string& key, const Eigen::Vector3d& fallback) {
   if (!c.has(key)) return fallback;
   const auto v = c.require<std::vector<double>>(key);
@@ -47,10 +44,8 @@ CellSpec read_cell(ConfigSection& c, int default_points) {
   if (c.has("tension_pattern")) {
     for (auto& term : c.list("tension_pattern")) {
       HarmonicCoefficient h{term.require<int>("A"), term.require<int>("a"), term.require<double>("value")};
-      // Degrees beyond what any mesh resolves (and beyond which evaluating them costs
-      // minutes) are a typo, not a pattern.
-      if (h.A < 0 || h.A > kMaxHarmonicDegree)
-        term.fail("A", "must be in [0, " + std::to_string(kMaxHarmonicDegree) + "], got " + std::to_string(h.A));
+      if (h.A < 0 || h.A > kMaxPatternDegree)
+        term.fail("A", "must be in [0, " + std::to_string(kMaxPatternDegree) + "], got " + std::to_string(h.A));
       if (std::abs(h.a) > h.A) term.fail("a", "need 0 <= |a| <= A");
       term.finish();
       p.tension_pattern.push_back(h);

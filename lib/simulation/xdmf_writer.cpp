@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "io/output_file.hpp"
+
 namespace activesurf {
 namespace {
 
@@ -74,6 +76,11 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const 
 std::string xdmf_sidecar_path(const std::string& h5_path) {
   const bool h5 = h5_path.size() > 3 && h5_path.compare(h5_path.size() - 3, 3, ".h5") == 0;
   return (h5 ? h5_path.substr(0, h5_path.size() - 3) : h5_path) + ".xdmf";
+}
+
+void check_trajectory_output(const std::string& h5_path, const std::vector<std::string>& inputs, bool overwrite) {
+  check_output_file(h5_path, inputs, overwrite, "the trajectory");
+  check_output_file(xdmf_sidecar_path(h5_path), inputs, true, "its XDMF sidecar");
 }
 
 }  // namespace activesurf

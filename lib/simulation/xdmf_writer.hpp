@@ -17,4 +17,8 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const 
 // The sidecar beside a trajectory: run.h5 -> run.xdmf (any other name gets ".xdmf" appended).
 std::string xdmf_sidecar_path(const std::string& h5_path);
 
+// check_output_file for a trajectory and its sidecar (which is replaced with it and only
+// must not be an input).
+void check_trajectory_output(const std::string& h5_path, const std::vector<std::string>& inputs, bool overwrite);
+
 }  // namespace activesurf

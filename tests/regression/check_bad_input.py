@@ -32,6 +32,9 @@ FLOW_CASES = [
     (FLOW_OK.replace("{A: 0, a: 0, value: 3.5}", "{A: 1, a: 2, value: 1}"), "tension_pattern[0].a: need 0 <= |a| <= A"),
     (FLOW_OK.replace("{A: 0, a: 0, value: 3.5}", "{A: 0, a: 0, valeu: 1}"), "tension_pattern[0].value: required value is missing"),
     (FLOW_OK.replace("levels: [1]", "levels: 1"), "levels: expected a list"),
+    (FLOW_OK.replace("{A: 0, a: 0, value: 3.5}", "{A: 2147483647, a: 0, value: 1}"),
+     "tension_pattern[0].A: must be in [0, 200], got 2147483647"),
+    (FLOW_OK.replace("pressure: 2", "pressure: .inf"), "pressure: expected a finite number, got '.inf'"),
 ]
 
 

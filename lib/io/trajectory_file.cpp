@@ -86,9 +86,23 @@ void string_attribute(hid_t file, const std::string& name, const std::string& va
 
 }  // namespace
 
+namespace {
+
+void write_triangles(hid_t file, const std::string& path, const std::string& name, const std::vector<int>& triangles) {
+  const hsize_t dims[2] = {triangles.size() / 3, 3};
+  const hid_t space = H5Screate_simple(2, dims, nullptr);
+  const hid_t set = H5Dcreate2(file, name.c_str(), H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const herr_t status = set < 0 ? -1 : H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, triangles.data());
+  if (set >= 0) H5Dclose(set);
+  H5Sclose(space);
+  if (status < 0) fail(path, "cannot write " + name);
+}
+
+}  // namespace
+
 TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<CellTopology>& cells,
                                    const std::vector<std::pair<std::string, std::string>>& metadata)
-    : path_(path) {
+    : path_(path), topology_(cells) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // required by SWMR
@@ -97,39 +111,41 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<Ce
   if (file_ < 0) fail(path, "cannot create HDF5 file");
   for (const auto& [name, value] : metadata) string_attribute(file_, name, value);
   H5Gclose(H5Gcreate2(file_, "/cells", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  datasets_.push_back(extendible(file_, path, "/time", {}, H5T_NATIVE_DOUBLE));
-  datasets_.push_back(extendible(file_, path, "/statistics", {kStatistics}, H5T_NATIVE_DOUBLE));
+  time_ = extendible(file_, path, "/time", {}, H5T_NATIVE_DOUBLE);
+  statistics_ = extendible(file_, path, "/statistics", {kStatistics}, H5T_NATIVE_DOUBLE);
   for (std::size_t c = 0; c < cells.size(); ++c) {
     const std::string g = "/cells/" + std::to_string(c);
     H5Gclose(H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-    const auto n = static_cast<hsize_t>(cells[c].num_vertices);
-    const hsize_t dims[2] = {cells[c].triangles.size() / 3, 3};
-    const hid_t space = H5Screate_simple(2, dims, nullptr);
-    const hid_t tri = H5Dcreate2(file_, (g + "/triangles").c_str(), H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT,
-                                 H5P_DEFAULT);
-    H5Dwrite(tri, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, cells[c].triangles.data());
-    H5Dclose(tri);
-    H5Sclose(space);
-    datasets_.push_back(extendible(file_, path, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE));
-    datasets_.push_back(extendible(file_, path, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE));
-    datasets_.push_back(extendible(file_, path, g + "/scalars", {6}, H5T_NATIVE_DOUBLE));
-    vertices_.push_back(cells[c].num_vertices);
+    write_triangles(file_, path, g + "/triangles", cells[c].triangles);
+    write_triangles(file_, path, g + "/surface_triangles", cells[c].surface_triangles);
+    const auto n = static_cast<hsize_t>(cells[c].num_vertices), m = static_cast<hsize_t>(cells[c].num_surface_points);
+    cells_.push_back({extendible(file_, path, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE),
+                      extendible(file_, path, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE),
+                      extendible(file_, path, g + "/scalars", {6}, H5T_NATIVE_DOUBLE),
+                      extendible(file_, path, g + "/surface_positions", {m, 3}, H5T_NATIVE_DOUBLE),
+                      extendible(file_, path, g + "/surface_velocities", {m, 3}, H5T_NATIVE_DOUBLE)});
   }
   if (H5Fstart_swmr_write(file_) < 0) fail(path, "cannot start SWMR writing");
 }
 
 TrajectoryWriter::~TrajectoryWriter() {
   if (failed_) return;  // closing would flush the failed frame's metadata: see kHdf5ExitHandler
-  for (hid_t d : datasets_) H5Dclose(d);
+  for (const CellDatasets& d : cells_)
+    for (hid_t set : {d.positions, d.velocities, d.scalars, d.surface_positions, d.surface_velocities}) H5Dclose(set);
+  H5Dclose(statistics_);
+  H5Dclose(time_);
   if (file_ >= 0) H5Fclose(file_);
 }
 
 void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<double>& statistics) {
-  if (frame.cells.size() != vertices_.size()) fail(path_, "frame has the wrong number of cells");
-  for (std::size_t c = 0; c < frame.cells.size(); ++c)
-    if (frame.cells[c].positions.size() != 3 * std::size_t(vertices_[c]) ||
-        frame.cells[c].velocities.size() != frame.cells[c].positions.size())
+  if (frame.cells.size() != topology_.size()) fail(path_, "frame has the wrong number of cells");
+  for (std::size_t c = 0; c < frame.cells.size(); ++c) {
+    const CellFrame& cf = frame.cells[c];
+    const std::size_t n = 3 * std::size_t(topology_[c].num_vertices), m = 3 * std::size_t(topology_[c].num_surface_points);
+    if (cf.positions.size() != n || cf.velocities.size() != n || cf.surface_positions.size() != m ||
+        cf.surface_velocities.size() != m)
       fail(path_, "frame has the wrong vertex count");
+  }
   std::vector<double> stats(kStatistics, 0.0);
   std::copy_n(statistics.begin(), std::min<std::size_t>(kStatistics, statistics.size()), stats.begin());
   if (failed_) fail(path_, "an earlier frame could not be written; the file is closed to further frames");
@@ -138,13 +154,16 @@ void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<do
   // Cell data first, time last: a reader that sees a time sees its whole frame.
   for (std::size_t c = 0; c < frame.cells.size(); ++c) {
     const CellFrame& cf = frame.cells[c];
-    append_row(path_, datasets_[2 + 3 * c], frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
-    append_row(path_, datasets_[3 + 3 * c], frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
+    const CellDatasets& d = cells_[c];
+    append_row(path_, d.positions, frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
+    append_row(path_, d.velocities, frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
     const double scalars[6] = {cf.pressure, cf.volume, cf.area, cf.energy, cf.adhesion_energy, cf.contact_area};
-    append_row(path_, datasets_[4 + 3 * c], frames_, scalars, H5T_NATIVE_DOUBLE);
+    append_row(path_, d.scalars, frames_, scalars, H5T_NATIVE_DOUBLE);
+    append_row(path_, d.surface_positions, frames_, cf.surface_positions.data(), H5T_NATIVE_DOUBLE);
+    append_row(path_, d.surface_velocities, frames_, cf.surface_velocities.data(), H5T_NATIVE_DOUBLE);
   }
-  append_row(path_, datasets_[1], frames_, stats.data(), H5T_NATIVE_DOUBLE);
-  append_row(path_, datasets_[0], frames_, &frame.time, H5T_NATIVE_DOUBLE);
+  append_row(path_, statistics_, frames_, stats.data(), H5T_NATIVE_DOUBLE);
+  append_row(path_, time_, frames_, &frame.time, H5T_NATIVE_DOUBLE);
   failed_ = false;
   ++frames_;
 }
@@ -234,6 +253,11 @@ TrajectoryFrame read_trajectory_frame(const std::string& path, int frame) {
     CellFrame cf;
     cf.positions = read_row(path, f.id, g + "/positions", frame);
     cf.velocities = read_row(path, f.id, g + "/velocities", frame);
+    // Files written before issue 12 have no limit-surface datasets: read what is there.
+    if (H5Lexists(f.id, (g + "/surface_positions").c_str(), H5P_DEFAULT) > 0) {
+      cf.surface_positions = read_row(path, f.id, g + "/surface_positions", frame);
+      cf.surface_velocities = read_row(path, f.id, g + "/surface_velocities", frame);
+    }
     const auto s = read_row(path, f.id, g + "/scalars", frame);
     cf.pressure = s.at(0), cf.volume = s.at(1), cf.area = s.at(2), cf.energy = s.at(3);
     cf.adhesion_energy = s.at(4), cf.contact_area = s.at(5);

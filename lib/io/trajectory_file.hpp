@@ -13,6 +13,9 @@ struct CellFrame {
   std::vector<double> velocities;  // 3 N_v
   double pressure = 0, volume = 0, area = 0, energy = 0;
   double adhesion_energy = 0, contact_area = 0;  // the cell's share; energy-equivalent patch area
+  // The limit surface as simulated (LimitTessellator: the limit points of the control vertices,
+  // then of the edge midpoints), for viewing; 3 M each, vertex-major.
+  std::vector<double> surface_positions, surface_velocities;
 };
 
 struct TrajectoryFrame {
@@ -38,7 +41,9 @@ class TrajectoryWriter {
  public:
   struct CellTopology {
     int num_vertices;
-    std::vector<int> triangles;  // 3 per triangle
+    std::vector<int> triangles;  // 3 per control triangle
+    int num_surface_points;      // of the limit-surface tessellation
+    std::vector<int> surface_triangles;  // 3 per tessellation triangle
   };
   TrajectoryWriter(const std::string& path, const std::vector<CellTopology>& cells,
                    const std::vector<std::pair<std::string, std::string>>& metadata);
@@ -53,10 +58,14 @@ class TrajectoryWriter {
  private:
   hid_t file_ = -1;
   std::string path_;
+  struct CellDatasets {
+    hid_t positions, velocities, scalars, surface_positions, surface_velocities;
+  };
   int frames_ = 0;
   bool failed_ = false;  // a frame was started and not completed
-  std::vector<int> vertices_;
-  std::vector<hid_t> datasets_;  // time, statistics, then per cell positions, velocities, scalars
+  std::vector<CellTopology> topology_;
+  hid_t time_ = -1, statistics_ = -1;
+  std::vector<CellDatasets> cells_;
 };
 
 // Reads frame `frame` (negative counts from the end: -1 is the last); throws

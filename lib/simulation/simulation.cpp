@@ -103,7 +103,12 @@ double Simulation::shape_speed(const std::vector<double>& y, const std::vector<d
   return fastest;
 }
 
-TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const {
+const LimitTessellator& Simulation::tessellator(int c) {
+  const MechanicsSystem& sys = *built_.system;
+  return tessellators_.try_emplace(sys.cell_id(c), *sys.cell(c).mesh).first->second;
+}
+
+TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) {
   const MechanicsSystem& sys = *built_.system;
   TrajectoryFrame f;
   f.time = t;
@@ -119,6 +124,12 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
     cf.energy = sys.energy(c, y.data());
     cf.adhesion_energy = shares[c];
     cf.contact_area = contact[c];
+    const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + off, 3, n), V(yp.data() + off, 3, n);
+    // The tessellation is linear in the control points: applied to the velocities it gives
+    // the velocities of the same limit points.
+    const Tessellation at = tessellator(c).tessellate(X), rate = tessellator(c).tessellate(V);
+    for (const auto& p : at.vertices) cf.surface_positions.insert(cf.surface_positions.end(), p.data(), p.data() + 3);
+    for (const auto& v : rate.vertices) cf.surface_velocities.insert(cf.surface_velocities.end(), v.data(), v.data() + 3);
     f.cells.push_back(std::move(cf));
   }
   return f;
@@ -180,7 +191,7 @@ std::string Simulation::intersections(const std::vector<double>& y) {
   const MechanicsSystem& sys = *built_.system;
   std::vector<Tessellation> surfaces;
   for (int c = 0; c < sys.num_cells(); ++c)
-    surfaces.push_back(tessellators_.try_emplace(sys.cell_id(c), *sys.cell(c).mesh).first->second.tessellate(
+    surfaces.push_back(tessellator(c).tessellate(
         Eigen::Map<const Eigen::Matrix3Xd>(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices())));
   // Tessellation triangle t lies in control element t / 4; name each element pair once.
   std::set<std::array<int, 4>> pairs;
@@ -210,13 +221,13 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   }
   last_reparametrisation_ = t0_;
   std::vector<TrajectoryWriter::CellTopology> topo;
-  std::vector<int> nv, nt;
   for (int c = 0; c < sys.num_cells(); ++c) {
-    std::vector<int> tris;
-    for (const auto& t : sys.cell(c).mesh->triangles()) tris.insert(tris.end(), t.begin(), t.end());
-    topo.push_back({sys.cell(c).num_vertices(), std::move(tris)});
-    nv.push_back(sys.cell(c).num_vertices());
-    nt.push_back(sys.cell(c).mesh->num_triangles());
+    const Tessellation surface = tessellator(c).tessellate(
+        Eigen::Map<const Eigen::Matrix3Xd>(built_.y0.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices()));
+    TrajectoryWriter::CellTopology t{sys.cell(c).num_vertices(), {}, static_cast<int>(surface.vertices.size()), {}};
+    for (const auto& tri : sys.cell(c).mesh->triangles()) t.triangles.insert(t.triangles.end(), tri.begin(), tri.end());
+    for (const auto& tri : surface.triangles) t.surface_triangles.insert(t.surface_triangles.end(), tri.begin(), tri.end());
+    topo.push_back(std::move(t));
   }
   TrajectoryWriter writer(scenario_.output, topo,
                           {{"configuration", scenario_.resolved},
@@ -225,7 +236,8 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
                                      "(the scenario's numbers are used as given)"},
                            {"layout", "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions "
                                       "(F x N x 3), velocities (F x N x 3), scalars (F x 6: pressure, volume, "
-                                      "area, energy, adhesion energy share, contact area)}"}});
+                                      "area, energy, adhesion energy share, contact area), surface_triangles "
+                                      "(4T x 3), surface_positions (F x M x 3), surface_velocities (F x M x 3)}"}});
   const std::string xdmf = xdmf_sidecar_path(scenario_.output);
   std::vector<double> times;
   auto stats_row = [&] {
@@ -237,7 +249,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   const std::function<void(double)> output = [&](double t) {
     writer.append(frame_at(t, integrator_->state(), integrator_->state_derivative()), stats_row());
     times.push_back(t);
-    write_xdmf(xdmf, scenario_.output, times, nv, nt);
+    write_xdmf(xdmf, scenario_.output, times, topo);
   };
 
   try {

@@ -71,7 +71,9 @@ class Simulation {
   // The output loop after the first frame: integrate, write, check, stop at rest or t_end.
   Outcome advance(const TrajectoryWriter& writer, const std::vector<double>& times,
                   const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
-  TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) const;
+  TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp);
+  // The limit-surface tessellator of cell c (made once per cell id).
+  const LimitTessellator& tessellator(int c);
   // Applies the reparametrisation event if due, and says what it did.
   std::optional<ReparametrisationEvent> maybe_reparametrise(double t);
   // After an integrator event: refresh the contact list, reparametrise if due.

@@ -26,7 +26,7 @@ std::string slab(const std::string& h5, const std::string& dataset, int frame, i
 }  // namespace
 
 void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const std::vector<double>& times,
-                const std::vector<int>& vertices_per_cell, const std::vector<int>& triangles_per_cell) {
+                const std::vector<TrajectoryWriter::CellTopology>& cells) {
   const std::string h5 = std::filesystem::path(h5_path).filename().string();  // relative to the sidecar
   const std::string tmp = xdmf_path + ".tmp";
   // Written beside and renamed into place only when complete: a failed write (full disk)
@@ -43,21 +43,27 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const 
     std::ofstream out(tmp);
     if (!out) failed("create");
     const int frames = static_cast<int>(times.size());
+    auto grid = [&](const std::string& name, const std::string& prefix, int points, int triangles, int f,
+                    const std::string& group) {
+      out << "<Grid Name=\"" << name << "\" GridType=\"Uniform\">\n"
+          << "<Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles << "\">"
+          << "<DataItem Dimensions=\"" << triangles << " 3\" NumberType=\"Int\" Format=\"HDF\">" << h5 << ":" << group
+          << "/" << prefix << "triangles</DataItem></Topology>\n"
+          << "<Geometry GeometryType=\"XYZ\">" << slab(h5, group + "/" + prefix + "positions", f, frames, points)
+          << "</Geometry>\n"
+          << "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
+          << slab(h5, group + "/" + prefix + "velocities", f, frames, points) << "</Attribute>\n</Grid>\n";
+    };
     out << "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
         << "<Grid Name=\"trajectory\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (int f = 0; f < frames; ++f) {
       out << "<Grid Name=\"frame " << f << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
           << "<Time Value=\"" << times[f] << "\"/>\n";
-      for (std::size_t c = 0; c < vertices_per_cell.size(); ++c) {
-        const int n = vertices_per_cell[c], t = triangles_per_cell[c];
-        const std::string g = "/cells/" + std::to_string(c);
-        out << "<Grid Name=\"cell " << c << "\" GridType=\"Uniform\">\n"
-            << "<Topology TopologyType=\"Triangle\" NumberOfElements=\"" << t << "\">"
-            << "<DataItem Dimensions=\"" << t << " 3\" NumberType=\"Int\" Format=\"HDF\">" << h5 << ":" << g
-            << "/triangles</DataItem></Topology>\n"
-            << "<Geometry GeometryType=\"XYZ\">" << slab(h5, g + "/positions", f, frames, n) << "</Geometry>\n"
-            << "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
-            << slab(h5, g + "/velocities", f, frames, n) << "</Attribute>\n</Grid>\n";
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const std::string g = "/cells/" + std::to_string(c), name = "cell " + std::to_string(c);
+        const auto& t = cells[c];
+        grid(name, "surface_", t.num_surface_points, static_cast<int>(t.surface_triangles.size() / 3), f, g);
+        grid(name + " control mesh", "", t.num_vertices, static_cast<int>(t.triangles.size() / 3), f, g);
       }
       out << "</Grid>\n";
     }

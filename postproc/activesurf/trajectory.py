@@ -4,10 +4,12 @@ import numpy as np
 
 
 class Trajectory:
-    """Frames of a run: times, and per cell positions/velocities (F x N x 3), triangles
-    (T x 3) and scalars (pressure, volume, area, energy, adhesion energy share and
-    energy-equivalent contact area; F each). Opens files that are still
-    being written (HDF5 SWMR) or were cut short by a killed run."""
+    """Frames of a run: times, and per cell positions/velocities (F x N x 3) of the control
+    points, triangles (T x 3), scalars (pressure, volume, area, energy, adhesion energy share
+    and energy-equivalent contact area; F each), and the limit surface as simulated:
+    surface_positions/surface_velocities (F x M x 3), surface_triangles (4T x 3) — absent
+    (None) in files written before they were added. Opens files that are still being written
+    (HDF5 SWMR) or were cut short by a killed run."""
 
     def __init__(self, path):
         self.path = str(path)
@@ -32,6 +34,9 @@ class Trajectory:
                     "energy": scalars[:, 3],
                     "adhesion_energy": scalars[:, 4],
                     "contact_area": scalars[:, 5],
+                    "surface_triangles": np.asarray(g["surface_triangles"]) if "surface_triangles" in g else None,
+                    "surface_positions": np.asarray(g["surface_positions"])[:n] if "surface_positions" in g else None,
+                    "surface_velocities": np.asarray(g["surface_velocities"])[:n] if "surface_velocities" in g else None,
                 })
 
     @property

@@ -12,7 +12,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from checks import report  # noqa: E402
 
-FRAMES, CELLS, VERTICES = 3, 2, 4
+FRAMES, CELLS, VERTICES, SURFACE_POINTS = 3, 2, 4, 9
+SURFACE_TRIANGLES = [[0, 4, 5], [4, 1, 6], [5, 6, 2], [4, 6, 5], [0, 5, 7], [7, 8, 3]]
 COLUMNS = ["pressure", "volume", "area", "energy", "adhesion_energy", "contact_area"]
 
 
@@ -37,6 +38,12 @@ def main():
             cell["positions"].reshape(FRAMES, -1), 0.5 * k + c + i / 1024)
         checks[f"cell {c} velocities"] = np.array_equal(
             cell["velocities"].reshape(FRAMES, -1), -0.5 * k - 0.25 * c - i / 512)
+        j = np.arange(3 * SURFACE_POINTS)[None, :]
+        checks[f"cell {c} surface triangles"] = np.array_equal(cell["surface_triangles"], SURFACE_TRIANGLES)
+        checks[f"cell {c} surface positions"] = np.array_equal(
+            cell["surface_positions"].reshape(FRAMES, -1), 0.25 * k - c + j / 256)
+        checks[f"cell {c} surface velocities"] = np.array_equal(
+            cell["surface_velocities"].reshape(FRAMES, -1), 2.0 * k + 0.5 * c - j / 128)
         for s, name in enumerate(COLUMNS):
             checks[f"cell {c} {name}"] = np.array_equal(cell[name], 1 + s + 0.125 * np.arange(FRAMES) + c / 64)
     return report({name: bool(ok) for name, ok in checks.items()})

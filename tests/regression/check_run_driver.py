@@ -117,7 +117,8 @@ def main():
         ok = True
         with h5py.File(out, "r") as f:
             grids = root.findall(".//Grid[@GridType='Uniform']")
-            ok &= len(grids) == tr.frames * len(tr.cells)
+            ok &= len(grids) == 2 * tr.frames * len(tr.cells)  # limit surface and control mesh
+            ok &= {g.get("Name") for g in grids} == {"cell 0", "cell 0 control mesh"}
             for item in root.iter("DataItem"):
                 if item.get("Format") == "HDF":
                     fname, dset = item.text.strip().split(":")
@@ -247,7 +248,7 @@ def main():
             and bool((tr.time[1:] > tr.time[:-1]).all()) and "File too large" in r.stderr)
         sidecar = ET.parse(os.path.join(tmp, "limited.xdmf")).getroot() if tr is not None else None
         checks["file-size limit: the sidecar names only frames in the file"] = (
-            sidecar is not None and len(sidecar.findall(".//Grid[@GridType='Uniform']")) <= kept)
+            sidecar is not None and len(sidecar.findall(".//Grid[@GridType='Uniform']")) <= 2 * kept)
 
         r = run(driver, ["--help"])
         checks["--help lists --force and the exit codes"] = r.returncode == 0 and "--force" in r.stdout and "5 output" in r.stdout

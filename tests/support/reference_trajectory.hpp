@@ -10,8 +10,9 @@
 
 namespace activesurf::reference_trajectory {
 
-inline constexpr int kFrames = 3, kCells = 2, kVertices = 4, kScalars = 6, kStatistics = 8;
+inline constexpr int kFrames = 3, kCells = 2, kVertices = 4, kScalars = 6, kStatistics = 8, kSurfacePoints = 9;
 inline const std::vector<int> kTriangles = {0, 1, 2, 0, 2, 3};
+inline const std::vector<int> kSurfaceTriangles = {0, 4, 5, 4, 1, 6, 5, 6, 2, 4, 6, 5, 0, 5, 7, 7, 8, 3};
 inline const char* kConfiguration = "time: {end: 1.0}";
 
 // Dyadic fractions only: every value is exact in binary, whatever the compiler contracts
@@ -21,6 +22,8 @@ inline double position(int k, int c, int i) { return 0.5 * k + c + i / 1024.0; }
 inline double velocity(int k, int c, int i) { return -0.5 * k - 0.25 * c - i / 512.0; }
 // Column s of the scalars: pressure, volume, area, energy, adhesion energy, contact area.
 inline double scalar(int k, int c, int s) { return 1 + s + 0.125 * k + c / 64.0; }
+inline double surface_position(int k, int c, int i) { return 0.25 * k - c + i / 256.0; }
+inline double surface_velocity(int k, int c, int i) { return 2.0 * k + 0.5 * c - i / 128.0; }
 inline double statistic(int k, int j) { return 10.0 * j + k + (j == 7 ? 0.25 : 0); }
 
 inline TrajectoryFrame frame(int k) {
@@ -31,6 +34,10 @@ inline TrajectoryFrame frame(int k) {
     for (int i = 0; i < 3 * kVertices; ++i) {
       cf.positions.push_back(position(k, c, i));
       cf.velocities.push_back(velocity(k, c, i));
+    }
+    for (int i = 0; i < 3 * kSurfacePoints; ++i) {
+      cf.surface_positions.push_back(surface_position(k, c, i));
+      cf.surface_velocities.push_back(surface_velocity(k, c, i));
     }
     cf.pressure = scalar(k, c, 0), cf.volume = scalar(k, c, 1), cf.area = scalar(k, c, 2);
     cf.energy = scalar(k, c, 3), cf.adhesion_energy = scalar(k, c, 4), cf.contact_area = scalar(k, c, 5);
@@ -46,7 +53,7 @@ inline std::vector<double> statistics(int k) {
 }
 
 inline void write(const std::string& path) {
-  std::vector<TrajectoryWriter::CellTopology> cells(kCells, {kVertices, kTriangles});
+  std::vector<TrajectoryWriter::CellTopology> cells(kCells, {kVertices, kTriangles, kSurfacePoints, kSurfaceTriangles});
   TrajectoryWriter w(path, cells, {{"configuration", kConfiguration}, {"code", "reference"}});
   for (int k = 0; k < kFrames; ++k) w.append(frame(k), statistics(k));
 }

@@ -29,6 +29,8 @@ TEST(TrajectoryFile, EveryColumnRoundTripsExactly) {
       EXPECT_EQ(r.cells[c].energy, e.cells[c].energy);
       EXPECT_EQ(r.cells[c].adhesion_energy, e.cells[c].adhesion_energy);
       EXPECT_EQ(r.cells[c].contact_area, e.cells[c].contact_area);
+      EXPECT_EQ(r.cells[c].surface_positions, e.cells[c].surface_positions);
+      EXPECT_EQ(r.cells[c].surface_velocities, e.cells[c].surface_velocities);
     }
   }
 }
@@ -48,7 +50,9 @@ TEST(TrajectoryFile, UnreadableOrForeignFilesAndMissingFramesGiveClearErrors) {
   EXPECT_NE(message(text, 0).find("cannot open as an HDF5 file"), std::string::npos);
   const std::string path = ::testing::TempDir() + "traj_short.h5";
   {
-    TrajectoryWriter w(path, {{ref::kVertices, {0, 1, 2}}, {ref::kVertices, {0, 1, 2}}}, {});
+    TrajectoryWriter w(path, std::vector<TrajectoryWriter::CellTopology>(
+                                 2, {ref::kVertices, {0, 1, 2}, ref::kSurfacePoints, ref::kSurfaceTriangles}),
+                       {});
     w.append(ref::frame(0), {});
   }
   EXPECT_NE(message(path, 5).find("has 1 frames (0 to 0, or -1 to -1 from the end); frame 5 does not exist"),

@@ -96,3 +96,28 @@ TEST(ReparametrisationEvent, MeshQualityThresholdIsLocatedByRootFinding) {
   EXPECT_GT(std::abs(std::remainder(first.time, 1.0)), 1e-3);  // not at an output time
   EXPECT_NEAR(first.cells.at(0).max_I_before, 6.3, 1e-4);     // located where I_e = threshold
 }
+
+// What ParaView shows through the sidecar is the limit surface of the frame's control points
+// (the intersection guard's tessellation) and its velocities, not the control polyhedron.
+TEST(TrajectoryOutput, SurfaceDatasetsAreTheLimitTessellationOfEachFrame) {
+  Scenario s = read_scenario(scenario_file(0.5, "ida"));
+  s.output = ::testing::TempDir() + "surface_output.h5";
+  Simulation sim(s);
+  sim.run();
+  const MechanicsSystem& sys = sim.system();
+  const LimitTessellator tessellator(*sys.cell(0).mesh);
+  for (int k : {0, -1}) {
+    const CellFrame f = read_trajectory_frame(s.output, k).cells.at(0);
+    const int n = sys.cell(0).num_vertices();
+    const Tessellation at = tessellator.tessellate(Eigen::Map<const Eigen::Matrix3Xd>(f.positions.data(), 3, n));
+    const Tessellation rate = tessellator.tessellate(Eigen::Map<const Eigen::Matrix3Xd>(f.velocities.data(), 3, n));
+    ASSERT_EQ(f.surface_positions.size(), 3 * at.vertices.size());
+    ASSERT_EQ(f.surface_velocities.size(), 3 * rate.vertices.size());
+    double worst = 0;
+    for (std::size_t p = 0; p < at.vertices.size(); ++p)
+      for (int d = 0; d < 3; ++d)
+        worst = std::max({worst, std::abs(f.surface_positions[3 * p + d] - at.vertices[p][d]),
+                          std::abs(f.surface_velocities[3 * p + d] - rate.vertices[p][d])});
+    EXPECT_LT(worst, 1e-14);
+  }
+}

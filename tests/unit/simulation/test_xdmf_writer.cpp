@@ -28,7 +28,8 @@ TEST(XdmfSidecar, PathBesideTheTrajectory) {
 // the previous, complete sidecar in place rather than renaming a short file over it.
 TEST(XdmfSidecar, FailedWriteKeepsThePreviousSidecar) {
   const std::string path = ::testing::TempDir() + "sidecar_limit.xdmf";
-  write_xdmf(path, "run.h5", {0.0, 0.5}, {4, 4}, {2, 2});
+  const std::vector<TrajectoryWriter::CellTopology> cells(2, {4, {0, 1, 2, 0, 2, 3}, 9, std::vector<int>(24, 0)});
+  write_xdmf(path, "run.h5", {0.0, 0.5}, cells);
   const std::string good = contents(path);
   ASSERT_NE(good.find("frame 1"), std::string::npos);
 
@@ -42,7 +43,7 @@ TEST(XdmfSidecar, FailedWriteKeepsThePreviousSidecar) {
   setrlimit(RLIMIT_FSIZE, &small);
   std::string error;
   try {
-    write_xdmf(path, "run.h5", many, {4, 4}, {2, 2});
+    write_xdmf(path, "run.h5", many, cells);
   } catch (const TrajectoryWriteError& e) {
     error = e.what();
   }

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,9 @@ int main(int argc, char** argv) {
       case Simulation::Outcome::output_failure: return 5;
       default: std::printf("wrote %s\n", scenario.output.c_str()); return 0;
     }
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "activesurf-run: out of memory while setting up (see the estimate with a finer mesh)\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "activesurf-run: %s\n", e.what());
     return 1;

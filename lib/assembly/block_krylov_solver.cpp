@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "assembly/umfpack_linear_solver.hpp"
+#include "assembly/linear_solvers.hpp"
 
 namespace activesurf {
 namespace {
@@ -41,7 +42,8 @@ int block_solve_preconditioner(void* data, N_Vector r, N_Vector z, realtype, int
   try {
     for (int cell = 0; cell < c->blocks->num_cells(); ++cell)
       c->lu[cell]->solve(rr + layout.offsets[cell], zz + layout.offsets[cell]);
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    note_linear_solver_failure(e);
     return -1;
   }
   return 0;
@@ -67,7 +69,8 @@ int block_setup(SUNLinearSolver S, SUNMatrix A) {
     }
     c->factored = true;
     return c->last_flag = SUNLS_SUCCESS;
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    note_linear_solver_failure(e);
     return c->last_flag = SUNLS_PACKAGE_FAIL_UNREC;
   }
 }

@@ -36,10 +36,15 @@ InstantaneousFlow solve_instantaneous_flow(const MechanicsSystem& system, double
   system.matrix(t, y.data(), yp.data(), 0.0, 1.0, SUNSparseMatrix_Data(A));
   check_sundials(SUNLinSolInitialize(linear.solver()), "SUNLinSolInitialize");
   const int setup = SUNLinSolSetup(linear.solver(), A);
-  if (setup != 0)
+  if (setup != 0) {
+    // A recoverable failure is a singular matrix; an unrecoverable one says why (memory).
+    const std::string why = take_linear_solver_failure();
     throw SolverError("factorisation of the velocity system failed (" + linear_solver_name(linear.kind()) +
-                      ", return code " + std::to_string(setup) +
-                      "): the saddle matrix is singular; is friction or viscosity positive?");
+                      ", return code " + std::to_string(setup) + "): " +
+                      (setup > 0 || why.empty() ? std::string("the saddle matrix is singular; is friction or viscosity "
+                                                              "positive?")
+                                                : why));
+  }
   const double tol = 1e-12 * std::sqrt(N_VDotProd(b.v, b.v));
   N_VConst(0.0, z.v);  // an iterative solver starts from z
   check_sundials(SUNLinSolSolve(linear.solver(), A, z.v, b.v, tol), "SUNLinSolSolve");

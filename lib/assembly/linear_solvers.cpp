@@ -1,5 +1,8 @@
 #include "assembly/linear_solvers.hpp"
 
+#include <new>
+#include <utility>
+
 #include <stdexcept>
 
 #include "assembly/flow_solve.hpp"
@@ -59,5 +62,15 @@ bool LinearSolverSlot::update(const MechanicsSystem& system, N_Vector y_template
   check_sundials(SUNLinSolInitialize(solver_.s), "SUNLinSolInitialize");
   return true;
 }
+
+namespace {
+thread_local std::string linear_solver_failure;
+}
+
+void note_linear_solver_failure(const std::exception& e) {
+  linear_solver_failure = dynamic_cast<const std::bad_alloc*>(&e) ? std::string("out of memory") : std::string(e.what());
+}
+
+std::string take_linear_solver_failure() { return std::exchange(linear_solver_failure, std::string()); }
 
 }  // namespace activesurf

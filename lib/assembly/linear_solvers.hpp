@@ -1,4 +1,6 @@
 #pragma once
+#include <exception>
+#include <string>
 #include <memory>
 #include <string>
 
@@ -41,6 +43,12 @@ SUNLinearSolver make_linear_solver(const LinearSolverOptions& options, std::shar
 // The CSR matrix and linear solver an integrator owns for the system's current pattern:
 // update() recreates both whenever the pattern (cells or contacts) changed since the last
 // call, and says so, so the integrator re-attaches them.
+// SUNDIALS passes only a flag up from a failed linear-solver setup or solve. Our solvers
+// (UMFPACK, cell-block Krylov) note why here (the exception's text; "out of memory" for
+// std::bad_alloc), and the integrators add it to their error message. Reading clears it.
+void note_linear_solver_failure(const std::exception& e);
+std::string take_linear_solver_failure();
+
 class LinearSolverSlot {
  public:
   LinearSolverSlot(LinearSolverOptions options, SUNContext ctx) : options_(options), ctx_(ctx) {}

@@ -1,4 +1,5 @@
 #include "assembly/umfpack_linear_solver.hpp"
+#include "assembly/linear_solvers.hpp"
 
 #include <exception>
 
@@ -40,7 +41,8 @@ int umfpack_setup(SUNLinearSolver S, SUNMatrix A) {
     const int status = c->lu->factor(SUNSparseMatrix_Data(A));
     c->factored = status == 0;
     return c->last_flag = status == 0 ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_REC;  // singular: IDA cuts the step
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    note_linear_solver_failure(e);
     return c->last_flag = SUNLS_PACKAGE_FAIL_UNREC;  // out of memory or a broken pattern
   }
 }
@@ -54,7 +56,8 @@ int umfpack_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype
   try {
     c->lu->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
     return c->last_flag = SUNLS_SUCCESS;
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    note_linear_solver_failure(e);
     return c->last_flag = SUNLS_PACKAGE_FAIL_UNREC;
   }
 }

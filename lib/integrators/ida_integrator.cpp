@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "assembly/flow_solve.hpp"  // fill_pattern
 #include "integrators/sundials_messages.hpp"
@@ -39,7 +40,8 @@ void IdaIntegrator::check(int code, const char* call, double t) const {
   if (code >= 0) return;
   std::string msg = std::string(call) + " failed at t = " + std::to_string(t) + ": " +
                     take_flag_name(IDAGetReturnFlagName(code));
-  if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
+  if (const std::string why = take_linear_solver_failure(); !why.empty()) msg += " (linear solver: " + why + ")";
+  else if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
   else if (!sundials_message_.empty()) msg += " (" + sundials_message_ + ")";
   throw SolverError(msg);
 }
@@ -68,7 +70,7 @@ int IdaIntegrator::residual(double t, N_Vector y, N_Vector yp, N_Vector r, void*
   try {
     me->system_.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
   } catch (const std::exception& e) {
-    me->callback_error_ = e.what();
+    me->callback_error_ = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
     return -1;  // unrecoverable: IDA stops and reports the residual failure
   }
   // A trial state with a degenerate surface gives non-finite values: let IDA cut the step.
@@ -92,7 +94,7 @@ int IdaIntegrator::jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vect
     me->system_.matrix(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 1.0, cj, SUNSparseMatrix_Data(J));
     return 0;
   } catch (const std::exception& e) {
-    me->callback_error_ = e.what();
+    me->callback_error_ = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
     return -1;
   }
 }

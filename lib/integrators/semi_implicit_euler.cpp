@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <new>
 
 #include "assembly/flow_solve.hpp"
 #include "integrators/sundials_messages.hpp"
@@ -20,7 +21,8 @@ void SemiImplicitEuler::check_kin(int code, const char* call, double t) const {
   if (code >= 0) return;
   std::string msg = std::string(call) + " failed in the Euler step to t = " + std::to_string(t) + ": " +
                     take_flag_name(KINGetReturnFlagName(code));
-  if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
+  if (const std::string why = take_linear_solver_failure(); !why.empty()) msg += " (linear solver: " + why + ")";
+  else if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
   else if (!sundials_message_.empty()) msg += " (" + sundials_message_ + ")";
   throw SolverError(msg);
 }
@@ -136,7 +138,7 @@ int SemiImplicitEuler::kin_residual(N_Vector u, N_Vector G, void* self) {
   try {
     me->step_residual(N_VGetArrayPointer(u), N_VGetArrayPointer(G));
   } catch (const std::exception& e) {
-    me->callback_error_ = e.what();
+    me->callback_error_ = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
     return -1;
   }
   const double* g = N_VGetArrayPointer(G);
@@ -152,7 +154,7 @@ int SemiImplicitEuler::kin_jacobian(N_Vector u, N_Vector, SUNMatrix J, void* sel
     me->step_jacobian(N_VGetArrayPointer(u), SUNSparseMatrix_Data(J));
     return 0;
   } catch (const std::exception& e) {
-    me->callback_error_ = e.what();
+    me->callback_error_ = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
     return -1;
   }
 }

@@ -2,7 +2,7 @@
 # The whole test suite under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer:
 # installs what is missing, builds in ./build-sanitize (RelWithDebInfo, portable, no ccache
 # sharing with the Release build), runs ctest there. Any report fails the test that ran into it.
-# Takes ~1 h on 2 cores (docs/engineering.md), so it is not part of CI.
+# Too long for CI on 2 cores (measured in docs/robustness.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 ACTIVESURF_SETUP_PACKAGES_ONLY=1 "$here/scripts/setup.sh"

@@ -4,6 +4,7 @@
 
 #include "geometry/surface_integrals.hpp"
 #include "io/text_parse.hpp"
+#include "simulation/counter_random.hpp"
 
 namespace activesurf {
 namespace {
@@ -156,6 +157,23 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
       a.fail("quadrature_subdivisions", "must be 0, 1, 2 or 3 (4^k sub-triangles per element)");
     a.finish();
   }
+  if (cfg.has("growth")) {
+    auto g = cfg.section("growth");
+    s.growth.cycle_time = g.require_positive("cycle_time");
+    s.growth.spread = g.get<double>("cycle_time_spread", 0.0);
+    if (!(s.growth.spread >= 0 && s.growth.spread < 1))
+      g.fail("cycle_time_spread", "must be in [0, 1) (a fraction of cycle_time)");
+    const int seed = g.get<int>("seed", 1);
+    if (seed < 0) g.fail("seed", "must be >= 0");
+    s.growth.seed = static_cast<std::uint64_t>(seed);
+    g.finish();
+    // The seed decides the run: keep it, defaulted or not, in the configuration the output stores.
+    if (!cfg.node()["growth"]["seed"]) {
+      YAML::Node root = cfg.node();
+      root["growth"]["seed"] = seed;
+      s.resolved = resolved_yaml(cfg);
+    }
+  }
   const int points = cfg.get<int>("quadrature_points", 6);
   try {
     triangle_rule(points);
@@ -169,6 +187,11 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
   const bool any_friction = std::any_of(s.cells.begin(), s.cells.end(), [](const CellSpec& c) {
     return c.parameters.friction > 0;
   });
+  if (s.growth.cycle_time > 0)
+    for (std::size_t k = 0; k < s.cells.size(); ++k)
+      if (!s.cells[k].parameters.pressure.constrained)
+        cfg.fail("cells[" + std::to_string(k) + "].pressure",
+                 "growth needs a volume-constrained cell (pressure: constrained), not an imposed pressure");
   for (std::size_t k = 0; k < s.cells.size(); ++k)
     if (s.cells[k].parameters.friction == 0 && (s.adhesion_depth == 0 || !any_friction))
       cfg.fail("cells[" + std::to_string(k) + "].friction",
@@ -189,6 +212,11 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
   } catch (const YAML::Exception& e) {
     throw ConfigError(file + ": " + e.msg);
   }
+}
+
+double GrowthSpec::cycle_time_of(std::uint64_t cell) const {
+  const double u = 2 * counter_uniform(seed, cell, RandomStream::cycle_time) - 1;
+  return cycle_time * (1 + spread * u);
 }
 
 long scenario_unknowns(const Scenario& s) {
@@ -216,7 +244,8 @@ BuiltSystem build_system(const Scenario& s) {
                              subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions),
                              s.adhesion_skin};
   out.system = std::make_unique<MechanicsSystem>(std::move(adhesion));
-  for (const auto& spec : s.cells) {
+  for (std::size_t k = 0; k < s.cells.size(); ++k) {
+    const CellSpec& spec = s.cells[k];
     // An ellipsoid is the affine image of the unit sphere; the limit surface follows the
     // control points exactly under affine maps.
     SphereCell cell = make_sphere_cell(spec.level, 1.0, Eigen::Vector3d::Zero(), spec.parameters);
@@ -224,6 +253,10 @@ BuiltSystem build_system(const Scenario& s) {
     cell.positions = (spec.semi_axes.asDiagonal() * cell.positions).colwise() + spec.center;
     if (cell.model.pressure.constrained)
       cell.model.pressure.target_volume = measure_surface(*cell.model.table, cell.positions).volume;
+    // Born at t = 0 with its initial volume: V0(t) = V0(0) (1 + t / t_D). The scenario's cells
+    // get ids 0, 1, ... in order (add_cell below), the counter of their draws.
+    if (s.growth.cycle_time > 0)
+      cell.model.pressure.volume_rate = cell.model.pressure.target_volume / s.growth.cycle_time_of(k);
     out.y0.insert(out.y0.end(), cell.positions.data(), cell.positions.data() + cell.positions.size());
     if (cell.model.pressure.constrained) out.y0.push_back(0.0);
     const CellId id = out.system->add_cell(std::move(cell.model));

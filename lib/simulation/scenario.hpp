@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -19,6 +20,16 @@ struct CellSpec {
   CellParameters parameters;
 };
 
+// Cell growth (paper Sec. 3.4): every volume-constrained cell's target volume grows linearly,
+// V0_I(t) = V0_I(birth) (1 + (t - t_birth) / t_D,I), doubling over its cycle time t_D,I =
+// cycle_time (1 + spread u_I), u_I uniform in [-1, 1) drawn per cell from `seed`
+// (counter_random.hpp). cycle_time 0: no growth.
+struct GrowthSpec {
+  double cycle_time = 0, spread = 0;
+  std::uint64_t seed = 1;
+  double cycle_time_of(std::uint64_t cell) const;
+};
+
 // A validated run description (docs/yaml-reference.md lists every key, unit and default).
 struct Scenario {
   std::vector<CellSpec> cells;
@@ -34,6 +45,7 @@ struct Scenario {
   double adhesion_depth = 0, adhesion_width = 0.02, adhesion_r_min = 0.06, adhesion_skin = 0.02;
   int adhesion_quadrature_points = 12;
   int adhesion_quadrature_subdivisions = 0;
+  GrowthSpec growth;
   std::string output = "run.h5";
   std::string resolved;  // the configuration after overrides, as YAML text
 };

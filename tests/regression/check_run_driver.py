@@ -45,6 +45,10 @@ BAD = [
      "cells[0].tension_pattern[0].A: must be in [0, 200], got 2147483647"),
     ("? [a, b]\n: 1\n" + GOOD, "top level: a key must be a plain name, not a list"),
     (GOOD.replace("end: 2.0", "end: *nowhere"), "malformed YAML at line 1"),
+    (GOOD + "growth: {cycle_time: -1}\n", "growth.cycle_time: must be positive, got -1"),
+    (GOOD + "growth: {cycle_time: 5, cycle_time_spread: 1}\n", "growth.cycle_time_spread: must be in [0, 1)"),
+    (GOOD.replace("friction: 0.3", "friction: 0.3, pressure: 2") + "growth: {cycle_time: 5}\n",
+     "cells[0].pressure: growth needs a volume-constrained cell"),
 ]
 
 # Overrides that yaml-cpp alone would report without the file or the key.

@@ -38,12 +38,8 @@ SolverStatistics& SolverStatistics::operator+=(const SolverStatistics& o) {
 
 void IdaIntegrator::check(int code, const char* call, double t) const {
   if (code >= 0) return;
-  std::string msg = std::string(call) + " failed at t = " + std::to_string(t) + ": " +
-                    take_flag_name(IDAGetReturnFlagName(code));
-  if (const std::string why = take_linear_solver_failure(); !why.empty()) msg += " (linear solver: " + why + ")";
-  else if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
-  else if (!sundials_message_.empty()) msg += " (" + sundials_message_ + ")";
-  throw SolverError(msg);
+  throw SolverError(solver_failure(std::string(call) + " failed at t = " + std::to_string(t),
+                                   take_flag_name(IDAGetReturnFlagName(code)), callback_error_, sundials_message_));
 }
 
 IdaIntegrator::IdaIntegrator(const MechanicsSystem& system, IdaOptions options)

@@ -19,12 +19,8 @@ using ConstMap = Eigen::Map<const Eigen::Matrix3Xd>;
 
 void SemiImplicitEuler::check_kin(int code, const char* call, double t) const {
   if (code >= 0) return;
-  std::string msg = std::string(call) + " failed in the Euler step to t = " + std::to_string(t) + ": " +
-                    take_flag_name(KINGetReturnFlagName(code));
-  if (const std::string why = take_linear_solver_failure(); !why.empty()) msg += " (linear solver: " + why + ")";
-  else if (!callback_error_.empty()) msg += " (" + callback_error_ + ")";
-  else if (!sundials_message_.empty()) msg += " (" + sundials_message_ + ")";
-  throw SolverError(msg);
+  throw SolverError(solver_failure(std::string(call) + " failed in the Euler step to t = " + std::to_string(t),
+                                   take_flag_name(KINGetReturnFlagName(code)), callback_error_, sundials_message_));
 }
 
 SemiImplicitEuler::SemiImplicitEuler(const MechanicsSystem& system, EulerOptions options)

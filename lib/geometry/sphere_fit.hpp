@@ -5,6 +5,10 @@
 
 namespace activesurf {
 
+// Control points whose limit points (Loop's limit mask at every control vertex) are the
+// given targets (column a for control vertex a): solves L X = targets.
+Eigen::Matrix3Xd fit_limit_points(const TriangleMesh& mesh, const Eigen::Matrix3Xd& targets);
+
 // Control points whose Loop limit surface approximates the sphere |x - center| = radius.
 //
 // Method (limit interpolation): each control vertex a is given a target point on the

@@ -1,0 +1,76 @@
+// Division geometry (paper Sec. 3.4): two daughters fill the two halves of the mother, cut
+// back d/2 from the plane through its centroid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "events/division.hpp"
+#include "geometry/limit_tessellation.hpp"
+#include "geometry/sphere_fit.hpp"
+#include "geometry/surface_integrals.hpp"
+#include "geometry/surface_intersections.hpp"
+#include "mesh/mesh_quality.hpp"
+#include "subdivision/quadrature.hpp"
+
+using namespace activesurf;
+
+namespace {
+
+struct Divided {
+  double volume[2], mother_volume, cross_section, max_I[2], gap;
+  bool intersect;
+};
+
+// A sphere of radius 1 (level `level`), centre (0.2, -0.1, 0.3), divided across `normal`.
+Divided divide_sphere(int level, const Eigen::Vector3d& normal, double d) {
+  const ControlMesh ico = make_icosphere(level);
+  const Eigen::Vector3d centre(0.2, -0.1, 0.3);
+  const Eigen::Matrix3Xd X = fit_sphere(ico.mesh, ico.positions, 1.0, centre);
+  const BasisTable table(ico.mesh, triangle_rule(6));
+  const DivisionShapes s = divide_shape(ico.mesh, X, normal, d, ico);
+  Divided out{};
+  out.mother_volume = measure_surface(table, X).volume;
+  out.cross_section = s.cross_section;
+  const LimitTessellator tessellator(ico.mesh);
+  std::vector<Tessellation> surfaces;
+  for (int k = 0; k < 2; ++k) {
+    out.volume[k] = measure_surface(table, s.daughters[k]).volume;
+    out.max_I[k] = mesh_quality(ico.mesh, s.daughters[k]).max_I;
+    surfaces.push_back(tessellator.tessellate(s.daughters[k]));
+  }
+  out.intersect = !find_surface_intersections(surfaces).empty();
+  out.gap = 1e9;
+  for (const auto& a : surfaces[0].vertices)
+    for (const auto& b : surfaces[1].vertices) out.gap = std::min(out.gap, (a - b).norm());
+  EXPECT_LT((s.centroid - centre).norm(), 1e-3);
+  return out;
+}
+
+}  // namespace
+
+// Each half of a unit ball cut back d/2 is a cap of height 1 - d/2; the two together lose the
+// slab of thickness d, ~ cross-section x d.
+TEST(Division, DaughtersConserveTheVolumeUpToTheSlabAndConvergeUnderRefinement) {
+  const Eigen::Vector3d normal(0.3, 0.5, 0.8);
+  const double d = 0.05, h = 1 - d / 2, cap = std::numbers::pi * h * h * (3 - h) / 3;
+  double previous = 1;
+  for (int level : {2, 3}) {
+    const Divided r = divide_sphere(level, normal, d);
+    const double lost = r.mother_volume - r.volume[0] - r.volume[1];
+    const double error = std::max(std::abs(r.volume[0] / cap - 1), std::abs(r.volume[1] / cap - 1));
+    std::printf("level %d: daughters %.4f %.4f (cap %.4f, error %.2e), lost %.4f vs section x d %.4f, "
+                "section %.4f (pi %.4f), max I %.2f %.2f, gap %.4f\n",
+                level, r.volume[0], r.volume[1], cap, error, lost, r.cross_section * d, r.cross_section,
+                std::numbers::pi, r.max_I[0], r.max_I[1], r.gap);
+    EXPECT_NEAR(r.cross_section / std::numbers::pi, 1.0, 0.01);
+    EXPECT_LT(error, level == 2 ? 0.05 : 0.02);
+    EXPECT_LT(error, previous);
+    previous = error;
+    EXPECT_FALSE(r.intersect);
+    EXPECT_GT(r.gap, 0.5 * d);
+    // Regression guard (measured 18.2 / 15.3; equilateral 6): rays at uniform angles crowd
+    // the rim of the cut. The mesh-quality choice of issue 10 is still open.
+    EXPECT_LT(std::max(r.max_I[0], r.max_I[1]), 20.0);
+  }
+}

@@ -1,4 +1,7 @@
 #pragma once
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 
 namespace activesurf {
@@ -20,6 +23,16 @@ inline std::uint64_t mix64(std::uint64_t x) {
 inline double counter_uniform(std::uint64_t seed, std::uint64_t cell, RandomStream stream, std::uint64_t k = 0) {
   const std::uint64_t h = mix64(mix64(mix64(mix64(seed) ^ cell) ^ static_cast<std::uint64_t>(stream)) ^ k);
   return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+// A direction uniform on the unit sphere (Archimedes: z uniform in [-1, 1], the azimuth
+// uniform), e.g. the normal of cell `cell`'s k-th division plane.
+inline std::array<double, 3> counter_unit_vector(std::uint64_t seed, std::uint64_t cell, RandomStream stream,
+                                                 std::uint64_t k = 0) {
+  const double z = 2 * counter_uniform(seed, cell, stream, 2 * k) - 1;
+  const double phi = 2 * 3.14159265358979323846 * counter_uniform(seed, cell, stream, 2 * k + 1);
+  const double r = std::sqrt(std::max(0.0, 1 - z * z));
+  return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
 }  // namespace activesurf

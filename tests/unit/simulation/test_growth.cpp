@@ -90,3 +90,27 @@ TEST(CounterRandom, UniformAndAPureFunctionOfItsCounters) {
   EXPECT_EQ(counter_uniform(42, 17, RandomStream::cycle_time), u[17]);  // drawn again, alone: the same
   EXPECT_NE(counter_uniform(42, 17, RandomStream::division_plane), u[17]);
 }
+
+// Division planes will be drawn with counter_unit_vector: uniform on the sphere. Every
+// component is uniform in [-1, 1] for a uniform direction (Archimedes), so each of the
+// three passes Kolmogorov-Smirnov at 99 %, and the second moments are I / 3.
+TEST(CounterRandom, UnitVectorsAreUniformOnTheSphere) {
+  const int n = 20000;
+  std::array<std::vector<double>, 3> comp;
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < n; ++k) {
+    const auto v = counter_unit_vector(9, 3, RandomStream::division_plane, static_cast<std::uint64_t>(k));
+    const Eigen::Vector3d u(v[0], v[1], v[2]);
+    EXPECT_NEAR(u.norm(), 1.0, 1e-14);
+    second += u * u.transpose() / n;
+    for (int d = 0; d < 3; ++d) comp[d].push_back(u[d]);
+  }
+  for (auto& c : comp) {
+    std::sort(c.begin(), c.end());
+    double ks = 0;
+    for (int k = 0; k < n; ++k)
+      ks = std::max({ks, std::abs((c[k] + 1) / 2 - double(k) / n), std::abs((c[k] + 1) / 2 - double(k + 1) / n)});
+    EXPECT_LT(ks, 1.63 / std::sqrt(double(n)));
+  }
+  EXPECT_LT((second - Eigen::Matrix3d::Identity() / 3).cwiseAbs().maxCoeff(), 0.01);
+}

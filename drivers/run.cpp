@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   bool force = false;
   app.add_option("scenario", scenario_file, "the scenario (YAML, docs/yaml-reference.md)")->required();
-  app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all();
+  app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all()->allow_extra_args(false);
   app.add_option("--output", output, "trajectory file, replacing the scenario's 'output'");
   app.add_option("--restart", restart, "continue from frame N (default: the last) of an earlier run, FILE.h5[:N]");
   app.add_flag("--force", force, "replace an existing output file (never an input file)");

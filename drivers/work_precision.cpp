@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   bool force = false;
   app.add_option("scenario", file, "the scenario (YAML, docs/yaml-reference.md)")->required();
-  app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all();
+  app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all()->allow_extra_args(false);
   app.add_option("--tolerances", tolerances, "IDA relative tolerances, comma-separated")->capture_default_str();
   app.add_option("--time-steps", steps, "Euler time steps, comma-separated")->capture_default_str();
   app.add_option("--reference", reference_text, "relative tolerance of the IDA reference run")->capture_default_str();

@@ -114,6 +114,11 @@ def main():
         tr = Trajectory(out)
         checks["frames at 0, 0.25, 0.5"] = list(tr.time) == [0.0, 0.25, 0.5]
         checks["--set reached the run"] = "end: 0.5" in tr.configuration
+        before = os.path.join(tmp, "before.h5")
+        r = run(driver, ["--set", "time.end=0.25", good, "--set", "cells.0.level=2", "--output", before])
+        checks["--set before and after the scenario, one value each"] = (
+            r.returncode == 0 and Trajectory(before).time[-1] == 0.25
+            and Trajectory(before).cells[0]["positions"].shape[1] == 162)
         xdmf = os.path.join(tmp, "run.xdmf")
         root = ET.parse(xdmf).getroot()
         import h5py

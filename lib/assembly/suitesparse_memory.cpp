@@ -21,6 +21,10 @@ struct Cache {
   std::mutex mutex;
   std::multimap<std::size_t, void*> free_blocks;  // capacity -> user pointer
   std::size_t bytes = 0;
+  // At exit the cached blocks go back to malloc (LeakSanitizer checks after static destructors).
+  ~Cache() {
+    for (const auto& [capacity, user] : free_blocks) std::free(static_cast<char*>(user) - header);
+  }
 };
 Cache& cache() {
   static Cache c;

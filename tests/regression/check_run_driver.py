@@ -67,8 +67,14 @@ cells:
 """
 
 
+# Under scripts/run-sanitizers.sh the driver runs ~10x slower, and AddressSanitizer needs
+# terabytes of address space, so an address-space limit cannot be tested there.
+SANITIZED = "ASAN_OPTIONS" in os.environ
+SLOWDOWN = 10 if SANITIZED else 1
+
+
 def run(driver, args, timeout=120):
-    return subprocess.run([driver] + args, capture_output=True, text=True, timeout=timeout)
+    return subprocess.run([driver] + args, capture_output=True, text=True, timeout=timeout * SLOWDOWN)
 
 
 def main():
@@ -248,7 +254,7 @@ def main():
         # A file-size limit reached mid-run: exit 5 naming the frames kept, all of them readable.
         limited = os.path.join(tmp, "limited.h5")
         r = subprocess.run([driver, good, "--set", "time.end=1000", "--set", "time.output_interval=0.05",
-                            "--output", limited], capture_output=True, text=True, timeout=120,
+                            "--output", limited], capture_output=True, text=True, timeout=120 * SLOWDOWN,
                            preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (150000, 150000)))
         kept = int(r.stderr.split("frames 0 to ")[1].split()[0]) + 1 if "frames 0 to " in r.stderr else -1
         tr = Trajectory(limited) if r.returncode == 5 else None
@@ -260,13 +266,17 @@ def main():
             sidecar is not None and len(sidecar.findall(".//Grid[@GridType='Uniform']")) <= 2 * kept)
 
         # Too little memory for a level-4 cell: one line saying so (not IDA_LSETUP_FAIL), no file.
-        starved = os.path.join(tmp, "starved.h5")
-        r = subprocess.run([driver, good, "--set", "cells.0.level=4", "--output", starved], capture_output=True,
-                           text=True, timeout=120,
-                           preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (200 << 20, 200 << 20)))
-        lines = r.stderr.strip().splitlines()
-        checks["out of memory: one line saying so, no file"] = (
-            r.returncode in (1, 3) and len(lines) == 1 and "out of memory" in lines[0] and not os.path.exists(starved))
+        if SANITIZED:
+            print("skipped under sanitizers: out of memory (an address-space limit stops AddressSanitizer itself)")
+        else:
+            starved = os.path.join(tmp, "starved.h5")
+            r = subprocess.run([driver, good, "--set", "cells.0.level=4", "--output", starved], capture_output=True,
+                               text=True, timeout=120,
+                               preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (200 << 20, 200 << 20)))
+            lines = r.stderr.strip().splitlines()
+            checks["out of memory: one line saying so, no file"] = (
+                r.returncode in (1, 3) and len(lines) == 1 and "out of memory" in lines[0]
+                and not os.path.exists(starved))
 
         r = run(driver, ["--help"])
         checks["--help lists --force and the exit codes"] = r.returncode == 0 and "--force" in r.stdout and "5 output" in r.stdout
@@ -282,7 +292,7 @@ def main():
         p = subprocess.Popen([driver, good, "--set", "time.end=1000", "--set", "time.output_interval=0.05",
                               "--set", "cells.0.level=2", "--output", killed],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        deadline = time.time() + 60
+        deadline = time.time() + 60 * SLOWDOWN
         frames = 0
         while time.time() < deadline and frames < 4:
             time.sleep(0.2)

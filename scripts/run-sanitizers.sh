@@ -16,4 +16,5 @@ cmake --build "$build_dir" -j"$jobs"
 # the sanitizer runtime is not preloaded into the interpreter, only our executables carry it.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$here/scripts/lsan-suppressions.txt:print_suppressions=0"
 ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "$@"

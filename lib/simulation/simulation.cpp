@@ -108,7 +108,17 @@ const LimitTessellator& Simulation::tessellator(int c) {
   return tessellators_.try_emplace(sys.cell_id(c), *sys.cell(c).mesh).first->second;
 }
 
-TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp) {
+std::vector<Tessellation> Simulation::limit_surfaces(const std::vector<double>& y) {
+  const MechanicsSystem& sys = *built_.system;
+  std::vector<Tessellation> surfaces;
+  for (int c = 0; c < sys.num_cells(); ++c)
+    surfaces.push_back(tessellator(c).tessellate(
+        Eigen::Map<const Eigen::Matrix3Xd>(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices())));
+  return surfaces;
+}
+
+TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,
+                                     const std::vector<Tessellation>& surfaces) {
   const MechanicsSystem& sys = *built_.system;
   TrajectoryFrame f;
   f.time = t;
@@ -124,11 +134,10 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
     cf.energy = sys.energy(c, y.data());
     cf.adhesion_energy = shares[c];
     cf.contact_area = contact[c];
-    const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + off, 3, n), V(yp.data() + off, 3, n);
     // The tessellation is linear in the control points: applied to the velocities it gives
     // the velocities of the same limit points.
-    const Tessellation at = tessellator(c).tessellate(X), rate = tessellator(c).tessellate(V);
-    for (const auto& p : at.vertices) cf.surface_positions.insert(cf.surface_positions.end(), p.data(), p.data() + 3);
+    const Tessellation rate = tessellator(c).tessellate(Eigen::Map<const Eigen::Matrix3Xd>(yp.data() + off, 3, n));
+    for (const auto& p : surfaces[c].vertices) cf.surface_positions.insert(cf.surface_positions.end(), p.data(), p.data() + 3);
     for (const auto& v : rate.vertices) cf.surface_velocities.insert(cf.surface_velocities.end(), v.data(), v.data() + 3);
     f.cells.push_back(std::move(cf));
   }
@@ -187,12 +196,8 @@ void Simulation::handle_events(double t) {
   if (auto event = maybe_reparametrise(t)) events_.push_back(std::move(*event));
 }
 
-std::string Simulation::intersections(const std::vector<double>& y) {
+std::string Simulation::intersections(const std::vector<Tessellation>& surfaces) const {
   const MechanicsSystem& sys = *built_.system;
-  std::vector<Tessellation> surfaces;
-  for (int c = 0; c < sys.num_cells(); ++c)
-    surfaces.push_back(tessellator(c).tessellate(
-        Eigen::Map<const Eigen::Matrix3Xd>(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices())));
   // Tessellation triangle t lies in control element t / 4; name each element pair once.
   std::set<std::array<int, 4>> pairs;
   for (const auto& h : find_surface_intersections(surfaces, 16))
@@ -210,7 +215,8 @@ std::string Simulation::intersections(const std::vector<double>& y) {
 
 Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& progress) {
   const MechanicsSystem& sys = *built_.system;
-  if (const std::string hit = intersections(built_.y0); !hit.empty())
+  const std::vector<Tessellation> initial = limit_surfaces(built_.y0);
+  if (const std::string hit = intersections(initial); !hit.empty())
     return {Outcome::surfaces_intersect, "the initial surfaces intersect (" + hit + "): move the cells apart"};
   // Consistent initial conditions first: a state IDA cannot start from leaves no empty file.
   built_.system->update_contacts(built_.y0.data(), true);
@@ -222,8 +228,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   last_reparametrisation_ = t0_;
   std::vector<TrajectoryWriter::CellTopology> topo;
   for (int c = 0; c < sys.num_cells(); ++c) {
-    const Tessellation surface = tessellator(c).tessellate(
-        Eigen::Map<const Eigen::Matrix3Xd>(built_.y0.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices()));
+    const Tessellation& surface = initial[c];
     TrajectoryWriter::CellTopology t{sys.cell(c).num_vertices(), {}, static_cast<int>(surface.vertices.size()), {}};
     for (const auto& tri : sys.cell(c).mesh->triangles()) t.triangles.insert(t.triangles.end(), tri.begin(), tri.end());
     for (const auto& tri : surface.triangles) t.surface_triangles.insert(t.surface_triangles.end(), tri.begin(), tri.end());
@@ -247,7 +252,8 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
                                double(s.error_test_failures), s.last_step};
   };
   const std::function<void(double)> output = [&](double t) {
-    writer.append(frame_at(t, integrator_->state(), integrator_->state_derivative()), stats_row());
+    last_surfaces_ = limit_surfaces(integrator_->state());
+    writer.append(frame_at(t, integrator_->state(), integrator_->state_derivative(), last_surfaces_), stats_row());
     times.push_back(t);
     write_xdmf(xdmf, scenario_.output, times, topo);
   };
@@ -282,7 +288,7 @@ Simulation::Outcome Simulation::advance(const TrajectoryWriter& writer, const st
     }
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, statistics().steps});
-    if (const std::string hit = intersections(integrator_->state()); !hit.empty())
+    if (const std::string hit = intersections(last_surfaces_); !hit.empty())
       return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
                                                "); that state is frame " + std::to_string(writer.frames() - 1) + " in " +
                                                scenario_.output};

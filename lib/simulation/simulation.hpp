@@ -71,7 +71,11 @@ class Simulation {
   // The output loop after the first frame: integrate, write, check, stop at rest or t_end.
   Outcome advance(const TrajectoryWriter& writer, const std::vector<double>& times,
                   const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
-  TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp);
+  // The limit-surface tessellation of every cell at state y (one per output: the frame and
+  // the intersection guard share it).
+  std::vector<Tessellation> limit_surfaces(const std::vector<double>& y);
+  TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,
+                           const std::vector<Tessellation>& surfaces);
   // The limit-surface tessellator of cell c (made once per cell id).
   const LimitTessellator& tessellator(int c);
   // Applies the reparametrisation event if due, and says what it did.
@@ -79,7 +83,7 @@ class Simulation {
   // After an integrator event: refresh the contact list, reparametrise if due.
   void handle_events(double t);
   // "" when the limit surfaces do not intersect, else a description of the first crossings.
-  std::string intersections(const std::vector<double>& y);
+  std::string intersections(const std::vector<Tessellation>& surfaces) const;
   // The integrator's event functions for the current cells (layout independent).
   void set_event_functions();
   // The equilibrium test: the fastest normal, non-rigid motion of any cell's limit surface.
@@ -97,6 +101,7 @@ class Simulation {
   std::vector<std::string> warnings_;
   std::map<CellId, LimitTessellator> tessellators_;  // per cell id (meshes fixed for a cell's life)
   std::map<CellId, Eigen::SparseMatrix<double>> limit_matrices_;  // the same: control -> limit points
+  std::vector<Tessellation> last_surfaces_;  // of the last frame written
 };
 
 }  // namespace activesurf

@@ -10,6 +10,8 @@
 namespace activesurf {
 namespace {
 
+constexpr int kSmoothingSweeps = 20;
+
 // Volume centroid of a closed, outward-oriented triangulation (signed tetrahedra from a point).
 Eigen::Vector3d volume_centroid(const Tessellation& s) {
   const Eigen::Vector3d o = s.vertices.front();
@@ -83,14 +85,57 @@ DivisionShapes divide_shape(const TriangleMesh& mother_mesh, const Positions& X,
     height -= separation / 2;
     if (!(height > 0)) throw std::invalid_argument("divide_shape: the separation is larger than the cell");
     const Eigen::Vector3d inside = out.centroid + m * (separation / 2 + 0.375 * height);
+    const double h = 0.375 * height;         // from `inside` to the cut
+    const Eigen::Vector3d foot = inside - h * m;  // on the cut
+    // Where the ray from `inside` along u leaves the half: the mother's surface or the cut, at
+    // separation / 2 from the mother's centroid plane.
+    auto boundary = [&](const Eigen::Vector3d& u) -> Eigen::Vector3d {
+      double reach = ray_hit(surface, inside, u);
+      if (m.dot(u) < 0) reach = std::min(reach, h / -m.dot(u));
+      if (!std::isfinite(reach)) throw std::runtime_error("divide_shape: a ray from inside left the surface");
+      return inside + reach * u;
+    };
     Eigen::Matrix3Xd targets(3, daughter.positions.cols());
     for (Eigen::Index a = 0; a < targets.cols(); ++a) {
       const Eigen::Vector3d u = daughter.positions.col(a).normalized();
-      double reach = ray_hit(surface, inside, u);
-      // The cut, at separation / 2 from the mother's centroid plane, bounds the rays going back.
-      if (m.dot(u) < 0) reach = std::min(reach, (0.375 * height) / -m.dot(u));
-      if (!std::isfinite(reach)) throw std::runtime_error("divide_shape: a ray from inside left the surface");
-      targets.col(a) = inside + reach * u;
+      targets.col(a) = boundary(u);
+      // On the cut, the points go by equal area instead: seen from `inside`, the flat face's
+      // area per solid angle grows ~20-fold from its centre to its rim, which would crowd the
+      // vertices in the middle and stretch the triangles at the rim. In the direction e of
+      // the ray's foot, with the rim at rho_rim seen at the polar angle alpha_rim from -m, the
+      // point at polar angle alpha goes to rho = rho_rim sqrt((1 - cos alpha) / (1 -
+      // cos alpha_rim)): the share of directions within alpha becomes the share of the face's
+      // area within rho (exact for a disc).
+      const double cos_alpha = -m.dot(u);
+      if (!(cos_alpha > 0) || std::abs(m.dot(targets.col(a) - foot)) > 1e-12 * (1 + h)) continue;
+      const Eigen::Vector3d along = u + cos_alpha * m;  // u's component in the cut plane
+      if (along.norm() < 1e-12) {
+        targets.col(a) = foot;
+        continue;
+      }
+      const Eigen::Vector3d e = along.normalized();
+      const double rim = ray_hit(surface, foot, e);
+      if (!std::isfinite(rim)) throw std::runtime_error("divide_shape: the cut's rim was not found");
+      const double cos_rim = h / std::hypot(h, rim);
+      const double share = std::min(1.0, (1 - cos_alpha) / (1 - cos_rim));
+      targets.col(a) = foot + rim * std::sqrt(share) * e;
+    }
+    // Flattened faces of the mother (a contact with a neighbour) are seen at grazing angles
+    // too, and no closed formula spreads points there: a few steps of Laplacian smoothing of
+    // the points, each projected back onto the half's boundary along its ray from `inside`,
+    // even out the triangles. Measured at level 2 (I_e 6 is equilateral): a daughter cut
+    // nearly parallel to her mother's contact face 46.5 -> 11.5; a sphere's halves 7.8 -> 10.5
+    // (the price: the smoothing knows nothing of the subdivision limit).
+    for (int sweep = 0; sweep < kSmoothingSweeps; ++sweep) {
+      Eigen::Matrix3Xd smoothed = targets;
+      for (int a = 0; a < static_cast<int>(targets.cols()); ++a) {
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        const auto ring = daughter.mesh.neighbours(a);
+        for (const int b : ring) mean += targets.col(b);
+        mean /= static_cast<double>(ring.size());
+        smoothed.col(a) = boundary((0.5 * (targets.col(a) + mean) - inside).normalized());
+      }
+      targets = smoothed;
     }
     out.daughters[side] = fit_limit_points(daughter.mesh, targets);
   }

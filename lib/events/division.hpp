@@ -14,7 +14,9 @@ namespace activesurf {
 // icosphere `daughter` at the mother's resolution) fitted to its half-shape: rays from a
 // point inside the half (3/8 of its height from the cut, the half-ball's centroid) along
 // the icosphere's vertex directions meet the half's boundary — the mother's limit surface
-// (its tessellation) or the flat cut — and the control points are solved so that their
+// (its tessellation) or the flat cut, where the points are spread by equal area rather than
+// where the rays hit (which would crowd the middle: max I_e 18 instead of 8 at level 2) —
+// and the control points are solved so that their
 // limit points interpolate those hits (fit_limit_points). The half must be star-shaped
 // from that point (true for the convex-ish shapes of dividing cells).
 struct DivisionShapes {

@@ -54,7 +54,7 @@ Divided divide_sphere(int level, const Eigen::Vector3d& normal, double d) {
 TEST(Division, DaughtersConserveTheVolumeUpToTheSlabAndConvergeUnderRefinement) {
   const Eigen::Vector3d normal(0.3, 0.5, 0.8);
   const double d = 0.05, h = 1 - d / 2, cap = std::numbers::pi * h * h * (3 - h) / 3;
-  double previous = 1;
+  double previous = 1, previous_slab = 1;
   for (int level : {2, 3}) {
     const Divided r = divide_sphere(level, normal, d);
     const double lost = r.mother_volume - r.volume[0] - r.volume[1];
@@ -64,13 +64,21 @@ TEST(Division, DaughtersConserveTheVolumeUpToTheSlabAndConvergeUnderRefinement) 
                 level, r.volume[0], r.volume[1], cap, error, lost, r.cross_section * d, r.cross_section,
                 std::numbers::pi, r.max_I[0], r.max_I[1], r.gap);
     EXPECT_NEAR(r.cross_section / std::numbers::pi, 1.0, 0.01);
-    EXPECT_LT(error, level == 2 ? 0.05 : 0.02);
+    EXPECT_LT(error, level == 2 ? 0.02 : 0.005);
     EXPECT_LT(error, previous);
     previous = error;
+    // What the division loses is the slab between the daughters, up to the daughters'
+    // discretisation error (measured 27 % at level 2, 7 % at level 3).
+    const double slab_error = std::abs(lost / (r.cross_section * d) - 1);
+    EXPECT_LT(slab_error, level == 2 ? 0.35 : 0.1);
+    if (level == 3) {
+      EXPECT_LT(slab_error, previous_slab);
+    }
+    previous_slab = slab_error;
     EXPECT_FALSE(r.intersect);
     EXPECT_GT(r.gap, 0.5 * d);
-    // Regression guard (measured 18.2 / 15.3; equilateral 6): rays at uniform angles crowd
-    // the rim of the cut. The mesh-quality choice of issue 10 is still open.
-    EXPECT_LT(std::max(r.max_I[0], r.max_I[1]), 20.0);
+    // Regression guard (measured 10.5 / 10.4, equilateral 6; rays at uniform angles onto the
+    // cut, before the equal-area placement and the smoothing, gave 18.2 / 15.3).
+    EXPECT_LT(std::max(r.max_I[0], r.max_I[1]), 11.0);
   }
 }

@@ -45,20 +45,21 @@ hid_t extendible(hid_t file, const std::string& path, const std::string& name, s
   return set;
 }
 
-void append_row(const std::string& path, hid_t set, int frame, const void* data, hid_t type) {
+// Writes row `row` of `set` (the data of frame `frame`, named in errors).
+void append_row(const std::string& path, hid_t set, int row, int frame, const void* data, hid_t type) {
   const hid_t space0 = H5Dget_space(set);
   const int rank = H5Sget_simple_extent_ndims(space0);
   std::vector<hsize_t> dims(rank);
   H5Sget_simple_extent_dims(space0, dims.data(), nullptr);
   H5Sclose(space0);
-  dims[0] = static_cast<hsize_t>(frame) + 1;
+  dims[0] = static_cast<hsize_t>(row) + 1;
   if (H5Dset_extent(set, dims.data()) < 0) {
     a_write_failed = true;
     throw TrajectoryWriteError(path + ": cannot extend the datasets for frame " + std::to_string(frame));
   }
   const hid_t space = H5Dget_space(set);
   std::vector<hsize_t> start(rank, 0), count = dims;
-  start[0] = static_cast<hsize_t>(frame);
+  start[0] = static_cast<hsize_t>(row);
   count[0] = 1;
   H5Sselect_hyperslab(space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   const hid_t mem = H5Screate_simple(rank, count.data(), nullptr);
@@ -98,53 +99,132 @@ void write_triangles(hid_t file, const std::string& path, const std::string& nam
   if (status < 0) fail(path, "cannot write " + name);
 }
 
+template <class T>
+void number_attribute(hid_t object, const char* name, T value, hid_t type) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, type, &value);
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+const char* const kCellDatasets[] = {"positions", "velocities", "scalars", "surface_positions", "surface_velocities"};
+
 }  // namespace
 
 TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<CellTopology>& cells,
                                    const std::vector<std::pair<std::string, std::string>>& metadata)
-    : path_(path), topology_(cells) {
+    : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  open_for_swmr(true, metadata);
+  std::vector<CellTopology> numbered = cells;
+  for (std::size_t c = 0; c < numbered.size(); ++c)
+    if (numbered[c].id < 0) numbered[c].id = static_cast<std::int64_t>(c);
+  for (const CellTopology& cell : numbered) create_cell(cell);
+  if (H5Fstart_swmr_write(file_) < 0) fail(path, "cannot start SWMR writing");
+}
+
+void TrajectoryWriter::open_for_swmr(bool create, const std::vector<std::pair<std::string, std::string>>& metadata) {
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // required by SWMR
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  file_ = create ? H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl) : H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl);
   H5Pclose(fapl);
-  if (file_ < 0) fail(path, "cannot create HDF5 file");
+  if (file_ < 0) fail(path_, create ? "cannot create HDF5 file" : "cannot reopen to add cells");
+  if (!create) {
+    time_ = H5Dopen2(file_, "/time", H5P_DEFAULT);
+    statistics_ = H5Dopen2(file_, "/statistics", H5P_DEFAULT);
+    for (auto& [id, d] : cells_) {
+      const std::string g = "/cells/" + std::to_string(id) + "/";
+      hid_t* sets[] = {&d.positions, &d.velocities, &d.scalars, &d.surface_positions, &d.surface_velocities};
+      for (int k = 0; k < 5; ++k) *sets[k] = H5Dopen2(file_, (g + kCellDatasets[k]).c_str(), H5P_DEFAULT);
+    }
+    return;
+  }
   for (const auto& [name, value] : metadata) string_attribute(file_, name, value);
   H5Gclose(H5Gcreate2(file_, "/cells", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  time_ = extendible(file_, path, "/time", {}, H5T_NATIVE_DOUBLE);
-  statistics_ = extendible(file_, path, "/statistics", {kStatistics}, H5T_NATIVE_DOUBLE);
-  for (std::size_t c = 0; c < cells.size(); ++c) {
-    const std::string g = "/cells/" + std::to_string(c);
-    H5Gclose(H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-    write_triangles(file_, path, g + "/triangles", cells[c].triangles);
-    write_triangles(file_, path, g + "/surface_triangles", cells[c].surface_triangles);
-    const auto n = static_cast<hsize_t>(cells[c].num_vertices), m = static_cast<hsize_t>(cells[c].num_surface_points);
-    cells_.push_back({extendible(file_, path, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE),
-                      extendible(file_, path, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE),
-                      extendible(file_, path, g + "/scalars", {6}, H5T_NATIVE_DOUBLE),
-                      extendible(file_, path, g + "/surface_positions", {m, 3}, H5T_NATIVE_DOUBLE),
-                      extendible(file_, path, g + "/surface_velocities", {m, 3}, H5T_NATIVE_DOUBLE)});
-  }
-  if (H5Fstart_swmr_write(file_) < 0) fail(path, "cannot start SWMR writing");
+  time_ = extendible(file_, path_, "/time", {}, H5T_NATIVE_DOUBLE);
+  statistics_ = extendible(file_, path_, "/statistics", {kStatistics}, H5T_NATIVE_DOUBLE);
+}
+
+void TrajectoryWriter::create_cell(const CellTopology& cell) {
+  if (cells_.count(cell.id)) fail(path_, "cell " + std::to_string(cell.id) + " is already in the file");
+  const std::string g = "/cells/" + std::to_string(cell.id);
+  const hid_t group = H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (group < 0) fail(path_, "cannot create group " + g);
+  number_attribute<int>(group, "first_frame", frames_, H5T_NATIVE_INT);
+  number_attribute<std::int64_t>(group, "parent", cell.lineage.parent, H5T_NATIVE_INT64);
+  number_attribute<double>(group, "birth_time", cell.lineage.birth_time, H5T_NATIVE_DOUBLE);
+  number_attribute<int>(group, "generation", cell.lineage.generation, H5T_NATIVE_INT);
+  number_attribute<int>(group, "founder", cell.lineage.founder, H5T_NATIVE_INT);
+  number_attribute<double>(group, "birth_volume", cell.lineage.birth_volume, H5T_NATIVE_DOUBLE);
+  H5Gclose(group);
+  write_triangles(file_, path_, g + "/triangles", cell.triangles);
+  write_triangles(file_, path_, g + "/surface_triangles", cell.surface_triangles);
+  const auto n = static_cast<hsize_t>(cell.num_vertices), m = static_cast<hsize_t>(cell.num_surface_points);
+  CellDatasets d{{cell, frames_, 0},
+                 extendible(file_, path_, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE),
+                 extendible(file_, path_, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE),
+                 extendible(file_, path_, g + "/scalars", {6}, H5T_NATIVE_DOUBLE),
+                 extendible(file_, path_, g + "/surface_positions", {m, 3}, H5T_NATIVE_DOUBLE),
+                 extendible(file_, path_, g + "/surface_velocities", {m, 3}, H5T_NATIVE_DOUBLE)};
+  cells_.emplace(cell.id, std::move(d));
+}
+
+void TrajectoryWriter::close_datasets() {
+  for (const auto& [id, d] : cells_)
+    for (hid_t set : {d.positions, d.velocities, d.scalars, d.surface_positions, d.surface_velocities}) H5Dclose(set);
+  H5Dclose(statistics_);
+  H5Dclose(time_);
 }
 
 TrajectoryWriter::~TrajectoryWriter() {
   if (failed_) return;  // closing would flush the failed frame's metadata: see kHdf5ExitHandler
-  for (const CellDatasets& d : cells_)
-    for (hid_t set : {d.positions, d.velocities, d.scalars, d.surface_positions, d.surface_velocities}) H5Dclose(set);
-  H5Dclose(statistics_);
-  H5Dclose(time_);
+  close_datasets();
   if (file_ >= 0) H5Fclose(file_);
 }
 
+void TrajectoryWriter::add_cells(const std::vector<CellTopology>& cells) {
+  if (failed_) fail(path_, "an earlier frame could not be written; the file is closed to further frames");
+  for (const CellTopology& cell : cells)
+    if (cell.id < 0 || cells_.count(cell.id)) fail(path_, "a new cell needs an id not in the file yet");
+  // Closing leaves a complete file (every frame so far); a reader opening it meanwhile sees that.
+  close_datasets();
+  if (H5Fclose(file_) < 0) {
+    a_write_failed = true;
+    failed_ = true;
+    throw TrajectoryWriteError(path_ + ": cannot close the file to add cells");
+  }
+  open_for_swmr(false, {});
+  for (const CellTopology& cell : cells) create_cell(cell);
+  if (H5Fstart_swmr_write(file_) < 0) {
+    a_write_failed = true;
+    failed_ = true;
+    throw TrajectoryWriteError(path_ + ": cannot restart SWMR writing after adding cells");
+  }
+}
+
+std::vector<TrajectoryWriter::WrittenCell> TrajectoryWriter::cells() const {
+  std::vector<WrittenCell> out;
+  for (const auto& [id, d] : cells_) out.push_back(d.written);
+  return out;
+}
+
 void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<double>& statistics) {
-  if (frame.cells.size() != topology_.size()) fail(path_, "frame has the wrong number of cells");
+  std::vector<CellDatasets*> sets;
   for (std::size_t c = 0; c < frame.cells.size(); ++c) {
     const CellFrame& cf = frame.cells[c];
-    const std::size_t n = 3 * std::size_t(topology_[c].num_vertices), m = 3 * std::size_t(topology_[c].num_surface_points);
+    const std::int64_t id = cf.id >= 0 ? cf.id : static_cast<std::int64_t>(c);
+    const auto found = cells_.find(id);
+    if (found == cells_.end()) fail(path_, "frame has cell " + std::to_string(id) + ", which is not in the file");
+    CellDatasets& d = found->second;
+    if (d.written.first_frame + d.written.rows != frames_)
+      fail(path_, "cell " + std::to_string(id) + " missed a frame: a cell that has ended cannot come back");
+    const auto& topology = d.written.topology;
+    const std::size_t n = 3 * std::size_t(topology.num_vertices), m = 3 * std::size_t(topology.num_surface_points);
     if (cf.positions.size() != n || cf.velocities.size() != n || cf.surface_positions.size() != m ||
         cf.surface_velocities.size() != m)
       fail(path_, "frame has the wrong vertex count");
+    sets.push_back(&d);
   }
   std::vector<double> stats(kStatistics, 0.0);
   std::copy_n(statistics.begin(), std::min<std::size_t>(kStatistics, statistics.size()), stats.begin());
@@ -154,16 +234,18 @@ void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<do
   // Cell data first, time last: a reader that sees a time sees its whole frame.
   for (std::size_t c = 0; c < frame.cells.size(); ++c) {
     const CellFrame& cf = frame.cells[c];
-    const CellDatasets& d = cells_[c];
-    append_row(path_, d.positions, frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
-    append_row(path_, d.velocities, frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
+    const CellDatasets& d = *sets[c];
+    const int row = d.written.rows;
+    append_row(path_, d.positions, row, frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
+    append_row(path_, d.velocities, row, frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
     const double scalars[6] = {cf.pressure, cf.volume, cf.area, cf.energy, cf.adhesion_energy, cf.contact_area};
-    append_row(path_, d.scalars, frames_, scalars, H5T_NATIVE_DOUBLE);
-    append_row(path_, d.surface_positions, frames_, cf.surface_positions.data(), H5T_NATIVE_DOUBLE);
-    append_row(path_, d.surface_velocities, frames_, cf.surface_velocities.data(), H5T_NATIVE_DOUBLE);
+    append_row(path_, d.scalars, row, frames_, scalars, H5T_NATIVE_DOUBLE);
+    append_row(path_, d.surface_positions, row, frames_, cf.surface_positions.data(), H5T_NATIVE_DOUBLE);
+    append_row(path_, d.surface_velocities, row, frames_, cf.surface_velocities.data(), H5T_NATIVE_DOUBLE);
   }
-  append_row(path_, statistics_, frames_, stats.data(), H5T_NATIVE_DOUBLE);
-  append_row(path_, time_, frames_, &frame.time, H5T_NATIVE_DOUBLE);
+  append_row(path_, statistics_, frames_, frames_, stats.data(), H5T_NATIVE_DOUBLE);
+  append_row(path_, time_, frames_, frames_, &frame.time, H5T_NATIVE_DOUBLE);
+  for (CellDatasets* d : sets) ++d->written.rows;
   failed_ = false;
   ++frames_;
 }
@@ -226,6 +308,44 @@ std::vector<double> read_row(const std::string& path, hid_t file, const std::str
   return out;
 }
 
+std::vector<int> read_triangles(const std::string& path, hid_t file, const std::string& name) {
+  const hid_t set = open_dataset(path, file, name);
+  const auto dims = dims_of(set);
+  std::vector<int> out(dims.at(0) * 3);
+  const herr_t status = H5Dread(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  H5Dclose(set);
+  if (status < 0) fail(path, "cannot read " + name);
+  return out;
+}
+
+// A group attribute, or `fallback` when absent (files written before cells could divide).
+template <class T>
+T attribute_or(hid_t group, const char* name, T fallback, hid_t type) {
+  if (H5Aexists(group, name) <= 0) return fallback;
+  const hid_t attr = H5Aopen(group, name, H5P_DEFAULT);
+  T value = fallback;
+  if (attr >= 0 && H5Aread(attr, type, &value) < 0) value = fallback;
+  if (attr >= 0) H5Aclose(attr);
+  return value;
+}
+
+// The ids of the groups under /cells, increasing.
+std::vector<std::int64_t> cell_ids(const std::string& path, hid_t file) {
+  if (H5Lexists(file, "/cells", H5P_DEFAULT) <= 0) fail(path, "not an activesurf trajectory (no /cells)");
+  std::vector<std::int64_t> ids;
+  auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    char* end = nullptr;
+    const long long id = std::strtoll(name, &end, 10);
+    if (end != name && *end == '\0') static_cast<std::vector<std::int64_t>*>(data)->push_back(id);
+    return 0;
+  };
+  hsize_t index = 0;
+  if (H5Literate_by_name(file, "/cells", H5_INDEX_NAME, H5_ITER_NATIVE, &index, collect, &ids, H5P_DEFAULT) < 0)
+    fail(path, "is damaged: cannot read /cells");
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
 }  // namespace
 
 int trajectory_frame_count(const std::string& path) {
@@ -247,18 +367,35 @@ TrajectoryFrame read_trajectory_frame(const std::string& path, int frame) {
   TrajectoryFrame out;
   out.time = read_row(path, f.id, "/time", frame).at(0);
   out.statistics = read_row(path, f.id, "/statistics", frame);
-  for (int c = 0;; ++c) {
-    const std::string g = "/cells/" + std::to_string(c);
-    if (H5Lexists(f.id, g.c_str(), H5P_DEFAULT) <= 0) break;
+  for (const std::int64_t id : cell_ids(path, f.id)) {
+    const std::string g = "/cells/" + std::to_string(id);
+    const hid_t group = H5Gopen2(f.id, g.c_str(), H5P_DEFAULT);
+    if (group < 0) fail(path, "is damaged: cannot read " + g);
     CellFrame cf;
-    cf.positions = read_row(path, f.id, g + "/positions", frame);
-    cf.velocities = read_row(path, f.id, g + "/velocities", frame);
+    cf.id = id;
+    const int first = attribute_or<int>(group, "first_frame", 0, H5T_NATIVE_INT);
+    cf.lineage.parent = attribute_or<std::int64_t>(group, "parent", -1, H5T_NATIVE_INT64);
+    cf.lineage.birth_time = attribute_or<double>(group, "birth_time", 0.0, H5T_NATIVE_DOUBLE);
+    cf.lineage.generation = attribute_or<int>(group, "generation", 0, H5T_NATIVE_INT);
+    cf.lineage.founder = attribute_or<int>(group, "founder", static_cast<int>(id), H5T_NATIVE_INT);
+    cf.lineage.birth_volume = attribute_or<double>(group, "birth_volume", 0.0, H5T_NATIVE_DOUBLE);
+    H5Gclose(group);
+    // The cell lives in frames first .. first + rows - 1 (a row of an unfinished last frame,
+    // beyond the complete frames, is never asked for).
+    const hid_t scalars = open_dataset(path, f.id, g + "/scalars");
+    const int rows = static_cast<int>(dims_of(scalars).at(0));
+    H5Dclose(scalars);
+    if (frame < first || frame >= first + rows) continue;
+    const int row = frame - first;
+    cf.triangles = read_triangles(path, f.id, g + "/triangles");
+    cf.positions = read_row(path, f.id, g + "/positions", row);
+    cf.velocities = read_row(path, f.id, g + "/velocities", row);
     // Files written before issue 12 have no limit-surface datasets: read what is there.
     if (H5Lexists(f.id, (g + "/surface_positions").c_str(), H5P_DEFAULT) > 0) {
-      cf.surface_positions = read_row(path, f.id, g + "/surface_positions", frame);
-      cf.surface_velocities = read_row(path, f.id, g + "/surface_velocities", frame);
+      cf.surface_positions = read_row(path, f.id, g + "/surface_positions", row);
+      cf.surface_velocities = read_row(path, f.id, g + "/surface_velocities", row);
     }
-    const auto s = read_row(path, f.id, g + "/scalars", frame);
+    const auto s = read_row(path, f.id, g + "/scalars", row);
     cf.pressure = s.at(0), cf.volume = s.at(1), cf.area = s.at(2), cf.energy = s.at(3);
     cf.adhesion_energy = s.at(4), cf.contact_area = s.at(5);
     out.cells.push_back(std::move(cf));

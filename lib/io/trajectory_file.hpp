@@ -1,14 +1,29 @@
 #pragma once
 #include <hdf5.h>
 
+#include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace activesurf {
 
+// Where a cell comes from (cell division, paper Sec. 3.4): its parent's id (-1 for a cell of
+// the scenario), the time of its birth, its generation (0 for the scenario's cells), the
+// scenario cell its lineage started from (its parameters), and its target volume at birth
+// (V0(t) = birth_volume (1 + (t - birth_time) / t_D) while it grows).
+struct CellLineage {
+  std::int64_t parent = -1;
+  double birth_time = 0;
+  int generation = 0;
+  int founder = 0;
+  double birth_volume = 0;
+};
+
 // Per-cell data of one output frame.
 struct CellFrame {
+  std::int64_t id = -1;  // the cell's id; -1: the cell's position in the frame
   std::vector<double> positions;   // 3 N_v, vertex-major (x, y, z of vertex 0, then 1, ...)
   std::vector<double> velocities;  // 3 N_v
   double pressure = 0, volume = 0, area = 0, energy = 0;
@@ -16,6 +31,9 @@ struct CellFrame {
   // The limit surface as simulated (LimitTessellator: the limit points of the control vertices,
   // then of the edge midpoints), for viewing; 3 M each, vertex-major.
   std::vector<double> surface_positions, surface_velocities;
+  // Filled by the reader: the lineage and the control triangles (3 per triangle).
+  CellLineage lineage;
+  std::vector<int> triangles;
 };
 
 struct TrajectoryFrame {
@@ -33,10 +51,13 @@ struct TrajectoryWriteError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// HDF5 trajectory written in SWMR mode (single writer, multiple readers): every dataset is
-// created up front and frames are appended to extendible datasets, each append flushed, so
-// a run killed at any moment leaves a file that opens with every completed frame (HDF5's
-// SWMR guarantee). Layout in docs/output-format.md.
+// HDF5 trajectory written in SWMR mode (single writer, multiple readers): frames are
+// appended to extendible datasets, each append flushed, so a run killed at any moment leaves
+// a file that opens with every completed frame (HDF5's SWMR guarantee). The set of cells may
+// change between frames (division): each cell has its group /cells/<id>, created when the
+// cell first appears, holding the rows of the frames it lives in, from its `first_frame` on.
+// SWMR cannot create groups, so adding cells closes the file (complete on disk), reopens it,
+// creates the groups and starts SWMR writing again. Layout in docs/output-format.md.
 class TrajectoryWriter {
  public:
   struct CellTopology {
@@ -44,6 +65,13 @@ class TrajectoryWriter {
     std::vector<int> triangles;  // 3 per control triangle
     int num_surface_points;      // of the limit-surface tessellation
     std::vector<int> surface_triangles;  // 3 per tessellation triangle
+    std::int64_t id = -1;        // -1: the cell's position in the constructor's list
+    CellLineage lineage;
+  };
+  // A cell as written so far: its topology and the frames it holds (first_frame + k, k < rows).
+  struct WrittenCell {
+    CellTopology topology;
+    int first_frame = 0, rows = 0;
   };
   TrajectoryWriter(const std::string& path, const std::vector<CellTopology>& cells,
                    const std::vector<std::pair<std::string, std::string>>& metadata);
@@ -51,25 +79,35 @@ class TrajectoryWriter {
   TrajectoryWriter(const TrajectoryWriter&) = delete;
   TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
 
+  // New cells, written from the next frame on (ids not used before in this file).
+  void add_cells(const std::vector<CellTopology>& cells);
+  // Appends a frame of the living cells (each known; a cell that misses a frame has ended
+  // and cannot come back).
   void append(const TrajectoryFrame& frame, const std::vector<double>& statistics);
   int frames() const { return frames_; }
   const std::string& path() const { return path_; }
+  // Every cell of the file by id, living or ended.
+  std::vector<WrittenCell> cells() const;
 
  private:
+  void open_for_swmr(bool create, const std::vector<std::pair<std::string, std::string>>& metadata);
+  void create_cell(const CellTopology& cell);
+  void close_datasets();
   hid_t file_ = -1;
   std::string path_;
   struct CellDatasets {
+    WrittenCell written;
     hid_t positions, velocities, scalars, surface_positions, surface_velocities;
   };
   int frames_ = 0;
   bool failed_ = false;  // a frame was started and not completed
-  std::vector<CellTopology> topology_;
   hid_t time_ = -1, statistics_ = -1;
-  std::vector<CellDatasets> cells_;
+  std::map<std::int64_t, CellDatasets> cells_;
 };
 
-// Reads frame `frame` (negative counts from the end: -1 is the last); throws
-// std::runtime_error naming the file when it is missing, unreadable or not a trajectory.
+// Reads frame `frame` (negative counts from the end: -1 is the last): the cells living in it,
+// by increasing id, with their lineage and triangles; throws std::runtime_error naming the
+// file when it is missing, unreadable or not a trajectory.
 TrajectoryFrame read_trajectory_frame(const std::string& path, int frame);
 int trajectory_frame_count(const std::string& path);
 

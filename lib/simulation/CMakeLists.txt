@@ -1,5 +1,7 @@
 # The top layer: scenarios, the run loop and its output.
 add_library(activesurf_simulation
+  cell_cycles.cpp
+  cell_division.cpp
   scenario.cpp
   simulation.cpp
   xdmf_writer.cpp

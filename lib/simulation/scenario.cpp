@@ -4,6 +4,7 @@
 
 #include "geometry/surface_integrals.hpp"
 #include "io/text_parse.hpp"
+#include "simulation/cell_cycles.hpp"
 #include "simulation/counter_random.hpp"
 
 namespace activesurf {
@@ -166,6 +167,19 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     const int seed = g.get<int>("seed", 1);
     if (seed < 0) g.fail("seed", "must be >= 0");
     s.growth.seed = static_cast<std::uint64_t>(seed);
+    s.growth.divide = g.get<bool>("divide", true);
+    if (g.has("division_plane")) {
+      const Eigen::Vector3d n = vec3(g, "division_plane", Eigen::Vector3d::UnitZ());
+      if (!(n.norm() > 0)) g.fail("division_plane", "the normal of the division plane must not be zero");
+      s.growth.plane = n.normalized();
+    }
+    // d* = r_min - l ln 2: where the Morse potential's force is strongest (paper Sec. 3.4).
+    const double optimal = s.adhesion_depth > 0 ? s.adhesion_r_min - s.adhesion_width * std::log(2.0) : 0.0;
+    s.growth.separation = g.get<double>("separation", optimal);
+    if (g.has("separation") && !(s.growth.separation > 0)) g.fail("separation", "must be positive");
+    const int max_cells = g.get<int>("max_cells", 1024);
+    if (max_cells < 1) g.fail("max_cells", "must be at least 1");
+    s.growth.max_cells = max_cells;
     g.finish();
     // The seed decides the run: keep it, defaulted or not, in the configuration the output stores.
     if (!cfg.node()["growth"]["seed"]) {
@@ -192,6 +206,18 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
       if (!s.cells[k].parameters.pressure.constrained)
         cfg.fail("cells[" + std::to_string(k) + "].pressure",
                  "growth needs a volume-constrained cell (pressure: constrained), not an imposed pressure");
+  if (s.growth.cycle_time > 0 && s.growth.divide) {
+    const long cells = cells_at(s.growth, static_cast<int>(s.cells.size()), s.t_end, s.growth.max_cells);
+    if (cells > s.growth.max_cells)
+      cfg.fail("growth.max_cells", "the divisions up to time.end would make more than " +
+                                       std::to_string(s.growth.max_cells) + " cells: raise it or end earlier");
+    // Only the potential's repulsion keeps two daughters, rounding up from their halves, apart.
+    if (cells > static_cast<long>(s.cells.size()) && s.adhesion_depth <= 0)
+      cfg.fail("growth.divide", "cells divide before time.end, which needs adhesion: nothing else keeps the "
+                                "daughters from overlapping (or set growth.divide: false)");
+    if (cells > static_cast<long>(s.cells.size()) && !(s.growth.separation > 0))
+      cfg.fail("growth.separation", "adhesion r_min - width ln 2 is not positive: give the daughters' separation");
+  }
   for (std::size_t k = 0; k < s.cells.size(); ++k)
     if (s.cells[k].parameters.friction == 0 && (s.adhesion_depth == 0 || !any_friction))
       cfg.fail("cells[" + std::to_string(k) + "].friction",
@@ -236,14 +262,16 @@ std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisT
   return sample_tension(spec.parameters, table, material, Eigen::Vector3d::Zero(), 1.0);
 }
 
+std::optional<AdhesionModel> adhesion_model(const Scenario& s) {
+  if (s.adhesion_depth <= 0) return std::nullopt;
+  return AdhesionModel{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)),
+                       subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions),
+                       s.adhesion_skin};
+}
+
 BuiltSystem build_system(const Scenario& s) {
   BuiltSystem out;
-  std::optional<AdhesionModel> adhesion;
-  if (s.adhesion_depth > 0)
-    adhesion = AdhesionModel{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)),
-                             subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions),
-                             s.adhesion_skin};
-  out.system = std::make_unique<MechanicsSystem>(std::move(adhesion));
+  out.system = std::make_unique<MechanicsSystem>(adhesion_model(s));
   for (std::size_t k = 0; k < s.cells.size(); ++k) {
     const CellSpec& spec = s.cells[k];
     // An ellipsoid is the affine image of the unit sphere; the limit surface follows the

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,18 @@ struct CellSpec {
 // V0_I(t) = V0_I(birth) (1 + (t - t_birth) / t_D,I), doubling over its cycle time t_D,I =
 // cycle_time (1 + spread u_I), u_I uniform in [-1, 1) drawn per cell from `seed`
 // (counter_random.hpp). cycle_time 0: no growth.
+// With `divide`, a cell divides at the end of its cycle (CellCycles): the plane through its
+// volume centroid has the normal `plane` when given (every division), else one drawn
+// uniformly on the sphere per mother from `seed`; the daughters start `separation` apart
+// (default: the potential's optimal separation d* = r_min - l ln 2). A run that would hold
+// more than `max_cells` cells at t_end is refused before it starts.
 struct GrowthSpec {
   double cycle_time = 0, spread = 0;
   std::uint64_t seed = 1;
+  bool divide = true;
+  std::optional<Eigen::Vector3d> plane;
+  double separation = 0;
+  long max_cells = 1024;
   double cycle_time_of(std::uint64_t cell) const;
 };
 
@@ -68,6 +78,8 @@ struct BuiltSystem {
 std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisTable& table,
                                               const Eigen::Matrix3Xd& material);
 BuiltSystem build_system(const Scenario& s);
+// The scenario's cell-cell adhesion, or none.
+std::optional<AdhesionModel> adhesion_model(const Scenario& s);
 
 // Unknowns of the DAE (3 per control vertex, one pressure per volume-constrained cell) and
 // a peak-memory estimate from the measured ~45 kB per unknown of a single-cell IDA run with

@@ -16,13 +16,17 @@
 
 namespace activesurf {
 
-Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), built_(build_system(scenario_)) {
-  if (scenario_.method == "ida")
-    integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
-  else
-    integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
-  set_event_functions();
+Simulation::Simulation(Scenario scenario)
+    : scenario_(std::move(scenario)), built_(build_system(scenario_)), cycles_(scenario_.growth) {
+  make_integrator();
   const MechanicsSystem& sys = *built_.system;
+  // The scenario's cells are the founders, born at 0.
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const CellId id = sys.cell_id(c);
+    lineage_[id] = CellLineage{-1, 0.0, 0, static_cast<int>(id), sys.cell(c).pressure.V0(0)};
+    cycles_.add(id, 0.0);
+    next_cell_id_ = std::max(next_cell_id_, id + 1);
+  }
   // The interaction double sum resolves the potential only if its points lie closer than l
   // (docs/user-guide.md): estimate their spacing as sqrt(area / points).
   if (scenario_.adhesion_depth > 0)
@@ -40,6 +44,14 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), buil
         warnings_.push_back(buf);
       }
     }
+}
+
+void Simulation::make_integrator() {
+  if (scenario_.method == "ida")
+    integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
+  else
+    integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
+  set_event_functions();
 }
 
 double Simulation::worst_mesh_quality(const double* y) const {
@@ -67,17 +79,23 @@ void Simulation::set_event_functions() {
 void Simulation::restart_from(const std::string& h5_path, int frame) {
   const TrajectoryFrame f = read_trajectory_frame(h5_path, frame);
   const MechanicsSystem& sys = *built_.system;
-  if (static_cast<int>(f.cells.size()) != sys.num_cells())
-    throw std::runtime_error(h5_path + ": restart file has " + std::to_string(f.cells.size()) +
-                             " cells, the scenario " + std::to_string(sys.num_cells()));
-  for (int c = 0; c < sys.num_cells(); ++c) {
-    const int n = sys.cell(c).num_vertices();
-    if (static_cast<int>(f.cells[c].positions.size()) != 3 * n)
-      throw std::runtime_error(h5_path + ": cell " + std::to_string(c) + " has " +
-                               std::to_string(f.cells[c].positions.size() / 3) + " vertices in the restart file, " +
-                               std::to_string(n) + " in the scenario");
-    std::copy(f.cells[c].positions.begin(), f.cells[c].positions.end(), built_.y0.begin() + sys.first_dof(c));
-    if (sys.pressure_dof(c) >= 0) built_.y0[sys.pressure_dof(c)] = f.cells[c].pressure;
+  bool founders = static_cast<int>(f.cells.size()) == sys.num_cells();
+  for (std::size_t c = 0; founders && c < f.cells.size(); ++c) founders = f.cells[c].id == sys.cell_id(static_cast<int>(c));
+  if (!founders && cycles_.dividing()) {
+    rebuild_from_frame(f, h5_path);
+  } else {
+    if (static_cast<int>(f.cells.size()) != sys.num_cells())
+      throw std::runtime_error(h5_path + ": restart file has " + std::to_string(f.cells.size()) +
+                               " cells, the scenario " + std::to_string(sys.num_cells()));
+    for (int c = 0; c < sys.num_cells(); ++c) {
+      const int n = sys.cell(c).num_vertices();
+      if (static_cast<int>(f.cells[c].positions.size()) != 3 * n)
+        throw std::runtime_error(h5_path + ": cell " + std::to_string(c) + " has " +
+                                 std::to_string(f.cells[c].positions.size() / 3) + " vertices in the restart file, " +
+                                 std::to_string(n) + " in the scenario");
+      std::copy(f.cells[c].positions.begin(), f.cells[c].positions.end(), built_.y0.begin() + sys.first_dof(c));
+      if (sys.pressure_dof(c) >= 0) built_.y0[sys.pressure_dof(c)] = f.cells[c].pressure;
+    }
   }
   t0_ = f.time;
   // The source's counters carry on in the new file's /statistics and in statistics().
@@ -126,6 +144,7 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
   for (int c = 0; c < sys.num_cells(); ++c) {
     const int off = sys.first_dof(c), n = sys.cell(c).num_vertices();
     CellFrame cf;
+    cf.id = sys.cell_id(c);
     cf.positions.assign(y.begin() + off, y.begin() + off + 3 * n);
     cf.velocities.assign(yp.begin() + off, yp.begin() + off + 3 * n);
     cf.pressure = sys.pressure_dof(c) >= 0 ? y[sys.pressure_dof(c)] : sys.cell(c).pressure.imposed;
@@ -227,22 +246,18 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   }
   last_reparametrisation_ = t0_;
   std::vector<TrajectoryWriter::CellTopology> topo;
-  for (int c = 0; c < sys.num_cells(); ++c) {
-    const Tessellation& surface = initial[c];
-    TrajectoryWriter::CellTopology t{sys.cell(c).num_vertices(), {}, static_cast<int>(surface.vertices.size()), {}};
-    for (const auto& tri : sys.cell(c).mesh->triangles()) t.triangles.insert(t.triangles.end(), tri.begin(), tri.end());
-    for (const auto& tri : surface.triangles) t.surface_triangles.insert(t.surface_triangles.end(), tri.begin(), tri.end());
-    topo.push_back(std::move(t));
-  }
+  for (int c = 0; c < sys.num_cells(); ++c) topo.push_back(topology(c, initial[c]));
   TrajectoryWriter writer(scenario_.output, topo,
                           {{"configuration", scenario_.resolved},
                            {"code", "activesurf " ACTIVESURF_VERSION},
                            {"units", "lengths in l, tensions in gamma_bar, times in tau = eta / gamma_bar "
                                      "(the scenario's numbers are used as given)"},
                            {"layout", "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions "
-                                      "(F x N x 3), velocities (F x N x 3), scalars (F x 6: pressure, volume, "
+                                      "(F_c x N x 3), velocities (F_c x N x 3), scalars (F_c x 6: pressure, volume, "
                                       "area, energy, adhesion energy share, contact area), surface_triangles "
-                                      "(4T x 3), surface_positions (F x M x 3), surface_velocities (F x M x 3)}"}});
+                                      "(4T x 3), surface_positions (F_c x M x 3), surface_velocities (F_c x M x 3)}, "
+                                      "<c> the cell id, its F_c rows the frames first_frame, first_frame + 1, ... "
+                                      "(attributes first_frame, parent, birth_time, generation, founder, birth_volume)"}});
   const std::string xdmf = xdmf_sidecar_path(scenario_.output);
   std::vector<double> times;
   auto stats_row = [&] {
@@ -253,9 +268,16 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   };
   const std::function<void(double)> output = [&](double t) {
     last_surfaces_ = limit_surfaces(integrator_->state());
+    // Cells born since the last frame (divisions) get their groups first.
+    std::vector<TrajectoryWriter::CellTopology> born;
+    const auto written = writer.cells();
+    for (int c = 0; c < sys.num_cells(); ++c)
+      if (std::none_of(written.begin(), written.end(), [&](const auto& w) { return w.topology.id == sys.cell_id(c); }))
+        born.push_back(topology(c, last_surfaces_[c]));
+    if (!born.empty()) writer.add_cells(born);
     writer.append(frame_at(t, integrator_->state(), integrator_->state_derivative(), last_surfaces_), stats_row());
     times.push_back(t);
-    write_xdmf(xdmf, scenario_.output, times, topo);
+    write_xdmf(xdmf, scenario_.output, times, writer.cells());
   };
 
   try {
@@ -270,17 +292,24 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   }
 }
 
-Simulation::Outcome Simulation::advance(const TrajectoryWriter& writer, const std::vector<double>& times,
+Simulation::Outcome Simulation::advance(TrajectoryWriter& writer, const std::vector<double>& times,
                                         const std::function<void(double)>& output,
                                         const std::function<void(const Progress&)>& progress) {
-  const MechanicsSystem& sys = *built_.system;
   const double dt_out = scenario_.output_interval;
   for (int k = 1;; ++k) {
     const double t_out = std::min(t0_ + k * dt_out, scenario_.t_end);
     if (t_out <= integrator_->time() + 1e-12 * std::max(1.0, std::abs(t_out))) break;
     try {
-      // An event stops the integrator early: handle it there and go on.
-      while (integrator_->advance_to(t_out)) handle_events(integrator_->time());
+      // An event stops the integrator early: handle it there and go on. Divisions are stop
+      // times: integrate to the next one, divide, go on.
+      for (;;) {
+        const double t_division = cycles_.next_division();
+        const double target = std::min(t_out, t_division);
+        while (integrator_->advance_to(target)) handle_events(integrator_->time());
+        if (t_division > t_out) break;
+        if (auto failed = divide(t_division, writer, times.back())) return *failed;
+        if (t_division >= t_out) break;
+      }
     } catch (const SolverError& e) {
       return {Outcome::solver_failure, std::string("solver failure: ") + e.what() + "; the last good state is frame " +
                                            std::to_string(writer.frames() - 1) + " (t = " + std::to_string(times.back()) +

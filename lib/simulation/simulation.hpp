@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/SparseCore>
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -9,6 +10,7 @@
 #include "geometry/limit_tessellation.hpp"
 #include "integrators/integrator.hpp"
 #include "io/trajectory_file.hpp"
+#include "simulation/cell_cycles.hpp"
 #include "simulation/scenario.hpp"
 
 namespace activesurf {
@@ -28,11 +30,27 @@ struct ReparametrisationEvent {
   std::string describe() const;  // one line
 };
 
+// A division event, as data: when, and per mother its daughters, the plane and the volumes.
+struct DivisionEvent {
+  double time = 0;
+  struct Division {
+    CellId mother;
+    std::array<CellId, 2> daughters;  // [0] on the side of +normal
+    Eigen::Vector3d normal;
+    double mother_volume, cross_section;
+    std::array<double, 2> daughter_volumes;
+  };
+  std::vector<Division> divisions;
+  std::string describe() const;  // one line
+};
+
 // Runs a scenario: integrates to every output time (IDA stop times or Euler steps), writes
 // a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (the
 // shape at rest: no cell's limit surface moves normal to itself, rigid motion removed,
 // faster than the scenario's tolerance). Events stop the integrator in
-// between: a distorted mesh (reparametrisation) and an expiring contact list (adhesion).
+// between: a distorted mesh (reparametrisation) and an expiring contact list (adhesion);
+// with growth, the integrator also stops at every division time, where each dividing cell is
+// replaced by its two daughters (a new layout; the integrators restart from it).
 // After every frame the limit surfaces are checked for intersections (with themselves or
 // another cell): a run that intersects stops there, the offending frame saved. A solver
 // failure leaves every frame written so far in the file and is reported with the time reached;
@@ -41,7 +59,9 @@ class Simulation {
  public:
   explicit Simulation(Scenario scenario);
 
-  // Continue from a frame of an earlier run of the same scenario (same cells and meshes).
+  // Continue from a frame of an earlier run of the same scenario: the cells living in that
+  // frame (after divisions: the daughters, rebuilt from their lineage and the scenario's
+  // founders), their positions and pressures.
   void restart_from(const std::string& h5_path, int frame);
 
   struct Progress {
@@ -61,15 +81,18 @@ class Simulation {
     s += earlier_;
     return s;
   }
-  // The events that changed the state (reparametrisations), in order.
+  // The events that changed the state (reparametrisations; divisions), in order.
   const std::vector<ReparametrisationEvent>& events() const { return events_; }
+  const std::vector<DivisionEvent>& divisions() const { return divisions_; }
+  // Where each cell living now or earlier in this run comes from.
+  const std::map<CellId, CellLineage>& lineage() const { return lineage_; }
   // Doubtful settings found at construction (e.g. a potential narrower than the spacing of
   // the interaction points), one line each; the run goes ahead.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   // The output loop after the first frame: integrate, write, check, stop at rest or t_end.
-  Outcome advance(const TrajectoryWriter& writer, const std::vector<double>& times,
+  Outcome advance(TrajectoryWriter& writer, const std::vector<double>& times,
                   const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
   // The limit-surface tessellation of every cell at state y (one per output: the frame and
   // the intersection guard share it).
@@ -86,6 +109,16 @@ class Simulation {
   std::string intersections(const std::vector<Tessellation>& surfaces) const;
   // The integrator's event functions for the current cells (layout independent).
   void set_event_functions();
+  void make_integrator();
+  // Replaces the cells due at t by their daughters; an outcome when that cannot be done (the
+  // daughters would intersect a cell).
+  std::optional<Outcome> divide(double t, const TrajectoryWriter& writer, double last_output);
+  // A fresh cell of founder `founder`'s parameters and mesh, and its unit-sphere points.
+  const SphereCell& cell_template(int founder);
+  // Replaces the system's cells by those of a restart frame (ids, lineage, state).
+  void rebuild_from_frame(const TrajectoryFrame& f, const std::string& h5_path);
+  // The output topology of cell c, with its limit-surface tessellation.
+  TrajectoryWriter::CellTopology topology(int c, const Tessellation& surface) const;
   // The equilibrium test: the fastest normal, non-rigid motion of any cell's limit surface.
   double shape_speed(const std::vector<double>& y, const std::vector<double>& yp);
   // Largest I_e (paper Eq. 29) over every cell's control triangles.
@@ -98,6 +131,11 @@ class Simulation {
   SolverStatistics earlier_;  // the restart source's counters at its frame
   double last_reparametrisation_ = 0;
   std::vector<ReparametrisationEvent> events_;
+  std::vector<DivisionEvent> divisions_;
+  std::map<CellId, CellLineage> lineage_;
+  CellCycles cycles_;
+  CellId next_cell_id_ = 0;
+  std::map<int, SphereCell> templates_;  // per founder
   std::vector<std::string> warnings_;
   std::map<CellId, LimitTessellator> tessellators_;  // per cell id (meshes fixed for a cell's life)
   std::map<CellId, Eigen::SparseMatrix<double>> limit_matrices_;  // the same: control -> limit points

@@ -26,7 +26,7 @@ std::string slab(const std::string& h5, const std::string& dataset, int frame, i
 }  // namespace
 
 void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const std::vector<double>& times,
-                const std::vector<TrajectoryWriter::CellTopology>& cells) {
+                const std::vector<TrajectoryWriter::WrittenCell>& cells) {
   const std::string h5 = std::filesystem::path(h5_path).filename().string();  // relative to the sidecar
   const std::string tmp = xdmf_path + ".tmp";
   // Written beside and renamed into place only when complete: a failed write (full disk)
@@ -43,27 +43,29 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const 
     std::ofstream out(tmp);
     if (!out) failed("create");
     const int frames = static_cast<int>(times.size());
-    auto grid = [&](const std::string& name, const std::string& prefix, int points, int triangles, int f,
+    auto grid = [&](const std::string& name, const std::string& prefix, int points, int triangles, int row, int rows,
                     const std::string& group) {
       out << "<Grid Name=\"" << name << "\" GridType=\"Uniform\">\n"
           << "<Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangles << "\">"
           << "<DataItem Dimensions=\"" << triangles << " 3\" NumberType=\"Int\" Format=\"HDF\">" << h5 << ":" << group
           << "/" << prefix << "triangles</DataItem></Topology>\n"
-          << "<Geometry GeometryType=\"XYZ\">" << slab(h5, group + "/" + prefix + "positions", f, frames, points)
+          << "<Geometry GeometryType=\"XYZ\">" << slab(h5, group + "/" + prefix + "positions", row, rows, points)
           << "</Geometry>\n"
           << "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">"
-          << slab(h5, group + "/" + prefix + "velocities", f, frames, points) << "</Attribute>\n</Grid>\n";
+          << slab(h5, group + "/" + prefix + "velocities", row, rows, points) << "</Attribute>\n</Grid>\n";
     };
     out << "<?xml version=\"1.0\"?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
         << "<Grid Name=\"trajectory\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (int f = 0; f < frames; ++f) {
       out << "<Grid Name=\"frame " << f << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
           << "<Time Value=\"" << times[f] << "\"/>\n";
-      for (std::size_t c = 0; c < cells.size(); ++c) {
-        const std::string g = "/cells/" + std::to_string(c), name = "cell " + std::to_string(c);
-        const auto& t = cells[c];
-        grid(name, "surface_", t.num_surface_points, static_cast<int>(t.surface_triangles.size() / 3), f, g);
-        grid(name + " control mesh", "", t.num_vertices, static_cast<int>(t.triangles.size() / 3), f, g);
+      for (const auto& cell : cells) {
+        const int row = f - cell.first_frame;
+        if (row < 0 || row >= cell.rows) continue;  // not alive at frame f
+        const auto& t = cell.topology;
+        const std::string g = "/cells/" + std::to_string(t.id), name = "cell " + std::to_string(t.id);
+        grid(name, "surface_", t.num_surface_points, static_cast<int>(t.surface_triangles.size() / 3), row, cell.rows, g);
+        grid(name + " control mesh", "", t.num_vertices, static_cast<int>(t.triangles.size() / 3), row, cell.rows, g);
       }
       out << "</Grid>\n";
     }

@@ -4,11 +4,15 @@ import numpy as np
 
 
 class Trajectory:
-    """Frames of a run: times, and per cell positions/velocities (F x N x 3) of the control
-    points, triangles (T x 3), scalars (pressure, volume, area, energy, adhesion energy share
-    and energy-equivalent contact area; F each), and the limit surface as simulated:
-    surface_positions/surface_velocities (F x M x 3), surface_triangles (4T x 3) — absent
-    (None) in files written before they were added. Opens files that are still being written
+    """Frames of a run: times, and per cell (by increasing id) positions/velocities
+    (F_c x N x 3) of the control points, triangles (T x 3), scalars (pressure, volume, area,
+    energy, adhesion energy share and energy-equivalent contact area; F_c each), and the limit
+    surface as simulated: surface_positions/surface_velocities (F_c x M x 3), surface_triangles
+    (4T x 3) — absent (None) in files written before they were added. F_c is the number of
+    frames the cell lives in: the frames first_frame, first_frame + 1, ... (`frames`, indices
+    into `time`); a cell of a run without divisions lives in every frame. Each cell also has
+    its lineage: id, parent (-1 for a scenario cell), birth_time, generation, founder (the
+    scenario cell it descends from) and birth_volume. Opens files that are still being written
     (HDF5 SWMR) or were cut short by a killed run."""
 
     def __init__(self, path):
@@ -22,9 +26,19 @@ class Trajectory:
             self.cells = []
             for name in sorted(f["cells"].keys(), key=int):
                 g = f["cells"][name]
-                n = len(self.time)  # cell data is written before the time: trim to complete frames
+                first = int(g.attrs.get("first_frame", 0))
+                # Cell data is written before the time: trim to the complete frames.
+                n = max(0, min(g["scalars"].shape[0], len(self.time) - first))
                 scalars = np.asarray(g["scalars"])[:n]
                 self.cells.append({
+                    "id": int(name),
+                    "parent": int(g.attrs.get("parent", -1)),
+                    "birth_time": float(g.attrs.get("birth_time", 0.0)),
+                    "generation": int(g.attrs.get("generation", 0)),
+                    "founder": int(g.attrs.get("founder", int(name))),
+                    "birth_volume": float(g.attrs.get("birth_volume", 0.0)),
+                    "first_frame": first,
+                    "frames": np.arange(first, first + n),
                     "triangles": np.asarray(g["triangles"]),
                     "positions": np.asarray(g["positions"])[:n],
                     "velocities": np.asarray(g["velocities"])[:n],
@@ -42,6 +56,13 @@ class Trajectory:
     @property
     def frames(self):
         return len(self.time)
+
+    def living(self, frame):
+        """The cells living in `frame` (negative counts from the end), as (cell, row) pairs:
+        cell["positions"][row] is that cell in that frame."""
+        if frame < 0:
+            frame += self.frames
+        return [(c, frame - c["first_frame"]) for c in self.cells if c["first_frame"] <= frame < c["first_frame"] + len(c["frames"])]
 
 
 def reduced_volume(volume, area):

@@ -49,6 +49,15 @@ BAD = [
     (GOOD + "growth: {cycle_time: 5, cycle_time_spread: 1}\n", "growth.cycle_time_spread: must be in [0, 1)"),
     (GOOD.replace("friction: 0.3", "friction: 0.3, pressure: 2") + "growth: {cycle_time: 5}\n",
      "cells[0].pressure: growth needs a volume-constrained cell"),
+    (GOOD + "growth: {cycle_time: 1, separation: 0.2, division_plane: [0, 0, 0]}\n",
+     "growth.division_plane: the normal of the division plane must not be zero"),
+    (GOOD + "growth: {cycle_time: 0.1, separation: 0.2, max_cells: 16}\n",
+     "growth.max_cells: the divisions up to time.end would make more than 16 cells"),
+    (GOOD + "growth: {cycle_time: 1}\n", "growth.divide: cells divide before time.end, which needs adhesion"),
+    (GOOD + "adhesion: {depth: 1.0, width: 0.2, r_min: 0.1}\ngrowth: {cycle_time: 1}\n",
+     "growth.separation: adhesion r_min - width ln 2 is not positive"),
+    (GOOD + "growth: {cycle_time: 1, separation: -0.1}\n", "growth.separation: must be positive"),
+    (GOOD + "growth: {cycle_time: 1, separation: 0.2, divide: maybe}\n", "growth.divide: expected"),
 ]
 
 # Overrides that yaml-cpp alone would report without the file or the key.

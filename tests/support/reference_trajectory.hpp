@@ -2,7 +2,8 @@
 // A trajectory in which every value is a known function of (frame, cell, vertex or column),
 // written by the C++ writer and read back by the C++ reader (test_trajectory_file.cpp) and
 // by the Python reader users call (regression/check_python_reader.py, same formulas), so
-// that every column of the format is checked on both sides.
+// that every column of the format is checked on both sides. Cell 1 divides between frames 1
+// and 2: frames 0 and 1 hold cells 0 and 1, frames 2 and 3 cells 0, 2 and 3 (daughters of 1).
 #include <string>
 #include <vector>
 
@@ -10,7 +11,7 @@
 
 namespace activesurf::reference_trajectory {
 
-inline constexpr int kFrames = 3, kCells = 2, kVertices = 4, kScalars = 6, kStatistics = 8, kSurfacePoints = 9;
+inline constexpr int kFrames = 4, kCells = 2, kVertices = 4, kScalars = 6, kStatistics = 8, kSurfacePoints = 9;
 inline const std::vector<int> kTriangles = {0, 1, 2, 0, 2, 3};
 inline const std::vector<int> kSurfaceTriangles = {0, 4, 5, 4, 1, 6, 5, 6, 2, 4, 6, 5, 0, 5, 7, 7, 8, 3};
 inline const char* kConfiguration = "time: {end: 1.0}";
@@ -26,11 +27,21 @@ inline double surface_position(int k, int c, int i) { return 0.25 * k - c + i / 
 inline double surface_velocity(int k, int c, int i) { return 2.0 * k + 0.5 * c - i / 128.0; }
 inline double statistic(int k, int j) { return 10.0 * j + k + (j == 7 ? 0.25 : 0); }
 
+inline constexpr int kDivisionFrame = 2;
+inline std::vector<int> living(int k) { return k < kDivisionFrame ? std::vector<int>{0, 1} : std::vector<int>{0, 2, 3}; }
+inline CellLineage lineage(int c) {
+  return c < kCells ? CellLineage{-1, 0.0, 0, c, 1.0 + c / 8.0} : CellLineage{1, 0.75, 1, 1, 0.5 + c / 8.0};
+}
+inline TrajectoryWriter::CellTopology topology(int c) {
+  return {kVertices, kTriangles, kSurfacePoints, kSurfaceTriangles, c, lineage(c)};
+}
+
 inline TrajectoryFrame frame(int k) {
   TrajectoryFrame f;
   f.time = time(k);
-  for (int c = 0; c < kCells; ++c) {
+  for (int c : living(k)) {
     CellFrame cf;
+    cf.id = c;
     for (int i = 0; i < 3 * kVertices; ++i) {
       cf.positions.push_back(position(k, c, i));
       cf.velocities.push_back(velocity(k, c, i));
@@ -53,9 +64,11 @@ inline std::vector<double> statistics(int k) {
 }
 
 inline void write(const std::string& path) {
-  std::vector<TrajectoryWriter::CellTopology> cells(kCells, {kVertices, kTriangles, kSurfacePoints, kSurfaceTriangles});
-  TrajectoryWriter w(path, cells, {{"configuration", kConfiguration}, {"code", "reference"}});
-  for (int k = 0; k < kFrames; ++k) w.append(frame(k), statistics(k));
+  TrajectoryWriter w(path, {topology(0), topology(1)}, {{"configuration", kConfiguration}, {"code", "reference"}});
+  for (int k = 0; k < kFrames; ++k) {
+    if (k == kDivisionFrame) w.add_cells({topology(2), topology(3)});
+    w.append(frame(k), statistics(k));
+  }
 }
 
 }  // namespace activesurf::reference_trajectory

@@ -13,14 +13,22 @@ TEST(TrajectoryFile, EveryColumnRoundTripsExactly) {
   const std::string path = ::testing::TempDir() + "traj_roundtrip.h5";
   ref::write(path);
   EXPECT_EQ(trajectory_frame_count(path), ref::kFrames);
-  for (int k : {0, 1, 2, -1}) {
+  for (int k : {0, 1, 2, 3, -1}) {
     const int frame = k < 0 ? ref::kFrames + k : k;
     const TrajectoryFrame r = read_trajectory_frame(path, k);
     const TrajectoryFrame e = ref::frame(frame);
     EXPECT_EQ(r.time, e.time);
     EXPECT_EQ(r.statistics, ref::statistics(frame));
-    ASSERT_EQ(r.cells.size(), std::size_t(ref::kCells));
-    for (int c = 0; c < ref::kCells; ++c) {
+    ASSERT_EQ(r.cells.size(), e.cells.size());
+    for (std::size_t c = 0; c < e.cells.size(); ++c) {
+      const CellLineage expected = ref::lineage(static_cast<int>(e.cells[c].id));
+      EXPECT_EQ(r.cells[c].id, e.cells[c].id);
+      EXPECT_EQ(r.cells[c].lineage.parent, expected.parent);
+      EXPECT_EQ(r.cells[c].lineage.birth_time, expected.birth_time);
+      EXPECT_EQ(r.cells[c].lineage.generation, expected.generation);
+      EXPECT_EQ(r.cells[c].lineage.founder, expected.founder);
+      EXPECT_EQ(r.cells[c].lineage.birth_volume, expected.birth_volume);
+      EXPECT_EQ(r.cells[c].triangles, ref::kTriangles);
       EXPECT_EQ(r.cells[c].positions, e.cells[c].positions);
       EXPECT_EQ(r.cells[c].velocities, e.cells[c].velocities);
       EXPECT_EQ(r.cells[c].pressure, e.cells[c].pressure);
@@ -50,12 +58,44 @@ TEST(TrajectoryFile, UnreadableOrForeignFilesAndMissingFramesGiveClearErrors) {
   EXPECT_NE(message(text, 0).find("cannot open as an HDF5 file"), std::string::npos);
   const std::string path = ::testing::TempDir() + "traj_short.h5";
   {
-    TrajectoryWriter w(path, std::vector<TrajectoryWriter::CellTopology>(
-                                 2, {ref::kVertices, {0, 1, 2}, ref::kSurfacePoints, ref::kSurfaceTriangles}),
-                       {});
+    TrajectoryWriter w(path, {ref::topology(0), ref::topology(1)}, {});
     w.append(ref::frame(0), {});
   }
   EXPECT_NE(message(path, 5).find("has 1 frames (0 to 0, or -1 to -1 from the end); frame 5 does not exist"),
             std::string::npos);
   EXPECT_NE(message(path, -3).find("frame -3 does not exist"), std::string::npos);  // as given, not -2
+}
+
+// Cells that come and go: the file stays readable while cells are added (the writer closes
+// and reopens it), and the writer refuses frames that would break the one-row-per-living-
+// frame rule instead of writing a file the readers would misread.
+TEST(TrajectoryFile, ChangingCellsStayReadableAndConsistent) {
+  const std::string path = ::testing::TempDir() + "traj_cells_change.h5";
+  auto message = [](auto&& write) {
+    try {
+      write();
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  TrajectoryWriter w(path, {ref::topology(0), ref::topology(1)}, {});
+  w.append(ref::frame(0), ref::statistics(0));
+  w.append(ref::frame(1), ref::statistics(1));
+  w.add_cells({ref::topology(2), ref::topology(3)});
+  EXPECT_EQ(read_trajectory_frame(path, 1).cells.at(1).positions, ref::frame(1).cells.at(1).positions);
+  EXPECT_NE(message([&] { w.add_cells({ref::topology(2)}); }).find("a new cell needs an id not in the file yet"),
+            std::string::npos);
+  TrajectoryFrame unknown = ref::frame(2);
+  unknown.cells[1].id = 7;
+  EXPECT_NE(message([&] { w.append(unknown, {}); }).find("frame has cell 7, which is not in the file"), std::string::npos);
+  w.append(ref::frame(2), ref::statistics(2));
+  TrajectoryFrame back = ref::frame(3);
+  back.cells[1].id = 1;  // the mother, ended at frame 1
+  EXPECT_NE(message([&] { w.append(back, {}); }).find("cell 1 missed a frame"), std::string::npos);
+  EXPECT_EQ(w.frames(), 3);
+  const TrajectoryFrame last = read_trajectory_frame(path, -1);
+  ASSERT_EQ(last.cells.size(), 3u);
+  EXPECT_EQ(last.cells[2].id, 3);
+  EXPECT_EQ(last.cells[2].positions, ref::frame(2).cells[2].positions);
 }

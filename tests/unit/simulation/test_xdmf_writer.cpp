@@ -28,13 +28,15 @@ TEST(XdmfSidecar, PathBesideTheTrajectory) {
 // the previous, complete sidecar in place rather than renaming a short file over it.
 TEST(XdmfSidecar, FailedWriteKeepsThePreviousSidecar) {
   const std::string path = ::testing::TempDir() + "sidecar_limit.xdmf";
-  const std::vector<TrajectoryWriter::CellTopology> cells(2, {4, {0, 1, 2, 0, 2, 3}, 9, std::vector<int>(24, 0)});
+  std::vector<TrajectoryWriter::WrittenCell> cells(2, {{4, {0, 1, 2, 0, 2, 3}, 9, std::vector<int>(24, 0), 0, {}}, 0, 2});
+  cells[1].topology.id = 1;
   write_xdmf(path, "run.h5", {0.0, 0.5}, cells);
   const std::string good = contents(path);
   ASSERT_NE(good.find("frame 1"), std::string::npos);
 
   std::vector<double> many(400);
   for (std::size_t k = 0; k < many.size(); ++k) many[k] = 0.5 * k;
+  for (auto& cell : cells) cell.rows = static_cast<int>(many.size());
   rlimit saved{};
   getrlimit(RLIMIT_FSIZE, &saved);
   const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
@@ -53,4 +55,38 @@ TEST(XdmfSidecar, FailedWriteKeepsThePreviousSidecar) {
   EXPECT_NE(error.find(path + ": cannot write the XDMF sidecar (File too large)"), std::string::npos) << error;
   EXPECT_EQ(contents(path), good);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+}
+
+// Cells that come and go: each frame lists the cells living in it, each read from its own row
+// (frame - first_frame) of a dataset holding its own number of rows.
+TEST(XdmfSidecar, EachFrameShowsTheCellsLivingInIt) {
+  const std::string path = ::testing::TempDir() + "sidecar_division.xdmf";
+  auto cell = [](std::int64_t id, int first, int rows) {
+    return TrajectoryWriter::WrittenCell{{4, {0, 1, 2, 0, 2, 3}, 9, std::vector<int>(24, 0), id, {}}, first, rows};
+  };
+  write_xdmf(path, "run.h5", {0.0, 0.5, 1.0, 1.5}, {cell(0, 0, 4), cell(1, 0, 2), cell(2, 2, 2), cell(3, 2, 2)});
+  const std::string text = contents(path);
+  std::vector<std::string> frames;
+  for (std::size_t at = text.find("<Grid Name=\"frame "); at != std::string::npos;) {
+    const std::size_t next = text.find("<Grid Name=\"frame ", at + 1);
+    frames.push_back(text.substr(at, next == std::string::npos ? std::string::npos : next - at));
+    at = next;
+  }
+  ASSERT_EQ(frames.size(), 4u);
+  auto shows = [](const std::string& frame, int id) {
+    return frame.find("<Grid Name=\"cell " + std::to_string(id) + "\"") != std::string::npos;
+  };
+  for (int f = 0; f < 4; ++f) {
+    EXPECT_TRUE(shows(frames[f], 0));
+    EXPECT_EQ(shows(frames[f], 1), f < 2) << "frame " << f;
+    EXPECT_EQ(shows(frames[f], 2), f >= 2) << "frame " << f;
+    EXPECT_EQ(shows(frames[f], 3), f >= 2) << "frame " << f;
+  }
+  // Frame 3 is row 1 of cell 3's two rows of 9 limit points, and row 3 of cell 0's four.
+  EXPECT_NE(frames[3].find("1 0 0 1 1 1 1 9 3</DataItem><DataItem Dimensions=\"2 9 3\" NumberType=\"Float\" "
+                           "Precision=\"8\" Format=\"HDF\">run.h5:/cells/3/surface_positions"),
+            std::string::npos);
+  EXPECT_NE(frames[3].find("3 0 0 1 1 1 1 9 3</DataItem><DataItem Dimensions=\"4 9 3\" NumberType=\"Float\" "
+                           "Precision=\"8\" Format=\"HDF\">run.h5:/cells/0/surface_positions"),
+            std::string::npos);
 }

@@ -1,18 +1,24 @@
 # A growing aggregate (paper Sec. 3.4, Fig. 6): one cell grows and divides synchronously,
 # four rounds to 16 cells. Each cell's target volume doubles over its cycle time t_D; at
 # the end of it the cell divides through its centroid on a plane drawn uniformly from the
-# seed, the daughters starting d* = r_min - l ln 2 apart (docs/user-guide.md, Division).
+# seed, the daughters starting d* = r_min - l ln 2 apart (docs/user-guide.md, Growth and
+# division).
 #
 # Nondimensional parameters (paper notation; ell = the founder's radius = 1, gamma_bar = 1,
 # eta = 1, so times are in tau = eta / gamma_bar):
 #   D~ = D r_min l / gamma_bar = 0.15  -> D = 0.15 / (0.3 * 0.1) = 5
 #   l~ = 0.1, r_min~ = 3 l~: the smallest width a level-2 mesh resolves (its interaction
-#   points lie ~l apart; l~ = 0.04, the paper's, needs level 3 and ~5x the time, see
-#   docs/performance.md), kappa~ = 1e-2, xi~ = 1e-3.
-#   tau / t_D = 0.2 here (cycle_time 5); the slow-growth case, tau / t_D = 0.02:
-#     --set growth.cycle_time=50 --set time.end=225 --set time.output_interval=5
+#   points lie ~l apart); the paper's l~ = 0.04 needs level 3, several times slower.
+#   kappa~ = 1e-2, xi~ = 1e-3.
+#   tau / t_D = 0.5 here (cycle_time 2); an order of magnitude slower growth, tau / t_D = 0.05:
+#     --set growth.cycle_time=20 --set time.end=90 --set time.output_interval=2.5
+#
+# Measured (docs/performance.md): on this level-2 mesh the first division and the growth of
+# the two daughters go through, but in the second round a daughter cut within ~50 degrees
+# of her mother's contact face is a thin wedge that folds within 0.5 tau (seeds 1, 2, 3):
+# the intersection guard stops the run at t = 4.5 with exit code 4 and keeps every frame.
 time:
-  end: 22.5                 # 4.5 cycles: the 16 cells of the fourth round relax for half a cycle
+  end: 9.0                  # 4.5 cycles: the 16 cells of the fourth round relax for half a cycle
   output_interval: 0.5
   equilibrium_speed: 0      # growing cells are never at rest
 integrator:
@@ -25,10 +31,8 @@ adhesion:
   r_min: 0.3                # r_min = 3 l
   skin: 0.1
   quadrature_points: 12
-reparametrisation:
-  quality_threshold: 12.0   # daughters start at I_e ~ 10-12 (equilateral: 6)
 growth:
-  cycle_time: 5.0           # t_D [tau]
+  cycle_time: 2.0           # t_D [tau]
   seed: 1
   max_cells: 16
 cells:

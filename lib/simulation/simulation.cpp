@@ -292,7 +292,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   }
 }
 
-Simulation::Outcome Simulation::advance(TrajectoryWriter& writer, const std::vector<double>& times,
+Simulation::Outcome Simulation::advance(const TrajectoryWriter& writer, const std::vector<double>& times,
                                         const std::function<void(double)>& output,
                                         const std::function<void(const Progress&)>& progress) {
   const double dt_out = scenario_.output_interval;

@@ -92,7 +92,7 @@ class Simulation {
 
  private:
   // The output loop after the first frame: integrate, write, check, stop at rest or t_end.
-  Outcome advance(TrajectoryWriter& writer, const std::vector<double>& times,
+  Outcome advance(const TrajectoryWriter& writer, const std::vector<double>& times,
                   const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
   // The limit-surface tessellation of every cell at state y (one per output: the frame and
   // the intersection guard share it).

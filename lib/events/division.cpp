@@ -142,4 +142,19 @@ DivisionShapes divide_shape(const TriangleMesh& mother_mesh, const Positions& X,
   return out;
 }
 
+LongestAxis longest_axis(const TriangleMesh& mesh, const Positions& X) {
+  const Tessellation s = LimitTessellator(mesh).tessellate(X);
+  const Eigen::Vector3d c = volume_centroid(s);
+  // Tetrahedra (c, a, b, d): integral of x x^T = V / 20 (a a^T + b b^T + d d^T + s s^T), s = a + b + d.
+  Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
+  for (const auto& t : s.triangles) {
+    const Eigen::Vector3d a = s.vertices[t[0]] - c, b = s.vertices[t[1]] - c, d = s.vertices[t[2]] - c;
+    const double v = a.dot(b.cross(d)) / 6;
+    const Eigen::Vector3d sum = a + b + d;
+    moments += v / 20 * (a * a.transpose() + b * b.transpose() + d * d.transpose() + sum * sum.transpose());
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moments);  // increasing eigenvalues
+  return {eigen.eigenvectors().col(2), eigen.eigenvalues()(2) / eigen.eigenvalues()(1) - 1};
+}
+
 }  // namespace activesurf

@@ -28,4 +28,14 @@ struct DivisionShapes {
 DivisionShapes divide_shape(const TriangleMesh& mother_mesh, const Positions& X, const Eigen::Vector3d& normal,
                             double separation, const ControlMesh& daughter);
 
+// The longest axis of the volume enclosed by the limit surface (the eigenvector of the
+// largest eigenvalue of its second moments about the centroid), for Hertwig's rule (cells
+// divide across their long axis), and its anisotropy lambda_max / lambda_mid - 1 (0 for a
+// sphere, where the axis means nothing).
+struct LongestAxis {
+  Eigen::Vector3d axis;
+  double anisotropy;
+};
+LongestAxis longest_axis(const TriangleMesh& mesh, const Positions& X);
+
 }  // namespace activesurf

@@ -168,7 +168,13 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     if (seed < 0) g.fail("seed", "must be >= 0");
     s.growth.seed = static_cast<std::uint64_t>(seed);
     s.growth.divide = g.get<bool>("divide", true);
-    if (g.has("division_plane")) {
+    const YAML::Node plane = g.node()["division_plane"];
+    if (plane && plane.IsScalar()) {
+      const std::string rule = g.get<std::string>("division_plane", "random");
+      if (rule != "random" && rule != "longest_axis")
+        g.fail("division_plane", "expected random, longest_axis or a normal [x, y, z], got '" + rule + "'");
+      s.growth.longest_axis = rule == "longest_axis";
+    } else if (plane) {
       const Eigen::Vector3d n = vec3(g, "division_plane", Eigen::Vector3d::UnitZ());
       if (!(n.norm() > 0)) g.fail("division_plane", "the normal of the division plane must not be zero");
       s.growth.plane = n.normalized();

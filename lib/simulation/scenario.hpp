@@ -26,8 +26,9 @@ struct CellSpec {
 // cycle_time (1 + spread u_I), u_I uniform in [-1, 1) drawn per cell from `seed`
 // (counter_random.hpp). cycle_time 0: no growth.
 // With `divide`, a cell divides at the end of its cycle (CellCycles): the plane through its
-// volume centroid has the normal `plane` when given (every division), else one drawn
-// uniformly on the sphere per mother from `seed`; the daughters start `separation` apart
+// volume centroid has the normal `plane` when given (every division), or, with
+// `longest_axis`, the mother's longest axis (Hertwig's rule; the drawn normal when she is
+// round), else one drawn uniformly on the sphere per mother from `seed`; the daughters start `separation` apart
 // (default: the potential's optimal separation d* = r_min - l ln 2). A run that would hold
 // more than `max_cells` cells at t_end is refused before it starts.
 struct GrowthSpec {
@@ -35,6 +36,7 @@ struct GrowthSpec {
   std::uint64_t seed = 1;
   bool divide = true;
   std::optional<Eigen::Vector3d> plane;
+  bool longest_axis = false;
   double separation = 0;
   long max_cells = 1024;
   double cycle_time_of(std::uint64_t cell) const;

@@ -57,6 +57,8 @@ BAD = [
     (GOOD + "adhesion: {depth: 1.0, width: 0.2, r_min: 0.1}\ngrowth: {cycle_time: 1}\n",
      "growth.separation: adhesion r_min - width ln 2 is not positive"),
     (GOOD + "growth: {cycle_time: 1, separation: -0.1}\n", "growth.separation: must be positive"),
+    (GOOD + "growth: {cycle_time: 1, separation: 0.2, division_plane: sideways}\n",
+     "growth.division_plane: expected random, longest_axis or a normal [x, y, z], got 'sideways'"),
     (GOOD + "growth: {cycle_time: 1, separation: 0.2, divide: maybe}\n", "growth.divide: expected"),
 ]
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <Eigen/Geometry>
 #include <numbers>
 
 #include "events/division.hpp"
@@ -81,4 +82,19 @@ TEST(Division, DaughtersConserveTheVolumeUpToTheSlabAndConvergeUnderRefinement) 
     // cut, before the equal-area placement and the smoothing, gave 18.2 / 15.3).
     EXPECT_LT(std::max(r.max_I[0], r.max_I[1]), 11.0);
   }
+}
+
+// Hertwig's rule needs the long axis: for an ellipsoid with semi-axes (1.5, 1, 0.8), rotated,
+// the second moments are V a_i^2 / 5, so the axis is the rotated first one and the anisotropy
+// 1.5^2 / 1^2 - 1 = 1.25; a sphere has none.
+TEST(Division, LongestAxisOfAnEllipsoidAndOfASphere) {
+  const ControlMesh ico = make_icosphere(3);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3Xd sphere = fit_sphere(ico.mesh, ico.positions, 1.0, Eigen::Vector3d::Zero());
+  const Eigen::Matrix3Xd ellipsoid = ((R * Eigen::Vector3d(1.5, 1.0, 0.8).asDiagonal()) * sphere).colwise() +
+                                     Eigen::Vector3d(0.3, -0.2, 0.1);
+  const LongestAxis a = longest_axis(ico.mesh, ellipsoid);
+  EXPECT_GT(std::abs(a.axis.dot(R.col(0))), 0.9999);
+  EXPECT_NEAR(a.anisotropy, 1.25, 0.01);
+  EXPECT_LT(longest_axis(ico.mesh, sphere).anisotropy, 1e-3);
 }

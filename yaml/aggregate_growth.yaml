@@ -1,8 +1,8 @@
 # A growing aggregate (paper Sec. 3.4, Fig. 6): one cell grows and divides synchronously,
 # four rounds to 16 cells. Each cell's target volume doubles over its cycle time t_D; at
-# the end of it the cell divides through its centroid on a plane drawn uniformly from the
-# seed, the daughters starting d* = r_min - l ln 2 apart (docs/user-guide.md, Growth and
-# division).
+# the end of it the cell divides through its centroid across its longest axis (Hertwig's
+# rule; the first, round cell on a plane drawn from the seed), the daughters starting
+# d* = r_min - l ln 2 apart (docs/user-guide.md, Growth and division).
 #
 # Nondimensional parameters (paper notation; ell = the founder's radius = 1, gamma_bar = 1,
 # eta = 1, so times are in tau = eta / gamma_bar):
@@ -13,10 +13,10 @@
 #   tau / t_D = 0.5 here (cycle_time 2); an order of magnitude slower growth, tau / t_D = 0.05:
 #     --set growth.cycle_time=20 --set time.end=90 --set time.output_interval=2.5
 #
-# Measured (docs/performance.md): on this level-2 mesh the first division and the growth of
-# the two daughters go through, but in the second round a daughter cut within ~50 degrees
-# of her mother's contact face is a thin wedge that folds within 0.5 tau (seeds 1, 2, 3):
-# the intersection guard stops the run at t = 4.5 with exit code 4 and keeps every frame.
+# Why not the paper's uniformly random planes (division_plane: random): in the second round
+# a cell cut within ~50 degrees of her contact face leaves a thin wedge daughter, which
+# collapses through itself within 0.5 tau (the model has no self-repulsion); the
+# intersection guard then stops the run at t = 4.5 (seeds 1, 2, 3; docs/performance.md).
 time:
   end: 9.0                  # 4.5 cycles: the 16 cells of the fourth round relax for half a cycle
   output_interval: 0.5
@@ -33,6 +33,7 @@ adhesion:
   quadrature_points: 12
 growth:
   cycle_time: 2.0           # t_D [tau]
+  division_plane: longest_axis
   seed: 1
   max_cells: 16
 cells:

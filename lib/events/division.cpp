@@ -142,7 +142,7 @@ DivisionShapes divide_shape(const TriangleMesh& mother_mesh, const Positions& X,
   return out;
 }
 
-LongestAxis longest_axis(const TriangleMesh& mesh, const Positions& X) {
+Eigen::Vector3d hertwig_normal(const TriangleMesh& mesh, const Positions& X, const Eigen::Vector3d& draw) {
   const Tessellation s = LimitTessellator(mesh).tessellate(X);
   const Eigen::Vector3d c = volume_centroid(s);
   // Tetrahedra (c, a, b, d): integral of x x^T = V / 20 (a a^T + b b^T + d d^T + s s^T), s = a + b + d.
@@ -154,7 +154,15 @@ LongestAxis longest_axis(const TriangleMesh& mesh, const Positions& X) {
     moments += v / 20 * (a * a.transpose() + b * b.transpose() + d * d.transpose() + sum * sum.transpose());
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(moments);  // increasing eigenvalues
-  return {eigen.eigenvectors().col(2), eigen.eigenvalues()(2) / eigen.eigenvalues()(1) - 1};
+  const Eigen::Vector3d l = eigen.eigenvalues();
+  if (l(2) > 1.01 * l(1)) return eigen.eigenvectors().col(2);
+  if (l(1) > 1.01 * l(0)) {
+    const Eigen::Vector3d shortest = eigen.eigenvectors().col(0);
+    const Eigen::Vector3d in_plane = draw - draw.dot(shortest) * shortest;
+    // A draw along the shortest axis itself (measure zero) falls back to a long axis.
+    return in_plane.norm() > 1e-6 ? Eigen::Vector3d(in_plane.normalized()) : Eigen::Vector3d(eigen.eigenvectors().col(2));
+  }
+  return draw;
 }
 
 }  // namespace activesurf

@@ -28,14 +28,12 @@ struct DivisionShapes {
 DivisionShapes divide_shape(const TriangleMesh& mother_mesh, const Positions& X, const Eigen::Vector3d& normal,
                             double separation, const ControlMesh& daughter);
 
-// The longest axis of the volume enclosed by the limit surface (the eigenvector of the
-// largest eigenvalue of its second moments about the centroid), for Hertwig's rule (cells
-// divide across their long axis), and its anisotropy lambda_max / lambda_mid - 1 (0 for a
-// sphere, where the axis means nothing).
-struct LongestAxis {
-  Eigen::Vector3d axis;
-  double anisotropy;
-};
-LongestAxis longest_axis(const TriangleMesh& mesh, const Positions& X);
+// The normal of a division plane by Hertwig's rule (cells divide across their long axis),
+// from the second moments of the volume enclosed by the limit surface about its centroid,
+// eigenvalues l1 <= l2 <= l3: an elongated cell (l3 > 1.01 l2) is cut across its longest
+// axis; an oblate one (l2 > 1.01 l1, a cell flattened by a contact, where the two long axes
+// are the same) by a plane containing its shortest axis, oriented by `draw` (its component
+// perpendicular to that axis); a round one by `draw` itself (a unit vector).
+Eigen::Vector3d hertwig_normal(const TriangleMesh& mesh, const Positions& X, const Eigen::Vector3d& draw);
 
 }  // namespace activesurf

@@ -96,9 +96,7 @@ std::optional<Simulation::Outcome> Simulation::divide(double t, const Trajectory
     } else {
       const auto u = counter_unit_vector(growth.seed, static_cast<std::uint64_t>(mother), RandomStream::division_plane);
       normal = Eigen::Vector3d(u[0], u[1], u[2]);
-      // Hertwig's rule: across the long axis, unless the cell is round to 1 % (then the draw).
-      if (growth.longest_axis)
-        if (const LongestAxis a = longest_axis(*m.mesh, X); a.anisotropy > 0.01) normal = a.axis;
+      if (growth.longest_axis) normal = hertwig_normal(*m.mesh, X, normal);
     }
     const ControlMesh ico = make_icosphere(spec.level);
     const DivisionShapes shapes = divide_shape(*m.mesh, X, normal, growth.separation, ico);

@@ -27,8 +27,8 @@ struct CellSpec {
 // (counter_random.hpp). cycle_time 0: no growth.
 // With `divide`, a cell divides at the end of its cycle (CellCycles): the plane through its
 // volume centroid has the normal `plane` when given (every division), or, with
-// `longest_axis`, the mother's longest axis (Hertwig's rule; the drawn normal when she is
-// round), else one drawn uniformly on the sphere per mother from `seed`; the daughters start `separation` apart
+// `longest_axis`, Hertwig's rule (hertwig_normal: across the long axis), else one drawn
+// uniformly on the sphere per mother from `seed`; the daughters start `separation` apart
 // (default: the potential's optimal separation d* = r_min - l ln 2). A run that would hold
 // more than `max_cells` cells at t_end is refused before it starts.
 struct GrowthSpec {

@@ -84,17 +84,21 @@ TEST(Division, DaughtersConserveTheVolumeUpToTheSlabAndConvergeUnderRefinement) 
   }
 }
 
-// Hertwig's rule needs the long axis: for an ellipsoid with semi-axes (1.5, 1, 0.8), rotated,
-// the second moments are V a_i^2 / 5, so the axis is the rotated first one and the anisotropy
-// 1.5^2 / 1^2 - 1 = 1.25; a sphere has none.
-TEST(Division, LongestAxisOfAnEllipsoidAndOfASphere) {
+// Hertwig's rule: for a rotated ellipsoid with semi-axes (1.5, 1, 0.8) (second moments
+// V a_i^2 / 5) the normal is the rotated first axis; for an oblate one (1.2, 1.2, 0.7) it is
+// perpendicular to the short axis, along the draw's component there; a sphere keeps the draw.
+TEST(Division, HertwigNormalOfElongatedOblateAndRoundCells) {
   const ControlMesh ico = make_icosphere(3);
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Matrix3Xd sphere = fit_sphere(ico.mesh, ico.positions, 1.0, Eigen::Vector3d::Zero());
-  const Eigen::Matrix3Xd ellipsoid = ((R * Eigen::Vector3d(1.5, 1.0, 0.8).asDiagonal()) * sphere).colwise() +
-                                     Eigen::Vector3d(0.3, -0.2, 0.1);
-  const LongestAxis a = longest_axis(ico.mesh, ellipsoid);
-  EXPECT_GT(std::abs(a.axis.dot(R.col(0))), 0.9999);
-  EXPECT_NEAR(a.anisotropy, 1.25, 0.01);
-  EXPECT_LT(longest_axis(ico.mesh, sphere).anisotropy, 1e-3);
+  auto ellipsoid = [&](const Eigen::Vector3d& axes) -> Eigen::Matrix3Xd {
+    return ((R * axes.asDiagonal()) * sphere).colwise() + Eigen::Vector3d(0.3, -0.2, 0.1);
+  };
+  const Eigen::Vector3d draw = Eigen::Vector3d(0.2, -0.5, 0.7).normalized();
+  EXPECT_GT(std::abs(hertwig_normal(ico.mesh, ellipsoid({1.5, 1.0, 0.8}), draw).dot(R.col(0))), 0.9999);
+  const Eigen::Vector3d oblate = hertwig_normal(ico.mesh, ellipsoid({1.2, 1.2, 0.7}), draw);
+  const Eigen::Vector3d expected = (draw - draw.dot(R.col(2)) * R.col(2)).normalized();
+  EXPECT_GT(std::abs(oblate.dot(expected)), 0.9999);
+  EXPECT_LT(std::abs(oblate.dot(R.col(2))), 1e-4);
+  EXPECT_EQ(hertwig_normal(ico.mesh, sphere, draw), draw);
 }

@@ -4,8 +4,8 @@
   volume      mean reduced volume <v> of the living cells vs time (Fig. 6C)
   snapshots   the limit surfaces at chosen times, cells coloured by generation (or id)
 
-Usage: /usr/bin/python3 postproc/plot_aggregate.py distance RUN.h5 [RUN.h5 ...] [--png FILE]
-       /usr/bin/python3 postproc/plot_aggregate.py volume RUN.h5 [RUN.h5 ...] [--png FILE]
+Usage: /usr/bin/python3 postproc/plot_aggregate.py distance RUN.h5 [RUN.h5 ...] [--per-cycle] [--png FILE]
+       /usr/bin/python3 postproc/plot_aggregate.py volume RUN.h5 [RUN.h5 ...] [--per-cycle] [--png FILE]
        /usr/bin/python3 postproc/plot_aggregate.py snapshots RUN.h5 --times 0 5 10 [--colour id] [--png FILE]
 Times are in tau = eta / gamma_bar, lengths in the founder's radius; each run is labelled by
 its file name and its cycle time t_D (from the configuration stored in the file).
@@ -32,17 +32,20 @@ def label(path, tr):
     return os.path.basename(path) + (f" (t_D = {t_d:g} tau)" if t_d else "")
 
 
-def plot_series(kind, runs, png):
+def plot_series(kind, runs, png, per_cycle=False):
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6, 4))
     for path, tr in runs:
         y = largest_distance(tr) if kind == "distance" else mean_reduced_volume(tr)
-        ax.plot(tr.time, y, label=label(path, tr))
+        t_d = cycle_time(tr)
+        if per_cycle and not t_d:
+            sys.exit(f"plot_aggregate: {path}: no growth.cycle_time in its configuration for --per-cycle")
+        ax.plot(tr.time / t_d if per_cycle else tr.time, y, label=label(path, tr))
         n = cell_counts(tr)
         print(f"{path}: {tr.frames} frames to t = {tr.time[-1]:g}, cells {n[0]} -> {n[-1]}; "
               f"{'largest distance' if kind == 'distance' else 'mean reduced volume'} {y[0]:.4g} -> {y[-1]:.4g}")
-    ax.set_xlabel("time [tau]")
+    ax.set_xlabel("time / t_D" if per_cycle else "time [tau]")
     ax.set_ylabel("largest centre distance [ell]" if kind == "distance" else "mean reduced volume <v>")
     ax.legend()
     fig.tight_layout()
@@ -68,6 +71,7 @@ def main(argv=None):
     parser.add_argument("runs", nargs="+")
     parser.add_argument("--times", type=float, nargs="+", help="snapshot times [tau] (default: first, middle, last)")
     parser.add_argument("--colour", choices=["generation", "id"], default="generation")
+    parser.add_argument("--per-cycle", action="store_true", help="time in cycles, t / t_D (to compare growth rates)")
     parser.add_argument("--png")
     args = parser.parse_args(argv)
     runs = []
@@ -87,7 +91,7 @@ def main(argv=None):
         times = args.times or [tr.time[0], tr.time[tr.frames // 2], tr.time[-1]]
         plot_snapshots(path, tr, times, args.colour, png)
     else:
-        plot_series(args.figure, runs, png)
+        plot_series(args.figure, runs, png, args.per_cycle)
     print(f"wrote {png}")
     return 0
 

@@ -66,6 +66,10 @@ def test_each_command_draws_what_it_computed(tmp_path):
     drawn = plot_aggregate.plot_series("volume", [("a.h5", tr)], tmp_path / "v.png")
     (x, y), = drawn.values()
     assert np.allclose(y, mean_reduced_volume(tr))
+    tr.configuration = "growth: {cycle_time: 4.0}"
+    drawn = plot_aggregate.plot_series("volume", [("a.h5", tr)], tmp_path / "v.png", per_cycle=True)
+    (x, y), = drawn.values()
+    assert np.allclose(x, tr.time / 4.0)
 
     import matplotlib
     matplotlib.use("Agg")

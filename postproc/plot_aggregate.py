@@ -2,11 +2,11 @@
 
   distance    largest centre-to-centre distance vs time (Fig. 6B; it jumps at divisions)
   volume      mean reduced volume <v> of the living cells vs time (Fig. 6C)
-  snapshots   the limit surfaces at chosen times, cells coloured by generation (or id)
+  snapshots   the limit surfaces at chosen times, cells coloured by id (or generation)
 
 Usage: /usr/bin/python3 postproc/plot_aggregate.py distance RUN.h5 [RUN.h5 ...] [--per-cycle] [--png FILE]
        /usr/bin/python3 postproc/plot_aggregate.py volume RUN.h5 [RUN.h5 ...] [--per-cycle] [--png FILE]
-       /usr/bin/python3 postproc/plot_aggregate.py snapshots RUN.h5 --times 0 5 10 [--colour id] [--png FILE]
+       /usr/bin/python3 postproc/plot_aggregate.py snapshots RUN.h5 --times 0 5 10 [--colour generation] [--png FILE]
 Times are in tau = eta / gamma_bar, lengths in the founder's radius; each run is labelled by
 its file name and its cycle time t_D (from the configuration stored in the file).
 """
@@ -70,7 +70,8 @@ def main(argv=None):
     parser.add_argument("figure", choices=["distance", "volume", "snapshots"])
     parser.add_argument("runs", nargs="+")
     parser.add_argument("--times", type=float, nargs="+", help="snapshot times [tau] (default: first, middle, last)")
-    parser.add_argument("--colour", choices=["generation", "id"], default="generation")
+    # By id: in a synchronous aggregate every living cell has the same generation.
+    parser.add_argument("--colour", choices=["generation", "id"], default="id")
     parser.add_argument("--per-cycle", action="store_true", help="time in cycles, t / t_D (to compare growth rates)")
     parser.add_argument("--png")
     args = parser.parse_args(argv)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "io/trajectory_file.hpp"
@@ -124,4 +125,34 @@ TEST(DivisionRun, RestartAfterADivisionEqualsTheUninterruptedRun) {
       worst = std::max(worst, std::abs(a.cells[k].positions[i] - b.cells[k].positions[i]));
     EXPECT_LT(worst, 1e-4) << "cell " << a.cells[k].id;
   }
+}
+
+// A tension pattern is a material field: the daughters take it from where they were in the
+// mother. gamma = 1 + 0.5 cos(theta) on a sphere cut at z = 0: the upper daughter's dome
+// has mean tension 1.25, the lower one's 0.75 (the cut faces take the material of the
+// mother's nearest limit point, on the same side), mirror images of each other; a daughter
+// reading the pattern on her own new mesh would have a mean of ~1.
+TEST(DivisionRun, DaughtersInheritTheMothersTensionPattern) {
+  const std::string path = ::testing::TempDir() + "patterned_divide.yaml";
+  {
+    std::ofstream out(path);
+    out << "time: {end: 0.1, output_interval: 0.1}\n"
+        << "integrator: {method: ida, relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}\n"
+        << "adhesion: {depth: 3.3333333333333335, width: 0.1, r_min: 0.3, skin: 0.1}\n"
+        << "growth: {cycle_time: 0.1, division_plane: [0, 0, 1]}\n"
+        << "cells:\n  - {radius: 1.0, level: 2, tension: 1.0, viscosity: 1.0, friction: 1.0,\n"
+        << "     tension_pattern: [{A: 0, a: 0, value: 3.5449077018}, {A: 1, a: 0, value: 1.0233267079}]}\n";
+  }
+  Scenario s = read_scenario(path);
+  s.output = ::testing::TempDir() + "patterned_divide.h5";
+  Simulation sim(s);
+  const auto outcome = sim.run();
+  ASSERT_EQ(outcome.status, Simulation::Outcome::reached_end) << outcome.message;
+  const TrajectoryFrame born = read_trajectory_frame(s.output, -1);
+  ASSERT_EQ(born.cells.size(), 2u);
+  const double upper = born.cells[0].energy / born.cells[0].area, lower = born.cells[1].energy / born.cells[1].area;
+  std::printf("mean tension: upper daughter %.4f, lower %.4f\n", upper, lower);
+  EXPECT_GT(upper, 1.15);
+  EXPECT_LT(lower, 0.85);
+  EXPECT_NEAR(upper + lower, 2.0, 0.02);  // gamma - 1 is odd in z
 }

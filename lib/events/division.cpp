@@ -4,7 +4,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "geometry/limit_tessellation.hpp"
 #include "geometry/sphere_fit.hpp"
 
 namespace activesurf {
@@ -69,12 +68,11 @@ double ray_hit(const Tessellation& s, const Eigen::Vector3d& o, const Eigen::Vec
 
 }  // namespace
 
-DivisionShapes divide_shape(const TriangleMesh& mother_mesh, const Positions& X, const Eigen::Vector3d& normal,
-                            double separation, const ControlMesh& daughter) {
+DivisionShapes divide_shape(const Tessellation& surface, const Eigen::Vector3d& normal, double separation,
+                            const ControlMesh& daughter) {
   if (!(normal.norm() > 0)) throw std::invalid_argument("divide_shape: the plane normal is zero");
   if (!(separation >= 0)) throw std::invalid_argument("divide_shape: the separation must be >= 0");
   const Eigen::Vector3d n = normal.normalized();
-  const Tessellation surface = LimitTessellator(mother_mesh).tessellate(X);
   DivisionShapes out;
   out.centroid = volume_centroid(surface);
   out.cross_section = section_area(surface, out.centroid, n);
@@ -142,8 +140,7 @@ DivisionShapes divide_shape(const TriangleMesh& mother_mesh, const Positions& X,
   return out;
 }
 
-Eigen::Vector3d hertwig_normal(const TriangleMesh& mesh, const Positions& X, const Eigen::Vector3d& draw) {
-  const Tessellation s = LimitTessellator(mesh).tessellate(X);
+Eigen::Vector3d hertwig_normal(const Tessellation& s, const Eigen::Vector3d& draw) {
   const Eigen::Vector3d c = volume_centroid(s);
   // Tetrahedra (c, a, b, d): integral of x x^T = V / 20 (a a^T + b b^T + d d^T + s s^T), s = a + b + d.
   Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();

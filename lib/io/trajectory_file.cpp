@@ -161,7 +161,8 @@ void TrajectoryWriter::create_cell(const CellTopology& cell) {
   write_triangles(file_, path_, g + "/triangles", cell.triangles);
   write_triangles(file_, path_, g + "/surface_triangles", cell.surface_triangles);
   const auto n = static_cast<hsize_t>(cell.num_vertices), m = static_cast<hsize_t>(cell.num_surface_points);
-  CellDatasets d{{cell, frames_, 0},
+  written_.push_back({cell, frames_, 0});
+  CellDatasets d{written_.size() - 1,
                  extendible(file_, path_, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/scalars", {6}, H5T_NATIVE_DOUBLE),
@@ -203,12 +204,6 @@ void TrajectoryWriter::add_cells(const std::vector<CellTopology>& cells) {
   }
 }
 
-std::vector<TrajectoryWriter::WrittenCell> TrajectoryWriter::cells() const {
-  std::vector<WrittenCell> out;
-  for (const auto& [id, d] : cells_) out.push_back(d.written);
-  return out;
-}
-
 void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<double>& statistics) {
   std::vector<CellDatasets*> sets;
   for (std::size_t c = 0; c < frame.cells.size(); ++c) {
@@ -217,9 +212,10 @@ void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<do
     const auto found = cells_.find(id);
     if (found == cells_.end()) fail(path_, "frame has cell " + std::to_string(id) + ", which is not in the file");
     CellDatasets& d = found->second;
-    if (d.written.first_frame + d.written.rows != frames_)
+    const WrittenCell& written = written_[d.written];
+    if (written.first_frame + written.rows != frames_)
       fail(path_, "cell " + std::to_string(id) + " missed a frame: a cell that has ended cannot come back");
-    const auto& topology = d.written.topology;
+    const auto& topology = written.topology;
     const std::size_t n = 3 * std::size_t(topology.num_vertices), m = 3 * std::size_t(topology.num_surface_points);
     if (cf.positions.size() != n || cf.velocities.size() != n || cf.surface_positions.size() != m ||
         cf.surface_velocities.size() != m)
@@ -235,7 +231,7 @@ void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<do
   for (std::size_t c = 0; c < frame.cells.size(); ++c) {
     const CellFrame& cf = frame.cells[c];
     const CellDatasets& d = *sets[c];
-    const int row = d.written.rows;
+    const int row = written_[d.written].rows;
     append_row(path_, d.positions, row, frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
     append_row(path_, d.velocities, row, frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
     const double scalars[6] = {cf.pressure, cf.volume, cf.area, cf.energy, cf.adhesion_energy, cf.contact_area};
@@ -245,7 +241,7 @@ void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<do
   }
   append_row(path_, statistics_, frames_, frames_, stats.data(), H5T_NATIVE_DOUBLE);
   append_row(path_, time_, frames_, frames_, &frame.time, H5T_NATIVE_DOUBLE);
-  for (CellDatasets* d : sets) ++d->written.rows;
+  for (CellDatasets* d : sets) ++written_[d->written].rows;
   failed_ = false;
   ++frames_;
 }

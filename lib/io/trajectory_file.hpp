@@ -86,8 +86,9 @@ class TrajectoryWriter {
   void append(const TrajectoryFrame& frame, const std::vector<double>& statistics);
   int frames() const { return frames_; }
   const std::string& path() const { return path_; }
-  // Every cell of the file by id, living or ended.
-  std::vector<WrittenCell> cells() const;
+  // Every cell of the file, living or ended, in the order they were added.
+  const std::vector<WrittenCell>& cells() const { return written_; }
+  bool has_cell(std::int64_t id) const { return cells_.count(id) > 0; }
 
  private:
   void open_for_swmr(bool create, const std::vector<std::pair<std::string, std::string>>& metadata);
@@ -96,13 +97,14 @@ class TrajectoryWriter {
   hid_t file_ = -1;
   std::string path_;
   struct CellDatasets {
-    WrittenCell written;
+    std::size_t written;  // its entry in written_
     hid_t positions, velocities, scalars, surface_positions, surface_velocities;
   };
   int frames_ = 0;
   bool failed_ = false;  // a frame was started and not completed
   hid_t time_ = -1, statistics_ = -1;
   std::map<std::int64_t, CellDatasets> cells_;
+  std::vector<WrittenCell> written_;
 };
 
 // Reads frame `frame` (negative counts from the end: -1 is the last): the cells living in it,

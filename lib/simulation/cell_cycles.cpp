@@ -9,7 +9,7 @@ namespace activesurf {
 
 CellCycles::CellCycles(const GrowthSpec& growth) : growth_(growth) {}
 
-bool CellCycles::dividing() const { return growth_.cycle_time > 0 && growth_.divide; }
+bool CellCycles::dividing() const { return growth_.divides(); }
 
 double CellCycles::cycle_time(std::int64_t id) const { return growth_.cycle_time_of(static_cast<std::uint64_t>(id)); }
 

@@ -90,19 +90,19 @@ std::optional<Simulation::Outcome> Simulation::divide(double t, const Trajectory
     const CellLineage& parent = lineage_.at(mother);
     const CellSpec& spec = scenario_.cells.at(parent.founder);
     const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
+    const Tessellation surface = tessellator(c).tessellate(X);
     Eigen::Vector3d normal;
     if (growth.plane) {
       normal = *growth.plane;
     } else {
       const auto u = counter_unit_vector(growth.seed, static_cast<std::uint64_t>(mother), RandomStream::division_plane);
       normal = Eigen::Vector3d(u[0], u[1], u[2]);
-      if (growth.longest_axis) normal = hertwig_normal(*m.mesh, X, normal);
+      if (growth.longest_axis) normal = hertwig_normal(surface, normal);
     }
     const ControlMesh ico = make_icosphere(spec.level);
-    const DivisionShapes shapes = divide_shape(*m.mesh, X, normal, growth.separation, ico);
+    const DivisionShapes shapes = divide_shape(surface, normal, growth.separation, ico);
     DivisionEvent::Division record{mother, {}, normal, measure_surface(*m.table, X).volume, shapes.cross_section, {}};
     const bool patterned = !spec.parameters.tension_pattern.empty();
-    const Tessellation surface = patterned ? tessellator(c).tessellate(X) : Tessellation{};
     const Tessellation material = patterned ? tessellator(c).tessellate(built_.material.at(mother)) : Tessellation{};
     for (int k = 0; k < 2; ++k) {
       const SphereCell& proto = cell_template(parent.founder);

@@ -212,7 +212,7 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
       if (!s.cells[k].parameters.pressure.constrained)
         cfg.fail("cells[" + std::to_string(k) + "].pressure",
                  "growth needs a volume-constrained cell (pressure: constrained), not an imposed pressure");
-  if (s.growth.cycle_time > 0 && s.growth.divide) {
+  if (s.growth.divides()) {
     const long cells = cells_at(s.growth, static_cast<int>(s.cells.size()), s.t_end, s.growth.max_cells);
     if (cells > s.growth.max_cells)
       cfg.fail("growth.max_cells", "the divisions up to time.end would make more than " +

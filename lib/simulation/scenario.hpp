@@ -40,6 +40,7 @@ struct GrowthSpec {
   double separation = 0;
   long max_cells = 1024;
   double cycle_time_of(std::uint64_t cell) const;
+  bool divides() const { return cycle_time > 0 && divide; }
 };
 
 // A validated run description (docs/yaml-reference.md lists every key, unit and default).

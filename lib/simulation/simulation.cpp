@@ -270,10 +270,8 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
     last_surfaces_ = limit_surfaces(integrator_->state());
     // Cells born since the last frame (divisions) get their groups first.
     std::vector<TrajectoryWriter::CellTopology> born;
-    const auto written = writer.cells();
     for (int c = 0; c < sys.num_cells(); ++c)
-      if (std::none_of(written.begin(), written.end(), [&](const auto& w) { return w.topology.id == sys.cell_id(c); }))
-        born.push_back(topology(c, last_surfaces_[c]));
+      if (!writer.has_cell(sys.cell_id(c))) born.push_back(topology(c, last_surfaces_[c]));
     if (!born.empty()) writer.add_cells(born);
     writer.append(frame_at(t, integrator_->state(), integrator_->state_derivative(), last_surfaces_), stats_row());
     times.push_back(t);

@@ -29,7 +29,7 @@ Divided divide_sphere(int level, const Eigen::Vector3d& normal, double d) {
   const Eigen::Vector3d centre(0.2, -0.1, 0.3);
   const Eigen::Matrix3Xd X = fit_sphere(ico.mesh, ico.positions, 1.0, centre);
   const BasisTable table(ico.mesh, triangle_rule(6));
-  const DivisionShapes s = divide_shape(ico.mesh, X, normal, d, ico);
+  const DivisionShapes s = divide_shape(LimitTessellator(ico.mesh).tessellate(X), normal, d, ico);
   Divided out{};
   out.mother_volume = measure_surface(table, X).volume;
   out.cross_section = s.cross_section;
@@ -95,10 +95,11 @@ TEST(Division, HertwigNormalOfElongatedOblateAndRoundCells) {
     return ((R * axes.asDiagonal()) * sphere).colwise() + Eigen::Vector3d(0.3, -0.2, 0.1);
   };
   const Eigen::Vector3d draw = Eigen::Vector3d(0.2, -0.5, 0.7).normalized();
-  EXPECT_GT(std::abs(hertwig_normal(ico.mesh, ellipsoid({1.5, 1.0, 0.8}), draw).dot(R.col(0))), 0.9999);
-  const Eigen::Vector3d oblate = hertwig_normal(ico.mesh, ellipsoid({1.2, 1.2, 0.7}), draw);
+  const LimitTessellator tessellator(ico.mesh);
+  EXPECT_GT(std::abs(hertwig_normal(tessellator.tessellate(ellipsoid({1.5, 1.0, 0.8})), draw).dot(R.col(0))), 0.9999);
+  const Eigen::Vector3d oblate = hertwig_normal(tessellator.tessellate(ellipsoid({1.2, 1.2, 0.7})), draw);
   const Eigen::Vector3d expected = (draw - draw.dot(R.col(2)) * R.col(2)).normalized();
   EXPECT_GT(std::abs(oblate.dot(expected)), 0.9999);
   EXPECT_LT(std::abs(oblate.dot(R.col(2))), 1e-4);
-  EXPECT_EQ(hertwig_normal(ico.mesh, sphere, draw), draw);
+  EXPECT_EQ(hertwig_normal(tessellator.tessellate(sphere), draw), draw);
 }

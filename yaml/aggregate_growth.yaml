@@ -11,14 +11,15 @@
 #   points lie ~l apart); the paper's l~ = 0.04 needs level 3, several times slower.
 #   kappa~ = 1e-2, xi~ = 1e-3.
 #   tau / t_D = 0.5 here (cycle_time 2); an order of magnitude slower growth, tau / t_D = 0.05:
-#     --set growth.cycle_time=20 --set time.end=90 --set time.output_interval=2.5
+#     --set growth.cycle_time=20 --set time.end=80 --set time.output_interval=2.5
 #
 # Why not the paper's uniformly random planes (division_plane: random): in the second round
 # a cell cut within ~50 degrees of her contact face leaves a thin wedge daughter, which
 # collapses through itself within 0.5 tau (the model has no self-repulsion); the
 # intersection guard then stops the run at t = 4.5 (seeds 1, 2, 3; docs/performance.md).
 time:
-  end: 9.0                  # 4.5 cycles: the 16 cells of the fourth round relax for half a cycle
+  end: 8.0                  # 4 cycles: the run ends as the fourth round is born (16 cells);
+                            # later, a plate-like daughter folds (docs/performance.md)
   output_interval: 0.5
   equilibrium_speed: 0      # growing cells are never at rest
 integrator:

@@ -90,3 +90,16 @@ add_test(NAME driver_run_end_to_end
           $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc)
 activesurf_test(test_events unit/events/test_reparametrisation.cpp unit/events/test_division.cpp)
 target_link_libraries(test_events PRIVATE activesurf_events)
+
+# Distributed cells (MPI): the same tests on 1, 2 and 3 ranks (oversubscribed on 2 cores;
+# CI runs as root, which Open MPI refuses unless told).
+add_executable(test_distributed_system parallel/test_distributed_system.cpp)
+target_link_libraries(test_distributed_system PRIVATE activesurf_parallel activesurf_geometry GTest::gtest activesurf_warnings)
+target_include_directories(test_distributed_system PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(ranks 1 2 3)
+  add_test(NAME distributed_system_np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:test_distributed_system>)
+  set_tests_properties(distributed_system_np${ranks} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    PROCESSORS ${ranks})
+endforeach()

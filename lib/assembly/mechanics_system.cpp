@@ -85,6 +85,7 @@ void MechanicsSystem::rebuild_layout() {
     layout_.offsets.push_back(first + c->model.num_dofs());
   }
   ++layout_.epoch;
+  evaluated_ = -1;  // other cells: no ghosts until set_evaluated_cells says so again
   // Drop cached patterns and tables no cell uses any more (their meshes may be freed, and a
   // new mesh could take the same address).
   std::erase_if(pattern_cache_, [&](const auto& kv) {
@@ -169,6 +170,8 @@ bool MechanicsSystem::update_contacts(const double* y, bool force) {
   for (int c = 0; c < num_cells(); ++c)
     surfaces.push_back({cells_[c]->interaction_table.get(), ConstMap(y + first_dof(c), 3, cell(c).num_vertices())});
   auto pairs = find_contact_pairs(surfaces, adhesion_->term.potential().cutoff() + adhesion_->skin);
+  const int evaluated = evaluated_cells();
+  std::erase_if(pairs, [&](const ElementPair& p) { return p.cell_i >= evaluated && p.cell_j >= evaluated; });
   y_at_contacts_.assign(y, y + size());
   ++contact_builds_;
   if (pairs == pairs_) return false;
@@ -225,7 +228,7 @@ void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, Blo
           for (int l = 0; l < 3; ++l) o[3 * kk + l] += alpha * w.H(kk * KI + i, l * KJ + j);
       }
   }
-  for (int c = 0; c < num_cells(); ++c) {
+  for (int c = 0; c < evaluated_cells(); ++c) {
     const CellPattern& pat = *cells_[c]->pattern;
     const BasisTable& table = *cells_[c]->interaction_table;
     for (std::size_t i = 0; i < w.involved[c].size(); ++i) {
@@ -272,7 +275,7 @@ void MechanicsSystem::assemble(double t, const double* y, const double* ydot,
   }
   if (phi && static_cast<int>(phi->size()) != num_cells())
     throw std::invalid_argument("step evaluation: one incremental dissipation per cell is required");
-  for (int c = 0; c < num_cells(); ++c) {
+  for (int c = 0; c < evaluated_cells(); ++c) {
     const CellModel& m = cell(c);
     const int off = first_dof(c);
     CellRequest r;
@@ -337,6 +340,14 @@ std::vector<double> MechanicsSystem::contact_areas(const double* y) const {
   const double per_area = 2 * std::numbers::pi * phi.zeta(phi.equilibrium_separation());  // < 0
   for (double& a : area) a = 2 * a / per_area;
   return area;
+}
+
+void MechanicsSystem::set_evaluated_cells(int evaluated) {
+  if (evaluated < 0 || evaluated > num_cells())
+    throw std::invalid_argument("set_evaluated_cells: " + std::to_string(evaluated) + " is not in [0, " +
+                                std::to_string(num_cells()) + "]");
+  evaluated_ = evaluated;
+  y_at_contacts_.clear();  // the next update_contacts searches again
 }
 
 void MechanicsSystem::set_tension(int c, std::vector<double> gamma_at_points) {

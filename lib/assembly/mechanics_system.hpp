@@ -82,6 +82,14 @@ class MechanicsSystem {
   void step_residual(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* G) const;
   void step_matrix(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* values) const;
 
+  // Ghost cells (the distributed system, DESIGN.md §4): the cells from layout position
+  // `evaluated` on are copies of other ranks' cells, present only as adhesion partners. Their
+  // own terms are not evaluated, contact pairs between two ghosts are not kept, and their
+  // residual rows and matrix rows are incomplete (not to be used). Default: every cell.
+  // Takes effect at the next update_contacts.
+  void set_evaluated_cells(int evaluated);
+  int evaluated_cells() const { return evaluated_ < 0 ? num_cells() : evaluated_; }
+
   // Replaces a cell's tension field (one value per quadrature point), e.g. after a
   // reparametrisation moved the mesh relative to the material.
   void set_tension(int c, std::vector<double> gamma_at_points);
@@ -139,6 +147,7 @@ class MechanicsSystem {
   std::vector<double> y_at_contacts_;  // state at the last contact-list build
   int pattern_version_ = 0;
   long contact_builds_ = 0;
+  int evaluated_ = -1;  // -1: every cell
   struct Workspace;
   std::unique_ptr<Workspace> work_;  // buffers reused between evaluations
 };

@@ -16,6 +16,12 @@ struct TestSystem {
   std::vector<double> y, yp;  // positions (+ pressures), and a smooth non-zero velocity field
 };
 
+// The adhesion of the test systems: a Morse potential (D, l, r_min) = (0.5, 0.1, 0.3), a
+// 6-point interaction rule and skin 0.05.
+inline AdhesionModel test_adhesion_model() {
+  return AdhesionModel{AdhesionTerm(AdhesionPotential(0.5, 0.1, 0.3)), triangle_rule(6), 0.05};
+}
+
 // Unit cells of the given level centred at `centres`, bending, friction and volume
 // constraint on; with `adhesion`, a Morse potential (D, l, r_min) = (0.5, 0.1, 0.3) and a 6-point
 // interaction rule. Control points are perturbed (seeded) so that no symmetry helps a test.
@@ -27,7 +33,7 @@ inline TestSystem make_test_system(const std::vector<Eigen::Vector3d>& centres, 
   p.friction = 0.2;
   p.tension_pattern = {{0, 0, 3.5}, {2, 1, 0.3}};
   std::optional<AdhesionModel> a;
-  if (adhesion) a = AdhesionModel{AdhesionTerm(AdhesionPotential(0.5, 0.1, 0.3)), triangle_rule(6), 0.05};
+  if (adhesion) a = test_adhesion_model();
   TestSystem t;
   t.system = std::make_unique<MechanicsSystem>(a);
   std::mt19937 gen(seed);

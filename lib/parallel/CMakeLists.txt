@@ -1,0 +1,12 @@
+# Cells distributed over MPI ranks (DESIGN.md §4): partition, ghost cells, the distributed
+# residual and matrix products. Above assembly, below the integrators that use it.
+add_library(activesurf_parallel
+  cell_partition.cpp
+  distributed_system.cpp)
+target_link_libraries(activesurf_parallel
+  PUBLIC activesurf_assembly MPI::MPI_C
+  PRIVATE ${METIS_LIBRARY} activesurf_warnings)
+target_include_directories(activesurf_parallel PRIVATE ${METIS_INCLUDE_DIR})
+# The C API from C++: without these, Open MPI's mpi.h pulls in its deprecated C++ bindings,
+# which live in a library we do not link.
+target_compile_definitions(activesurf_parallel PUBLIC OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)

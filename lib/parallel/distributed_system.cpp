@@ -1,0 +1,205 @@
+#include "parallel/distributed_system.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace activesurf {
+namespace {
+
+void check_mpi(int code, const char* call) {
+  if (code == MPI_SUCCESS) return;
+  char text[MPI_MAX_ERROR_STRING];
+  int length = 0;
+  MPI_Error_string(code, text, &length);
+  throw std::runtime_error(std::string(call) + " failed: " + std::string(text, length));
+}
+
+}  // namespace
+
+DistributedSystem::DistributedSystem(MPI_Comm comm, std::vector<CellModel> cells, std::vector<int> owners,
+                                     std::optional<AdhesionModel> adhesion)
+    : comm_(comm), cells_(std::move(cells)), owners_(std::move(owners)), adhesion_(std::move(adhesion)) {
+  check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
+  check_mpi(MPI_Comm_size(comm_, &ranks_), "MPI_Comm_size");
+  if (owners_.size() != cells_.size())
+    throw std::invalid_argument("DistributedSystem: " + std::to_string(owners_.size()) + " owners for " +
+                                std::to_string(cells_.size()) + " cells");
+  for (int c = 0; c < num_cells(); ++c) {
+    if (owners_[c] < 0 || owners_[c] >= ranks_)
+      throw std::invalid_argument("DistributedSystem: cell " + std::to_string(c) + " is owned by rank " +
+                                  std::to_string(owners_[c]) + " of " + std::to_string(ranks_));
+    global_size_ += cells_[c].num_dofs();
+    if (owners_[c] == rank_) {
+      owned_.push_back(c);
+      owned_size_ += cells_[c].num_dofs();
+    }
+  }
+  rebuild_local();
+}
+
+DistributedSystem::~DistributedSystem() = default;
+
+void DistributedSystem::rebuild_local() {
+  local_ = std::make_unique<MechanicsSystem>(adhesion_);
+  for (int c : owned_) local_->add_cell(cells_[c]);
+  for (int c : ghosts_) local_->add_cell(cells_[c]);
+  local_->set_evaluated_cells(static_cast<int>(owned_.size()));
+  contacts_built_ = false;
+}
+
+std::vector<double> DistributedSystem::differential_mask() const {
+  std::vector<double> mask = local_->differential_mask();
+  mask.resize(owned_size_);
+  return mask;
+}
+
+void DistributedSystem::choose_ghosts(const double* y) {
+  // Every cell's box as (-min, max) per axis, -inf where another rank owns it: one MAX
+  // reduction gives every rank every box.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> boxes(6 * static_cast<std::size_t>(num_cells()), -inf);
+  for (std::size_t k = 0; k < owned_.size(); ++k) {
+    const int c = owned_[k];
+    const double* X = y + owned_offset(static_cast<int>(k));
+    double* b = &boxes[6 * c];
+    for (int a = 0; a < cells_[c].num_vertices(); ++a)
+      for (int d = 0; d < 3; ++d) {
+        b[d] = std::max(b[d], -X[3 * a + d]);
+        b[3 + d] = std::max(b[3 + d], X[3 * a + d]);
+      }
+  }
+  check_mpi(MPI_Allreduce(MPI_IN_PLACE, boxes.data(), static_cast<int>(boxes.size()), MPI_DOUBLE, MPI_MAX, comm_),
+            "MPI_Allreduce (cell boxes)");
+  const double radius = adhesion_->term.potential().cutoff() + adhesion_->skin;
+  auto near = [&](int i, int j) {
+    for (int d = 0; d < 3; ++d)
+      if (-boxes[6 * i + d] - radius > boxes[6 * j + 3 + d] || -boxes[6 * j + d] - radius > boxes[6 * i + 3 + d])
+        return false;
+    return true;
+  };
+  // Ghosts: other ranks' cells near one of ours. Sends: ours near one of rank p's cells. The
+  // relation is symmetric and every rank sees every box, so both sides agree without asking.
+  ghosts_.clear();
+  std::vector<std::vector<int>> sends(ranks_), receives(ranks_);
+  for (int j = 0; j < num_cells(); ++j) {
+    if (owners_[j] == rank_) continue;
+    bool needed = false;
+    for (int i : owned_) {
+      if (!near(i, j)) continue;
+      needed = true;
+      std::vector<int>& s = sends[owners_[j]];
+      if (std::find(s.begin(), s.end(), i) == s.end()) s.push_back(i);
+    }
+    if (needed) {
+      ghosts_.push_back(j);
+      receives[owners_[j]].push_back(j);
+    }
+  }
+  plan_ = {};
+  for (int p = 0; p < ranks_; ++p) {
+    if (sends[p].empty() && receives[p].empty()) continue;
+    std::sort(sends[p].begin(), sends[p].end());
+    plan_.push_back({p, sends[p], receives[p]});
+  }
+}
+
+void DistributedSystem::exchange(const double* owned, std::vector<double>& local) {
+  local.resize(local_->size());
+  std::copy(owned, owned + owned_size_, local.begin());
+  const int n_owned = static_cast<int>(owned_.size());
+  auto local_index = [&](int cell) {  // position of a cell in the local system
+    if (owners_[cell] == rank_) return static_cast<int>(std::lower_bound(owned_.begin(), owned_.end(), cell) - owned_.begin());
+    return n_owned + static_cast<int>(std::lower_bound(ghosts_.begin(), ghosts_.end(), cell) - ghosts_.begin());
+  };
+  std::vector<MPI_Request> requests;
+  std::vector<std::vector<double>> in(plan_.size()), out(plan_.size());
+  for (std::size_t k = 0; k < plan_.size(); ++k) {
+    int size = 0;
+    for (int c : plan_[k].receive) size += cells_[c].num_dofs();
+    in[k].resize(size);
+    requests.emplace_back();
+    check_mpi(MPI_Irecv(in[k].data(), size, MPI_DOUBLE, plan_[k].rank, 0, comm_, &requests.back()), "MPI_Irecv");
+  }
+  for (std::size_t k = 0; k < plan_.size(); ++k) {
+    for (int c : plan_[k].send) {
+      const double* from = owned + local_->first_dof(local_index(c));
+      out[k].insert(out[k].end(), from, from + cells_[c].num_dofs());
+    }
+    requests.emplace_back();
+    check_mpi(MPI_Isend(out[k].data(), static_cast<int>(out[k].size()), MPI_DOUBLE, plan_[k].rank, 0, comm_,
+                        &requests.back()),
+              "MPI_Isend");
+  }
+  check_mpi(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+  for (std::size_t k = 0; k < plan_.size(); ++k) {
+    std::size_t at = 0;
+    for (int c : plan_[k].receive) {
+      const int n = cells_[c].num_dofs();
+      std::copy(in[k].begin() + at, in[k].begin() + at + n, local.begin() + local_->first_dof(local_index(c)));
+      at += n;
+    }
+  }
+}
+
+const std::vector<double>& DistributedSystem::with_ghosts(const double* owned, std::vector<double>& local) {
+  exchange(owned, local);
+  return local;
+}
+
+double DistributedSystem::contact_margin(const double* y) {
+  double margin = 1.0;
+  if (adhesion_ && contacts_built_) {
+    exchange(y, y_local_);
+    margin = local_->contact_margin(y_local_.data());
+  }
+  check_mpi(MPI_Allreduce(MPI_IN_PLACE, &margin, 1, MPI_DOUBLE, MPI_MIN, comm_), "MPI_Allreduce (contact margin)");
+  return margin;
+}
+
+bool DistributedSystem::update_contacts(const double* y, bool force) {
+  if (!adhesion_) return false;
+  // Every rank decides the same way: contacts_built_ changes on all ranks together, and the
+  // margin is the global one.
+  if (!force && contacts_built_ && contact_margin(y) > 0.05 * adhesion_->skin) return false;
+  const std::vector<int> before = ghosts_;
+  choose_ghosts(y);
+  const bool rebuilt = ghosts_ != before;
+  if (rebuilt) rebuild_local();
+  exchange(y, y_local_);
+  const bool changed = local_->update_contacts(y_local_.data(), true);
+  contacts_built_ = true;
+  return rebuilt || changed;
+}
+
+void DistributedSystem::residual(double t, const double* y, const double* ydot, double* F) {
+  exchange(y, y_local_);
+  ydot_local_.assign(local_->size(), 0.0);  // ghosts' rates are not needed: their terms are not evaluated
+  std::copy(ydot, ydot + owned_size_, ydot_local_.begin());
+  F_local_.assign(local_->size(), 0.0);
+  local_->residual(t, y_local_.data(), ydot_local_.data(), F_local_.data());
+  std::copy(F_local_.begin(), F_local_.begin() + owned_size_, F);
+}
+
+void DistributedSystem::assemble_matrix(double t, const double* y, const double* ydot, double alpha, double beta) {
+  exchange(y, y_local_);
+  ydot_local_.assign(local_->size(), 0.0);
+  std::copy(ydot, ydot + owned_size_, ydot_local_.begin());
+  values_.assign(local_->pattern().nnz(), 0.0);
+  local_->matrix(t, y_local_.data(), ydot_local_.data(), alpha, beta, values_.data());
+}
+
+void DistributedSystem::multiply(const double* v, double* w) {
+  exchange(v, v_local_);
+  const SparsePattern& p = local_->pattern();
+  if (values_.size() != static_cast<std::size_t>(p.nnz()))
+    throw std::logic_error("DistributedSystem::multiply: no matrix assembled for the current pattern");
+  for (int i = 0; i < owned_size_; ++i) {
+    double sum = 0;
+    for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) sum += values_[e] * v_local_[p.cols[e]];
+    w[i] = sum;
+  }
+}
+
+}  // namespace activesurf

@@ -1,0 +1,101 @@
+#pragma once
+#include <mpi.h>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "assembly/mechanics_system.hpp"
+
+namespace activesurf {
+
+// The mechanics of cells distributed over the ranks of a communicator (DESIGN.md §4): every
+// rank owns whole cells, and holds, as ghosts, copies of the other ranks' cells that may
+// adhere to hers. Its unknowns — the "owned vector", the local part of a parallel N_Vector —
+// are its cells' dofs (positions, then pressure) in increasing cell index. Every rank knows
+// every cell's model and owner (replicated: models are small and share meshes and tables);
+// states are distributed.
+//
+// Locally it is a MechanicsSystem of the owned cells followed by the ghosts, with the ghosts
+// not evaluated (MechanicsSystem::set_evaluated_cells): the owned rows of its residual and
+// Jacobian are exactly those of the serial system, ghosts' positions being exchanged before
+// every evaluation. A pair of cells on two ranks is evaluated on both, each keeping her own
+// rows: no reverse communication, at twice the pair work for contacts across ranks.
+//
+// Ghosts are the cells whose control-point bounding boxes come within the contact search
+// radius (cut-off + skin) of an owned cell's box; they are chosen again whenever the contact
+// list is rebuilt, which happens on every rank at once (the skin test is global).
+//
+// Every member function that takes a state is collective: all ranks call it.
+class DistributedSystem {
+ public:
+  // `cells` and `owners` in cell index order (the serial layout's order).
+  DistributedSystem(MPI_Comm comm, std::vector<CellModel> cells, std::vector<int> owners,
+                    std::optional<AdhesionModel> adhesion);
+  ~DistributedSystem();
+  DistributedSystem(const DistributedSystem&) = delete;
+  DistributedSystem& operator=(const DistributedSystem&) = delete;
+
+  MPI_Comm comm() const { return comm_; }
+  int rank() const { return rank_; }
+  int ranks() const { return ranks_; }
+  int num_cells() const { return static_cast<int>(cells_.size()); }
+  int owner(int cell) const { return owners_[cell]; }
+  // The cells this rank owns (increasing indices), their first dof in the owned vector, and
+  // its length.
+  const std::vector<int>& owned_cells() const { return owned_; }
+  int owned_offset(int k) const { return local_->first_dof(k); }
+  int owned_size() const { return owned_size_; }
+  long global_size() const { return global_size_; }
+  // Cell indices of the current ghosts (increasing).
+  const std::vector<int>& ghost_cells() const { return ghosts_; }
+  // The local system (owned cells, then ghosts): its owned rows are the serial rows.
+  const MechanicsSystem& local() const { return *local_; }
+  // Which unknowns of the owned vector are differential (1) or algebraic (0).
+  std::vector<double> differential_mask() const;
+
+  // Rebuilds the ghosts and the contact list when any rank's list has expired (or always
+  // with force); true when this rank's local pattern changed (its matrix and preconditioner
+  // must be rebuilt).
+  bool update_contacts(const double* y, bool force = false);
+  // The smallest contact margin over all ranks (the event function of the skin).
+  double contact_margin(const double* y);
+
+  // The owned rows of F(t, y, ydot).
+  void residual(double t, const double* y, const double* ydot, double* F);
+  // Assembles the owned rows of alpha dF/dy + beta dF/dydot (the local pattern's values),
+  // kept for multiply().
+  void assemble_matrix(double t, const double* y, const double* ydot, double alpha, double beta);
+  // w = A v, A the last assembled matrix, v and w owned vectors.
+  void multiply(const double* v, double* w);
+  const std::vector<double>& matrix_values() const { return values_; }
+
+  // The local vector (owned entries, then the ghosts' from their owners) of an owned one.
+  const std::vector<double>& with_ghosts(const double* owned, std::vector<double>& local);
+
+ private:
+  void rebuild_local();
+  void choose_ghosts(const double* y);
+  void exchange(const double* owned, std::vector<double>& local);
+
+  MPI_Comm comm_;
+  int rank_ = 0, ranks_ = 1;
+  std::vector<CellModel> cells_;
+  std::vector<int> owners_;
+  std::optional<AdhesionModel> adhesion_;
+  std::vector<int> owned_, ghosts_;
+  int owned_size_ = 0;
+  long global_size_ = 0;
+  std::unique_ptr<MechanicsSystem> local_;
+  // Exchange plan: per neighbouring rank, the owned cells it needs from us and the ghosts it
+  // sends us (cell indices, increasing, so both sides pack and unpack in the same order).
+  struct Neighbour {
+    int rank;
+    std::vector<int> send, receive;
+  };
+  std::vector<Neighbour> plan_;
+  bool contacts_built_ = false;
+  std::vector<double> y_local_, ydot_local_, v_local_, F_local_, values_;
+};
+
+}  // namespace activesurf

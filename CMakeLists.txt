@@ -31,7 +31,7 @@ endif()
 
 # Every dependency comes from Debian packages (see scripts/setup.sh).
 find_package(SUNDIALS 6.4 REQUIRED
-  COMPONENTS ida kinsol nvecserial sunmatrixsparse sunlinsolklu sunlinsolspgmr)
+  COMPONENTS ida kinsol nvecserial nvecparallel sunmatrixsparse sunlinsolklu sunlinsolspgmr)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)

@@ -7,6 +7,7 @@ add_library(activesurf_assembly
   sparse_lu.cpp
   suitesparse_memory.cpp
   umfpack_linear_solver.cpp
+  cell_block_factors.cpp
   block_krylov_solver.cpp
   linear_solvers.cpp
   mechanics_system.cpp

@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "assembly/cell_block_factors.hpp"
 #include "assembly/umfpack_linear_solver.hpp"
 #include "assembly/linear_solvers.hpp"
 
@@ -14,8 +15,7 @@ namespace {
 // exact inverse and GMRES stops after one iteration; adhesion couplings are left to GMRES.
 struct BlockKrylovContent {
   std::shared_ptr<const BlockPattern> blocks;
-  std::vector<std::vector<double>> values;  // each cell's block
-  std::vector<std::unique_ptr<SparseLU>> lu;
+  CellBlockFactors factors;
   SUNLinearSolver gmres = nullptr;
   SUNMatrix A = nullptr;  // the matrix of the current solve
   bool factored = false;
@@ -36,12 +36,8 @@ int matrix_times(void* data, N_Vector v, N_Vector z) {
 
 int block_solve_preconditioner(void* data, N_Vector r, N_Vector z, realtype, int) {
   auto* c = static_cast<BlockKrylovContent*>(data);
-  const Layout& layout = c->blocks->layout();
-  const double* rr = N_VGetArrayPointer(r);
-  double* zz = N_VGetArrayPointer(z);
   try {
-    for (int cell = 0; cell < c->blocks->num_cells(); ++cell)
-      c->lu[cell]->solve(rr + layout.offsets[cell], zz + layout.offsets[cell]);
+    c->factors.solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
   } catch (const std::exception& e) {
     note_linear_solver_failure(e);
     return -1;
@@ -55,18 +51,7 @@ int block_setup(SUNLinearSolver S, SUNMatrix A) {
   try {
     const BlockPattern& b = *c->blocks;
     if (SUNSparseMatrix_Rows(A) != b.global().size) return c->last_flag = SUNLS_ILL_INPUT;
-    for (int cell = 0; cell < b.num_cells(); ++cell) {
-      if (!c->lu[cell]) {
-        const CellPattern& p = b.cell(cell);
-        DofGroups g;
-        for (int a = 0; a < p.num_vertices(); ++a) g.vertex_first_dof.push_back(3 * a);
-        if (p.has_pressure()) g.last.push_back(3 * p.num_vertices());
-        c->values[cell].resize(p.nnz());
-        c->lu[cell] = std::make_unique<SparseLU>(p.pattern(), nested_dissection_ordering(p.pattern(), g));
-      }
-      b.gather_cell(SUNSparseMatrix_Data(A), cell, c->values[cell].data());
-      if (c->lu[cell]->factor(c->values[cell].data()) != 0) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;
-    }
+    if (!c->factors.factor(c->blocks, b.num_cells(), SUNSparseMatrix_Data(A))) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;
     c->factored = true;
     return c->last_flag = SUNLS_SUCCESS;
   } catch (const std::exception& e) {
@@ -107,10 +92,7 @@ int block_free(SUNLinearSolver S) {
 SUNLinearSolver make_block_krylov_solver(std::shared_ptr<const BlockPattern> blocks, N_Vector y_template,
                                          int krylov_dimension, int restarts, SUNContext ctx) {
   auto c = std::make_unique<BlockKrylovContent>();
-  const int cells = blocks->num_cells();
   c->blocks = std::move(blocks);
-  c->values.resize(cells);
-  c->lu.resize(cells);
   c->gmres = check_created(SUNLinSol_SPGMR(y_template, SUN_PREC_RIGHT, krylov_dimension, ctx), "SUNLinSol_SPGMR");
   check_sundials(SUNLinSol_SPGMRSetMaxRestarts(c->gmres, restarts), "SUNLinSol_SPGMRSetMaxRestarts");
   check_sundials(SUNLinSolSetATimes(c->gmres, c.get(), matrix_times), "SUNLinSolSetATimes");

@@ -1,10 +1,11 @@
 # Cells distributed over MPI ranks (DESIGN.md §4): partition, ghost cells, the distributed
-# residual and matrix products. Above assembly, below the integrators that use it.
+# residual and matrix products, IDA on a parallel vector. Above assembly and integrators.
 add_library(activesurf_parallel
   cell_partition.cpp
-  distributed_system.cpp)
+  distributed_system.cpp
+  distributed_ida.cpp)
 target_link_libraries(activesurf_parallel
-  PUBLIC activesurf_assembly MPI::MPI_C
+  PUBLIC activesurf_integrators MPI::MPI_C SUNDIALS::nvecparallel
   PRIVATE ${METIS_LIBRARY} activesurf_warnings)
 target_include_directories(activesurf_parallel PRIVATE ${METIS_INCLUDE_DIR})
 # The C API from C++: without these, Open MPI's mpi.h pulls in its deprecated C++ bindings,

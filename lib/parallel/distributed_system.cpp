@@ -170,6 +170,7 @@ bool DistributedSystem::update_contacts(const double* y, bool force) {
   exchange(y, y_local_);
   const bool changed = local_->update_contacts(y_local_.data(), true);
   contacts_built_ = true;
+  if (rebuilt || changed) ++pattern_epoch_;
   return rebuilt || changed;
 }
 
@@ -182,24 +183,38 @@ void DistributedSystem::residual(double t, const double* y, const double* ydot, 
   std::copy(F_local_.begin(), F_local_.begin() + owned_size_, F);
 }
 
-void DistributedSystem::assemble_matrix(double t, const double* y, const double* ydot, double alpha, double beta) {
+void DistributedSystem::matrix(double t, const double* y, const double* ydot, double alpha, double beta,
+                               std::vector<double>& values) {
   exchange(y, y_local_);
   ydot_local_.assign(local_->size(), 0.0);
   std::copy(ydot, ydot + owned_size_, ydot_local_.begin());
-  values_.assign(local_->pattern().nnz(), 0.0);
-  local_->matrix(t, y_local_.data(), ydot_local_.data(), alpha, beta, values_.data());
+  values.assign(local_->pattern().nnz(), 0.0);
+  local_->matrix(t, y_local_.data(), ydot_local_.data(), alpha, beta, values.data());
 }
 
-void DistributedSystem::multiply(const double* v, double* w) {
+void DistributedSystem::multiply(const std::vector<double>& A, const std::vector<double>* B, double c, const double* v,
+                                 double* w) {
   exchange(v, v_local_);
   const SparsePattern& p = local_->pattern();
-  if (values_.size() != static_cast<std::size_t>(p.nnz()))
-    throw std::logic_error("DistributedSystem::multiply: no matrix assembled for the current pattern");
+  const std::size_t nnz = p.nnz();
+  if (A.size() != nnz || (B && B->size() != nnz))
+    throw std::logic_error("DistributedSystem::multiply: a matrix of another pattern");
   for (int i = 0; i < owned_size_; ++i) {
     double sum = 0;
-    for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) sum += values_[e] * v_local_[p.cols[e]];
+    if (B) {
+      for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) sum += (A[e] + c * (*B)[e]) * v_local_[p.cols[e]];
+    } else {
+      for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) sum += A[e] * v_local_[p.cols[e]];
+    }
     w[i] = sum;
   }
+}
+
+std::vector<int> DistributedSystem::owned_pressure_dofs() const {
+  std::vector<int> dofs;
+  for (std::size_t k = 0; k < owned_.size(); ++k)
+    if (const int p = local_->pressure_dof(static_cast<int>(k)); p >= 0) dofs.push_back(p);
+  return dofs;
 }
 
 }  // namespace activesurf

@@ -58,17 +58,21 @@ class DistributedSystem {
   // with force); true when this rank's local pattern changed (its matrix and preconditioner
   // must be rebuilt).
   bool update_contacts(const double* y, bool force = false);
+  // Incremented whenever update_contacts changed this rank's local pattern.
+  long pattern_epoch() const { return pattern_epoch_; }
   // The smallest contact margin over all ranks (the event function of the skin).
   double contact_margin(const double* y);
 
   // The owned rows of F(t, y, ydot).
   void residual(double t, const double* y, const double* ydot, double* F);
-  // Assembles the owned rows of alpha dF/dy + beta dF/dydot (the local pattern's values),
-  // kept for multiply().
-  void assemble_matrix(double t, const double* y, const double* ydot, double alpha, double beta);
-  // w = A v, A the last assembled matrix, v and w owned vectors.
-  void multiply(const double* v, double* w);
-  const std::vector<double>& matrix_values() const { return values_; }
+  // The owned rows of alpha dF/dy + beta dF/dydot, as values of the local pattern (the
+  // ghosts' rows are left incomplete).
+  void matrix(double t, const double* y, const double* ydot, double alpha, double beta, std::vector<double>& values);
+  // w = (A + c B) v for matrices A, B of the current local pattern (B may be null); v and w
+  // are owned vectors.
+  void multiply(const std::vector<double>& A, const std::vector<double>* B, double c, const double* v, double* w);
+  // The pressure dofs of the owned vector (their columns are dF/dP).
+  std::vector<int> owned_pressure_dofs() const;
 
   // The local vector (owned entries, then the ghosts' from their owners) of an owned one.
   const std::vector<double>& with_ghosts(const double* owned, std::vector<double>& local);
@@ -95,7 +99,8 @@ class DistributedSystem {
   };
   std::vector<Neighbour> plan_;
   bool contacts_built_ = false;
-  std::vector<double> y_local_, ydot_local_, v_local_, F_local_, values_;
+  long pattern_epoch_ = 0;
+  std::vector<double> y_local_, ydot_local_, v_local_, F_local_;
 };
 
 }  // namespace activesurf

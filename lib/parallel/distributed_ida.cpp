@@ -1,0 +1,307 @@
+#include "parallel/distributed_ida.hpp"
+
+#include <ida/ida.h>
+#include <nvector/nvector_parallel.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <new>
+
+#include "integrators/sundials_messages.hpp"
+
+namespace activesurf {
+namespace {
+
+N_Vector new_parallel_vector(MPI_Comm comm, int local, long global, SUNContext ctx) {
+  return check_created(N_VNew_Parallel(comm, local, global, ctx), "N_VNew_Parallel");
+}
+
+std::string error_text(const std::exception& e) {
+  return dynamic_cast<const std::bad_alloc*>(&e) ? std::string("out of memory") : std::string(e.what());
+}
+
+// The standalone GMRES of the instantaneous flow: A z = b with the cell blocks of A, which
+// are exact here (dF/dydot couples no two cells), so it converges in one or two iterations.
+struct FlowSolve {
+  DistributedSystem* system;
+  const std::vector<double>* A;
+  const CellBlockFactors* blocks;
+};
+
+int flow_times(void* data, N_Vector v, N_Vector z) {
+  auto* f = static_cast<FlowSolve*>(data);
+  try {
+    f->system->multiply(*f->A, nullptr, 0.0, N_VGetArrayPointer(v), N_VGetArrayPointer(z));
+    return 0;
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+int flow_preconditioner(void* data, N_Vector r, N_Vector z, double, int) {
+  auto* f = static_cast<FlowSolve*>(data);
+  f->blocks->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+  return 0;
+}
+
+}  // namespace
+
+DistributedIdaIntegrator::DistributedIdaIntegrator(DistributedSystem& system, IdaOptions options)
+    : system_(system), options_(options), comm_(system.comm()) {
+  check_sundials(SUNContext_Create(&comm_, &ctx_), "SUNContext_Create");
+}
+
+DistributedIdaIntegrator::~DistributedIdaIntegrator() {
+  free_memory();
+  if (ctx_) SUNContext_Free(&ctx_);
+}
+
+void DistributedIdaIntegrator::free_memory() {
+  if (mem_) IDAFree(&mem_);
+  if (gmres_) SUNLinSolFree(gmres_);
+  for (N_Vector* v : {&y_nv_, &yp_nv_, &id_nv_})
+    if (*v) {
+      N_VDestroy(*v);
+      *v = nullptr;
+    }
+  mem_ = nullptr;
+  gmres_ = nullptr;
+}
+
+void DistributedIdaIntegrator::check(int code, const char* call, double t) const {
+  if (code >= 0) return;
+  throw SolverError(solver_failure(std::string(call) + " failed at t = " + std::to_string(t),
+                                   take_flag_name(IDAGetReturnFlagName(code)), callback_error_, sundials_message_));
+}
+
+bool DistributedIdaIntegrator::any_failed(bool ok) const {
+  int failed = ok ? 0 : 1;
+  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm_);
+  return failed != 0;
+}
+
+void DistributedIdaIntegrator::set_event_functions(std::vector<EventFunction> g) {
+  events_ = std::move(g);
+  events_changed_ = true;
+}
+
+int DistributedIdaIntegrator::residual(double t, N_Vector y, N_Vector yp, N_Vector r, void* self) {
+  auto* me = static_cast<DistributedIdaIntegrator*>(self);
+  bool ok = true, finite = true;
+  try {
+    me->system_.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
+    const double* f = N_VGetArrayPointer(r);
+    for (int i = 0; i < me->system_.owned_size(); ++i) finite = finite && std::isfinite(f[i]);
+  } catch (const std::exception& e) {
+    me->callback_error_ = error_text(e);
+    ok = false;
+  }
+  if (me->any_failed(ok)) return -1;
+  // A degenerate trial surface on any rank: IDA cuts the step on every rank.
+  return me->any_failed(finite) ? 1 : 0;
+}
+
+int DistributedIdaIntegrator::roots(double, N_Vector y, N_Vector, double* g, void* self) {
+  auto* me = static_cast<DistributedIdaIntegrator*>(self);
+  for (std::size_t k = 0; k < me->events_.size(); ++k) g[k] = me->events_[k](N_VGetArrayPointer(y));
+  return 0;
+}
+
+bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp, double cj) {
+  bool ok = true;
+  try {
+    system_.matrix(t, y, yp, 1.0, 0.0, dF_dy_);     // dF/dX + dF/dP
+    system_.matrix(t, y, yp, 0.0, 1.0, dF_dydot_);  // dF/dXdot + dF/dP
+    // dF/dP is in both: keep it only in dF/dy.
+    const SparsePattern& p = system_.local().pattern();
+    const std::vector<int> pressures = system_.owned_pressure_dofs();
+    for (int i = 0; i < system_.owned_size(); ++i)
+      for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e)
+        if (std::binary_search(pressures.begin(), pressures.end(), static_cast<int>(p.cols[e]))) dF_dydot_[e] = 0;
+    newton_.resize(dF_dy_.size());
+    for (std::size_t e = 0; e < newton_.size(); ++e) newton_[e] = dF_dy_[e] + cj * dF_dydot_[e];
+    ok = blocks_.factor(system_.local().block_pattern(), static_cast<int>(system_.owned_cells().size()), newton_.data());
+    ++assemblies_;
+    setup_t_ = t;
+    setup_cj_ = cj;
+    pattern_epoch_ = system_.pattern_epoch();
+  } catch (const std::exception& e) {
+    callback_error_ = error_text(e);
+    ok = false;
+  }
+  return !any_failed(ok);
+}
+
+int DistributedIdaIntegrator::preconditioner_setup(double t, N_Vector y, N_Vector yp, N_Vector, double cj, void* self) {
+  auto* me = static_cast<DistributedIdaIntegrator*>(self);
+  return me->setup(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), cj) ? 0 : 1;  // 1: IDA may retry
+}
+
+int DistributedIdaIntegrator::preconditioner_solve(double, N_Vector, N_Vector, N_Vector, N_Vector in, N_Vector out,
+                                                   double, double, void* self) {
+  auto* me = static_cast<DistributedIdaIntegrator*>(self);
+  bool ok = true;
+  try {
+    me->blocks_.solve(N_VGetArrayPointer(in), N_VGetArrayPointer(out));
+  } catch (const std::exception& e) {
+    me->callback_error_ = error_text(e);
+    ok = false;
+  }
+  return me->any_failed(ok) ? -1 : 0;
+}
+
+int DistributedIdaIntegrator::jacobian_times(double, N_Vector, N_Vector, N_Vector, N_Vector v, N_Vector Jv, double cj,
+                                             void* self, N_Vector, N_Vector) {
+  auto* me = static_cast<DistributedIdaIntegrator*>(self);
+  bool ok = true;
+  try {
+    me->system_.multiply(me->dF_dy_, &me->dF_dydot_, cj, N_VGetArrayPointer(v), N_VGetArrayPointer(Jv));
+  } catch (const std::exception& e) {
+    me->callback_error_ = error_text(e);
+    ok = false;
+  }
+  return me->any_failed(ok) ? -1 : 0;
+}
+
+void DistributedIdaIntegrator::instantaneous_flow(double t, std::vector<double>& y, std::vector<double>& yp) {
+  // F(X, Xdot, P) = F(X, 0, 0) + A (Xdot, P) with A = d/d(Xdot, P) of F: solve A z = -F(X, 0, 0).
+  const int n = system_.owned_size();
+  const std::vector<int> pressures = system_.owned_pressure_dofs();
+  for (int p : pressures) y[p] = 0.0;
+  std::vector<double> zero(n, 0.0), A;
+  N_Vector b = new_parallel_vector(comm_, n, system_.global_size(), ctx_);
+  N_Vector z = N_VClone(b);
+  system_.residual(t, y.data(), zero.data(), N_VGetArrayPointer(b));
+  N_VScale(-1.0, b, b);
+  system_.matrix(t, y.data(), zero.data(), 0.0, 1.0, A);
+  const bool factored =
+      !any_failed(blocks_.factor(system_.local().block_pattern(), static_cast<int>(system_.owned_cells().size()), A.data()));
+  FlowSolve data{&system_, &A, &blocks_};
+  SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, options_.linear_solver.krylov_dimension, ctx_);
+  int status = -1;
+  if (ls && factored) {
+    SUNLinSol_SPGMRSetMaxRestarts(ls, options_.linear_solver.krylov_restarts);
+    SUNLinSolSetATimes(ls, &data, flow_times);
+    SUNLinSolSetPreconditioner(ls, &data, nullptr, flow_preconditioner);
+    SUNLinSolInitialize(ls);
+    N_VConst(0.0, z);
+    status = SUNLinSolSolve(ls, nullptr, z, b, 1e-12 * std::sqrt(N_VDotProd(b, b)));
+  }
+  const double* zz = N_VGetArrayPointer(z);
+  yp.assign(zz, zz + n);
+  for (int p : pressures) {
+    y[p] = yp[p];
+    yp[p] = 0.0;
+  }
+  if (ls) SUNLinSolFree(ls);
+  N_VDestroy(z);
+  N_VDestroy(b);
+  if (status != 0)
+    throw SolverError("the instantaneous flow (GMRES with the cell blocks) failed with return code " +
+                      std::to_string(status) + (factored ? "" : ": a cell's velocity block is singular"));
+}
+
+void DistributedIdaIntegrator::create(double t0) {
+  const int n = system_.owned_size();
+  const long global = system_.global_size();
+  y_nv_ = new_parallel_vector(comm_, n, global, ctx_);
+  yp_nv_ = N_VClone(y_nv_);
+  id_nv_ = N_VClone(y_nv_);
+  const std::vector<double> id = system_.differential_mask();
+  std::copy(id.begin(), id.end(), N_VGetArrayPointer(id_nv_));
+  std::copy(y_.begin(), y_.end(), N_VGetArrayPointer(y_nv_));
+  std::copy(yp_.begin(), yp_.end(), N_VGetArrayPointer(yp_nv_));
+  mem_ = check_created(IDACreate(ctx_), "IDACreate");
+  check(IDASetErrHandlerFn(mem_, keep_sundials_message, &sundials_message_), "IDASetErrHandlerFn", t0);
+  check(IDAInit(mem_, residual, t0, y_nv_, yp_nv_), "IDAInit", t0);
+  check(IDASetUserData(mem_, this), "IDASetUserData", t0);
+  check(IDASStolerances(mem_, options_.relative_tolerance, options_.absolute_tolerance), "IDASStolerances", t0);
+  check(IDASetId(mem_, id_nv_), "IDASetId", t0);
+  gmres_ = check_created(SUNLinSol_SPGMR(y_nv_, SUN_PREC_RIGHT, options_.linear_solver.krylov_dimension, ctx_),
+                         "SUNLinSol_SPGMR");
+  check_sundials(SUNLinSol_SPGMRSetMaxRestarts(gmres_, options_.linear_solver.krylov_restarts),
+                 "SUNLinSol_SPGMRSetMaxRestarts");
+  check(IDASetLinearSolver(mem_, gmres_, nullptr), "IDASetLinearSolver", t0);
+  check(IDASetPreconditioner(mem_, preconditioner_setup, preconditioner_solve), "IDASetPreconditioner", t0);
+  check(IDASetJacTimes(mem_, nullptr, jacobian_times), "IDASetJacTimes", t0);
+  check(IDASetMaxOrd(mem_, options_.max_order), "IDASetMaxOrd", t0);
+  check(IDASetMaxNumSteps(mem_, options_.max_steps), "IDASetMaxNumSteps", t0);
+  check(IDASetDeltaCjLSetup(mem_, options_.delta_cj_lsetup), "IDASetDeltaCjLSetup", t0);
+  if (options_.max_step > 0) check(IDASetMaxStep(mem_, options_.max_step), "IDASetMaxStep", t0);
+  if (options_.min_step > 0) check(IDASetMinStep(mem_, options_.min_step), "IDASetMinStep", t0);
+  if (options_.suppress_algebraic) check(IDASetSuppressAlg(mem_, SUNTRUE), "IDASetSuppressAlg", t0);
+  events_changed_ = true;
+}
+
+void DistributedIdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
+  if (static_cast<int>(y0.size()) != system_.owned_size())
+    throw SolverError("DistributedIdaIntegrator::initialize: the owned state has " + std::to_string(y0.size()) +
+                      " entries, this rank's cells " + std::to_string(system_.owned_size()));
+  free_memory();  // a new start: a new IDA (the owned cells may have changed)
+  y_ = y0;
+  instantaneous_flow(t0, y_, yp_);
+  create(t0);
+  if (events_changed_) {
+    check(IDARootInit(mem_, static_cast<int>(events_.size()), events_.empty() ? nullptr : roots), "IDARootInit", t0);
+    if (!events_.empty()) {
+      std::vector<int> falling(events_.size(), -1);
+      check(IDASetRootDirection(mem_, falling.data()), "IDASetRootDirection", t0);
+    }
+    events_changed_ = false;
+  }
+  const double first_out = t0 + std::max(1e-6, 1e-3 * std::abs(t0));
+  check(IDACalcIC(mem_, IDA_YA_YDP_INIT, first_out), "IDACalcIC", t0);
+  check(IDAGetConsistentIC(mem_, y_nv_, yp_nv_), "IDAGetConsistentIC", t0);
+  t_ = t0;
+  const double* y = N_VGetArrayPointer(y_nv_);
+  const double* yp = N_VGetArrayPointer(yp_nv_);
+  y_.assign(y, y + system_.owned_size());
+  yp_.assign(yp, yp + system_.owned_size());
+}
+
+bool DistributedIdaIntegrator::advance_to(double t_out) {
+  if (!mem_) throw SolverError("DistributedIdaIntegrator::advance_to called before initialize");
+  if (!(t_out > t_)) return false;
+  // A new contact pattern on any rank: every rank assembles again (the exchange is collective).
+  if (pattern_epoch_ >= 0 && any_failed(pattern_epoch_ == system_.pattern_epoch())) {
+    if (!setup(t_, y_.data(), yp_.data(), setup_cj_))
+      throw SolverError("the preconditioner setup after a contact change failed at t = " + std::to_string(t_) + ": " +
+                        callback_error_);
+  }
+  if (options_.stop_at_outputs) check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
+  double t_reached = t_;
+  int flag = IDA_SUCCESS;
+  while (t_reached < t_out) {
+    flag = IDASolve(mem_, t_out, &t_reached, y_nv_, yp_nv_, IDA_NORMAL);
+    check(flag, "IDASolve", t_reached);
+    if (flag == IDA_ROOT_RETURN || flag == IDA_TSTOP_RETURN || flag == IDA_SUCCESS) break;
+  }
+  t_ = flag == IDA_ROOT_RETURN ? t_reached : t_out;
+  const double* y = N_VGetArrayPointer(y_nv_);
+  const double* yp = N_VGetArrayPointer(yp_nv_);
+  y_.assign(y, y + system_.owned_size());
+  yp_.assign(yp, yp + system_.owned_size());
+  return flag == IDA_ROOT_RETURN;
+}
+
+SolverStatistics DistributedIdaIntegrator::statistics() const {
+  SolverStatistics s;
+  if (!mem_) return s;
+  long lin_res = 0;
+  check(IDAGetNumSteps(mem_, &s.steps), "IDAGetNumSteps", t_);
+  check(IDAGetNumResEvals(mem_, &s.residual_evaluations), "IDAGetNumResEvals", t_);
+  check(IDAGetNumLinResEvals(mem_, &lin_res), "IDAGetNumLinResEvals", t_);
+  s.residual_evaluations += lin_res;
+  s.jacobian_evaluations = assemblies_;
+  check(IDAGetNumLinSolvSetups(mem_, &s.linear_setups), "IDAGetNumLinSolvSetups", t_);
+  check(IDAGetNumNonlinSolvIters(mem_, &s.nonlinear_iterations), "IDAGetNumNonlinSolvIters", t_);
+  check(IDAGetNumNonlinSolvConvFails(mem_, &s.nonlinear_failures), "IDAGetNumNonlinSolvConvFails", t_);
+  check(IDAGetNumErrTestFails(mem_, &s.error_test_failures), "IDAGetNumErrTestFails", t_);
+  check(IDAGetNumLinIters(mem_, &s.linear_iterations), "IDAGetNumLinIters", t_);
+  check(IDAGetLastStep(mem_, &s.last_step), "IDAGetLastStep", t_);
+  return s;
+}
+
+}  // namespace activesurf

@@ -1,0 +1,39 @@
+// IDA on distributed cells (run under mpirun with 1, 2 and 3 ranks): the trajectory of an
+// adhering 4-cell cluster equals the serial direct run's to the solvers' tolerance.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include "integrators/ida_integrator.hpp"
+#include "parallel/distributed_ida.hpp"
+#include "support/distributed_test_systems.hpp"
+
+using namespace activesurf;
+using namespace activesurf::testing;
+
+TEST(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
+  TestSystem t = make_test_system(square_of_four(), 1, true);
+  Distributed d = distribute(t);
+  IdaOptions o;
+  o.relative_tolerance = 1e-7;
+  o.absolute_tolerance = 1e-9;
+  o.linear_solver.kind = LinearSolverKind::klu;
+  IdaIntegrator serial(*t.system, o);
+  serial.set_event_functions({[&](const double* y) { return t.system->contact_margin(y); }});
+  serial.initialize(0.0, t.y);
+  DistributedIdaIntegrator parallel(*d.system, o);
+  parallel.set_event_functions({[&](const double* y) { return d.system->contact_margin(y); }});
+  parallel.initialize(0.0, d.y);
+  for (double T : {0.05, 0.1, 0.2}) {
+    while (serial.advance_to(T)) t.system->update_contacts(serial.state().data());
+    while (parallel.advance_to(T)) d.system->update_contacts(parallel.state().data());
+    // Positions against the serial run's, relative to how far the serial run moved them.
+    double moved = 0;
+    for (std::size_t i = 0; i < t.y.size(); ++i) moved = std::max(moved, std::abs(serial.state()[i] - t.y[i]));
+    const double diff = owned_rows_difference(*t.system, *d.system, serial.state(), parallel.state());
+    if (rank() == 0) std::printf("t = %.2f: moved %.3e, distributed - serial %.3e\n", T, moved, diff);
+    EXPECT_GT(moved, 1e-3);
+    EXPECT_LT(diff, 1e-5 * moved) << "at t = " << T;  // observed 2e-7 at rtol 1e-7
+  }
+  const SolverStatistics s = parallel.statistics();
+  if (rank() == 0) std::printf("distributed: %s\nserial: %s\n", s.summary().c_str(), serial.statistics().summary().c_str());
+}

@@ -1,10 +1,14 @@
 // Runs a scenario: activesurf-run SCENARIO.yaml [--set key.path=value ...] [--output FILE.h5]
-// [--restart FILE.h5[:frame]] [--force]; --help lists the options and the exit codes.
+// [--restart FILE.h5[:frame]] [--force] [--distributed]; --help lists the options and the exit
+// codes. Under mpirun with several ranks the cells are distributed (Simulation::distribute_over);
+// rank 0 prints and writes, every rank returns the same exit code.
+#include <mpi.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <new>
 #include <string>
@@ -34,25 +38,66 @@ RestartSource parse_restart(const std::string& text) {
   return r;
 }
 
+// Started by an MPI launcher (Open MPI, PMIx or PMI based)?
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+// MPI for the whole run when it is used: initialised before anything else, finalised on
+// every way out of main.
+struct MpiSession {
+  bool active = false;
+  int rank = 0, size = 1;
+  void start(int* argc, char*** argv) {
+    MPI_Init(argc, argv);
+    active = true;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+  ~MpiSession() {
+    if (active) MPI_Finalize();
+  }
+};
+
+int run(int argc, char** argv, MpiSession& mpi);
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  MpiSession mpi;
+  if (launched_by_mpi()) mpi.start(&argc, &argv);
+  return run(argc, argv, mpi);
+}
+
+namespace {
+
+int run(int argc, char** argv, MpiSession& mpi) {
   CLI::App app("Simulates a scenario of interacting active surfaces and writes an HDF5 trajectory "
                "with an XDMF sidecar.", "activesurf-run");
   std::string scenario_file, output, restart;
   std::vector<std::string> overrides;
-  bool force = false;
+  bool force = false, distributed = false;
   app.add_option("scenario", scenario_file, "the scenario (YAML, docs/yaml-reference.md)")->required();
   app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all()->allow_extra_args(false);
   app.add_option("--output", output, "trajectory file, replacing the scenario's 'output'");
   app.add_option("--restart", restart, "continue from frame N (default: the last) of an earlier run, FILE.h5[:N]");
   app.add_flag("--force", force, "replace an existing output file (never an input file)");
+  app.add_flag("--distributed", distributed,
+               "integrate with the cells distributed over MPI ranks even on one rank (automatic under mpirun -np N > 1)");
   app.footer("Exit codes: 0 done (t_end or at rest), 1 bad input, 2 bad command line, 3 solver failure, "
              "4 surfaces intersect, 5 output could not be written (earlier frames kept).");
   // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported and
   // exits 5 with the earlier frames intact, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
   if (const auto code = parse_command_line(app, argc, argv)) return *code;
+  if (distributed && !mpi.active) mpi.start(&argc, &argv);
+  // Only rank 0 speaks; the others' stdout and stderr would repeat it.
+  if (mpi.rank != 0) {
+    std::fclose(stdout);
+    std::freopen("/dev/null", "w", stderr);
+  }
   try {
     Scenario scenario = read_scenario(scenario_file, overrides);
     if (!output.empty()) scenario.output = output;
@@ -66,9 +111,10 @@ int main(int argc, char** argv) {
                    gb > physical ? (" (more than this machine's " + std::to_string(int(physical)) + " GB)").c_str() : "");
     }
     Simulation sim(scenario);
+    if (mpi.size > 1 || distributed) sim.distribute_over(MPI_COMM_WORLD);
     for (const auto& w : sim.warnings()) std::fprintf(stderr, "activesurf-run: warning: %s\n", w.c_str());
     if (!restart.empty()) sim.restart_from(source.path, source.frame);
-    const bool tty = isatty(fileno(stderr));
+    const bool tty = mpi.rank == 0 && isatty(fileno(stderr));
     const auto t0 = std::chrono::steady_clock::now();
     const Simulation::Outcome outcome = sim.run([&](const Simulation::Progress& p) {
       if (!tty) return;
@@ -83,10 +129,15 @@ int main(int argc, char** argv) {
     if (done) std::printf("%s\n", outcome.message.c_str());
     else std::fprintf(stderr, "activesurf-run: %s\n", outcome.message.c_str());
     std::printf("%s\n", sim.statistics().summary().c_str());
+    const std::string solver =
+        mpi.size > 1 || distributed
+            ? "distributed over " + std::to_string(mpi.size) + " rank(s), GMRES with each cell's block"
+            : "linear solver: " + linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size()));
     if (sim.system().has_adhesion())
-      std::printf("contact list searched %ld times, sparsity pattern built %d times (linear solver: %s)\n",
-                  sim.system().contact_builds(), sim.system().pattern_version(),
-                  linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size())).c_str());
+      std::printf("contact list searched %ld times, sparsity pattern built %d times (%s)\n", sim.system().contact_builds(),
+                  sim.system().pattern_version(), solver.c_str());
+    else if (mpi.size > 1 || distributed)
+      std::printf("%s\n", solver.c_str());
     switch (outcome.status) {
       case Simulation::Outcome::solver_failure: return 3;
       case Simulation::Outcome::surfaces_intersect: return 4;
@@ -101,3 +152,5 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+}  // namespace

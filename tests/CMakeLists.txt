@@ -104,3 +104,11 @@ foreach(ranks 1 2 3)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
     PROCESSORS ${ranks})
 endforeach()
+# activesurf-run under mpirun: 1 (--distributed), 2 and 3 ranks equal the serial run; a
+# 2-rank run restarts on 1 and 3 ranks (~75 s).
+add_test(NAME driver_run_mpi
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_mpi_run.py
+          $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc ${MPIEXEC_EXECUTABLE})
+set_tests_properties(driver_run_mpi PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;PYTHONDONTWRITEBYTECODE=1"
+  PROCESSORS 2 COST 500)

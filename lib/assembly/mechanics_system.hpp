@@ -107,6 +107,7 @@ class MechanicsSystem {
   void add_adhesion(const double* y, double* F, double alpha, BlockValues* blocks) const;
   const std::vector<ElementPair>& contacts() const { return pairs_; }
   bool has_adhesion() const { return adhesion_.has_value(); }
+  const std::optional<AdhesionModel>& adhesion_model() const { return adhesion_; }
   double adhesion_energy(const double* y) const;
   // Each cell's share of the adhesion energy (half of every pair energy it takes part in).
   std::vector<double> adhesion_energy_shares(const double* y) const;

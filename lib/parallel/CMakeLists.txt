@@ -3,7 +3,8 @@
 add_library(activesurf_parallel
   cell_partition.cpp
   distributed_system.cpp
-  distributed_ida.cpp)
+  distributed_ida.cpp
+  replicated_state_integrator.cpp)
 target_link_libraries(activesurf_parallel
   PUBLIC activesurf_integrators MPI::MPI_C SUNDIALS::nvecparallel
   PRIVATE ${METIS_LIBRARY} activesurf_warnings)

@@ -286,6 +286,12 @@ bool DistributedIdaIntegrator::advance_to(double t_out) {
   return flag == IDA_ROOT_RETURN;
 }
 
+std::vector<int> DistributedIdaIntegrator::events_found() const {
+  std::vector<int> found(events_.size(), 0);
+  if (mem_ && !found.empty()) check(IDAGetRootInfo(mem_, found.data()), "IDAGetRootInfo", t_);
+  return found;
+}
+
 SolverStatistics DistributedIdaIntegrator::statistics() const {
   SolverStatistics s;
   if (!mem_) return s;

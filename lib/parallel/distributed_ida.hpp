@@ -41,6 +41,8 @@ class DistributedIdaIntegrator : public Integrator {
   // Global counters (the same on every rank); jacobian_evaluations counts the assemblies of
   // the preconditioner setups, linear_iterations GMRES's.
   SolverStatistics statistics() const override;
+  // After advance_to returned true: which event functions crossed zero (IDAGetRootInfo).
+  std::vector<int> events_found() const;
 
  private:
   static int residual(double t, N_Vector y, N_Vector yp, N_Vector r, void* self);

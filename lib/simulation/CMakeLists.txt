@@ -7,6 +7,6 @@ add_library(activesurf_simulation
   xdmf_writer.cpp
   work_precision.cpp)
 target_link_libraries(activesurf_simulation
-  PUBLIC activesurf_integrators activesurf_events activesurf_io
+  PUBLIC activesurf_parallel activesurf_events activesurf_io
   PRIVATE activesurf_warnings)
 target_compile_definitions(activesurf_simulation PRIVATE ACTIVESURF_VERSION="${PROJECT_VERSION}")

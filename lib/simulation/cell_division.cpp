@@ -67,7 +67,7 @@ TrajectoryWriter::CellTopology Simulation::topology(int c, const Tessellation& s
   return t;
 }
 
-std::optional<Simulation::Outcome> Simulation::divide(double t, const TrajectoryWriter& writer, double last_output) {
+std::optional<Simulation::Outcome> Simulation::divide(double t, const std::vector<double>& times) {
   const std::vector<CellId> mothers = cycles_.due(t);
   if (mothers.empty()) return std::nullopt;
   MechanicsSystem& sys = *built_.system;
@@ -144,8 +144,8 @@ std::optional<Simulation::Outcome> Simulation::divide(double t, const Trajectory
   if (const std::string hit = intersections(limit_surfaces(next)); !hit.empty())
     return Outcome{Outcome::surfaces_intersect,
                    "stopped: after the " + event.describe() + " the surfaces intersect (" + hit +
-                       "); the last state before it is frame " + std::to_string(writer.frames() - 1) + " (t = " +
-                       std::to_string(last_output) + ") in " + scenario_.output};
+                       "); the last state before it is frame " + std::to_string(times.size() - 1) + " (t = " +
+                       std::to_string(times.back()) + ") in " + scenario_.output};
   sys.update_contacts(next.data(), true);
   integrator_->initialize(t, next);
   return std::nullopt;

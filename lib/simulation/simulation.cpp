@@ -11,6 +11,7 @@
 #include "geometry/surface_integrals.hpp"
 #include "geometry/surface_intersections.hpp"
 #include "mesh/mesh_quality.hpp"
+#include "parallel/replicated_state_integrator.hpp"
 #include "simulation/xdmf_writer.hpp"
 #include "subdivision/quadrature.hpp"
 
@@ -47,11 +48,29 @@ Simulation::Simulation(Scenario scenario)
 }
 
 void Simulation::make_integrator() {
-  if (scenario_.method == "ida")
+  if (comm_ != MPI_COMM_NULL)
+    integrator_ = std::make_unique<ReplicatedStateIntegrator>(comm_, *built_.system, scenario_.ida);
+  else if (scenario_.method == "ida")
     integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
   else
     integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
   set_event_functions();
+}
+
+void Simulation::distribute_over(MPI_Comm comm) {
+  if (scenario_.method != "ida")
+    throw std::invalid_argument("integrator.method: '" + scenario_.method +
+                                "' runs on one rank only; distributed runs use 'ida'");
+  comm_ = comm;
+  MPI_Comm_rank(comm_, &rank_);
+  make_integrator();
+}
+
+bool Simulation::failed_anywhere(bool ok) const {
+  if (comm_ == MPI_COMM_NULL) return !ok;
+  int failed = ok ? 0 : 1;
+  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm_);
+  return failed != 0;
 }
 
 double Simulation::worst_mesh_quality(const double* y) const {
@@ -247,17 +266,32 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   last_reparametrisation_ = t0_;
   std::vector<TrajectoryWriter::CellTopology> topo;
   for (int c = 0; c < sys.num_cells(); ++c) topo.push_back(topology(c, initial[c]));
-  TrajectoryWriter writer(scenario_.output, topo,
-                          {{"configuration", scenario_.resolved},
-                           {"code", "activesurf " ACTIVESURF_VERSION},
-                           {"units", "lengths in l, tensions in gamma_bar, times in tau = eta / gamma_bar "
-                                     "(the scenario's numbers are used as given)"},
-                           {"layout", "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions "
-                                      "(F_c x N x 3), velocities (F_c x N x 3), scalars (F_c x 6: pressure, volume, "
-                                      "area, energy, adhesion energy share, contact area), surface_triangles "
-                                      "(4T x 3), surface_positions (F_c x M x 3), surface_velocities (F_c x M x 3)}, "
-                                      "<c> the cell id, its F_c rows the frames first_frame, first_frame + 1, ... "
-                                      "(attributes first_frame, parent, birth_time, generation, founder, birth_volume)"}});
+  const std::vector<std::pair<std::string, std::string>> metadata = {
+      {"configuration", scenario_.resolved},
+      {"code", "activesurf " ACTIVESURF_VERSION},
+      {"units", "lengths in l, tensions in gamma_bar, times in tau = eta / gamma_bar "
+                "(the scenario's numbers are used as given)"},
+      {"layout", "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions "
+                 "(F_c x N x 3), velocities (F_c x N x 3), scalars (F_c x 6: pressure, volume, "
+                 "area, energy, adhesion energy share, contact area), surface_triangles "
+                 "(4T x 3), surface_positions (F_c x M x 3), surface_velocities (F_c x M x 3)}, "
+                 "<c> the cell id, its F_c rows the frames first_frame, first_frame + 1, ... "
+                 "(attributes first_frame, parent, birth_time, generation, founder, birth_volume)"}};
+  // Rank 0 writes; the others take part in everything else (distribute_over). A file that
+  // cannot be created stops every rank with rank 0's reason.
+  std::unique_ptr<TrajectoryWriter> writer;
+  std::string write_error;
+  if (comm_ == MPI_COMM_NULL) {
+    writer = std::make_unique<TrajectoryWriter>(scenario_.output, topo, metadata);
+  } else {
+    if (writes_output()) try {
+        writer = std::make_unique<TrajectoryWriter>(scenario_.output, topo, metadata);
+      } catch (const std::exception& e) {
+        write_error = e.what();
+      }
+    if (failed_anywhere(write_error.empty()))
+      throw std::runtime_error(write_error.empty() ? "rank 0 could not create " + scenario_.output : write_error);
+  }
   const std::string xdmf = xdmf_sidecar_path(scenario_.output);
   std::vector<double> times;
   auto stats_row = [&] {
@@ -268,19 +302,28 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   };
   const std::function<void(double)> output = [&](double t) {
     last_surfaces_ = limit_surfaces(integrator_->state());
-    // Cells born since the last frame (divisions) get their groups first.
-    std::vector<TrajectoryWriter::CellTopology> born;
-    for (int c = 0; c < sys.num_cells(); ++c)
-      if (!writer.has_cell(sys.cell_id(c))) born.push_back(topology(c, last_surfaces_[c]));
-    if (!born.empty()) writer.add_cells(born);
-    writer.append(frame_at(t, integrator_->state(), integrator_->state_derivative(), last_surfaces_), stats_row());
+    if (writer) {
+      try {
+        // Cells born since the last frame (divisions) get their groups first.
+        std::vector<TrajectoryWriter::CellTopology> born;
+        for (int c = 0; c < sys.num_cells(); ++c)
+          if (!writer->has_cell(sys.cell_id(c))) born.push_back(topology(c, last_surfaces_[c]));
+        if (!born.empty()) writer->add_cells(born);
+        writer->append(frame_at(t, integrator_->state(), integrator_->state_derivative(), last_surfaces_), stats_row());
+      } catch (const TrajectoryWriteError& e) {
+        write_error = e.what();
+      }
+    }
+    if (failed_anywhere(write_error.empty()))
+      throw TrajectoryWriteError(write_error.empty() ? "rank 0 could not write the frame at t = " + std::to_string(t)
+                                                     : write_error);
     times.push_back(t);
-    write_xdmf(xdmf, scenario_.output, times, writer.cells());
+    if (writer) write_xdmf(xdmf, scenario_.output, times, writer->cells());
   };
 
   try {
     output(t0_);
-    return advance(writer, times, output, progress);
+    return advance(times, output, progress);
   } catch (const TrajectoryWriteError& e) {
     const int kept = static_cast<int>(times.size());
     return {Outcome::output_failure, std::string(e.what()) + "; " +
@@ -290,7 +333,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   }
 }
 
-Simulation::Outcome Simulation::advance(const TrajectoryWriter& writer, const std::vector<double>& times,
+Simulation::Outcome Simulation::advance(const std::vector<double>& times,
                                         const std::function<void(double)>& output,
                                         const std::function<void(const Progress&)>& progress) {
   const double dt_out = scenario_.output_interval;
@@ -305,19 +348,19 @@ Simulation::Outcome Simulation::advance(const TrajectoryWriter& writer, const st
         const double target = std::min(t_out, t_division);
         while (integrator_->advance_to(target)) handle_events(integrator_->time());
         if (t_division > t_out) break;
-        if (auto failed = divide(t_division, writer, times.back())) return *failed;
+        if (auto failed = divide(t_division, times)) return *failed;
         if (t_division >= t_out) break;
       }
     } catch (const SolverError& e) {
       return {Outcome::solver_failure, std::string("solver failure: ") + e.what() + "; the last good state is frame " +
-                                           std::to_string(writer.frames() - 1) + " (t = " + std::to_string(times.back()) +
+                                           std::to_string(times.size() - 1) + " (t = " + std::to_string(times.back()) +
                                            ") in " + scenario_.output};
     }
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, statistics().steps});
     if (const std::string hit = intersections(last_surfaces_); !hit.empty())
       return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
-                                               "); that state is frame " + std::to_string(writer.frames() - 1) + " in " +
+                                               "); that state is frame " + std::to_string(times.size() - 1) + " in " +
                                                scenario_.output};
     handle_events(t_out);
     if (scenario_.equilibrium_speed > 0) {

@@ -1,5 +1,7 @@
 #pragma once
 #include <Eigen/SparseCore>
+#include <mpi.h>
+
 #include <array>
 #include <functional>
 #include <map>
@@ -59,6 +61,14 @@ class Simulation {
  public:
   explicit Simulation(Scenario scenario);
 
+  // Runs with the cells distributed over the ranks of `comm` (integrator.method ida only):
+  // every rank calls run() with the same scenario; the state is integrated distributed and
+  // gathered at outputs and events, which every rank handles alike; rank 0 alone writes the
+  // trajectory, which is that of a serial run (docs/user-guide.md, Running on several ranks).
+  // Throws std::invalid_argument for the Euler method.
+  void distribute_over(MPI_Comm comm);
+  bool writes_output() const { return rank_ == 0; }
+
   // Continue from a frame of an earlier run of the same scenario: the cells living in that
   // frame (after divisions: the daughters, rebuilt from their lineage and the scenario's
   // founders), their positions and pressures.
@@ -92,7 +102,7 @@ class Simulation {
 
  private:
   // The output loop after the first frame: integrate, write, check, stop at rest or t_end.
-  Outcome advance(const TrajectoryWriter& writer, const std::vector<double>& times,
+  Outcome advance(const std::vector<double>& times,
                   const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
   // The limit-surface tessellation of every cell at state y (one per output: the frame and
   // the intersection guard share it).
@@ -111,8 +121,10 @@ class Simulation {
   void set_event_functions();
   void make_integrator();
   // Replaces the cells due at t by their daughters; an outcome when that cannot be done (the
-  // daughters would intersect a cell).
-  std::optional<Outcome> divide(double t, const TrajectoryWriter& writer, double last_output);
+  // daughters would intersect a cell; `times` are the frames written so far).
+  std::optional<Outcome> divide(double t, const std::vector<double>& times);
+  // With a communicator: true on every rank when `ok` is false on any.
+  bool failed_anywhere(bool ok) const;
   // A fresh cell of founder `founder`'s parameters and mesh, and its unit-sphere points.
   const SphereCell& cell_template(int founder);
   // Replaces the system's cells by those of a restart frame (ids, lineage, state).
@@ -125,6 +137,8 @@ class Simulation {
   double worst_mesh_quality(const double* y) const;
 
   Scenario scenario_;
+  MPI_Comm comm_ = MPI_COMM_NULL;  // distributed runs
+  int rank_ = 0;
   BuiltSystem built_;
   std::unique_ptr<Integrator> integrator_;
   double t0_ = 0;

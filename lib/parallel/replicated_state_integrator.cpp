@@ -1,0 +1,101 @@
+#include "parallel/replicated_state_integrator.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "parallel/cell_partition.hpp"
+
+namespace activesurf {
+
+ReplicatedStateIntegrator::ReplicatedStateIntegrator(MPI_Comm comm, const MechanicsSystem& system, IdaOptions options)
+    : comm_(comm), system_(system), options_(options) {}
+
+ReplicatedStateIntegrator::~ReplicatedStateIntegrator() = default;
+
+void ReplicatedStateIntegrator::gather(const double* owned, std::vector<double>& whole) const {
+  const DistributedSystem& d = *distributed_;
+  const int ranks = d.ranks();
+  std::vector<int> counts(ranks, 0), displacements(ranks, 0);
+  for (int c = 0; c < d.num_cells(); ++c) counts[d.owner(c)] += system_.cell(c).num_dofs();
+  for (int r = 1; r < ranks; ++r) displacements[r] = displacements[r - 1] + counts[r - 1];
+  std::vector<double> by_rank(system_.size());
+  MPI_Allgatherv(owned, d.owned_size(), MPI_DOUBLE, by_rank.data(), counts.data(), displacements.data(), MPI_DOUBLE,
+                 comm_);
+  // Rank r's part holds its cells in increasing index: put each at its place in the layout.
+  whole.resize(system_.size());
+  std::vector<int> at = displacements;
+  for (int c = 0; c < d.num_cells(); ++c) {
+    const int n = system_.cell(c).num_dofs();
+    int& from = at[d.owner(c)];
+    std::copy(by_rank.begin() + from, by_rank.begin() + from + n, whole.begin() + system_.first_dof(c));
+    from += n;
+  }
+}
+
+void ReplicatedStateIntegrator::pull() {
+  t_ = ida_->time();
+  gather(ida_->state().data(), y_);
+  gather(ida_->state_derivative().data(), yp_);
+}
+
+void ReplicatedStateIntegrator::initialize(double t0, const std::vector<double>& y0) {
+  check_state_size(system_.layout(), y0.size(), "ReplicatedStateIntegrator::initialize: the initial state");
+  if (ida_) banked_ += ida_->statistics();
+  ida_.reset();
+  int ranks = 1;
+  MPI_Comm_size(comm_, &ranks);
+  // The system's current cells, models as they are now (a reparametrisation may have
+  // changed a tension field), partitioned along its contact list.
+  std::vector<CellModel> models;
+  std::vector<int> weights;
+  for (int c = 0; c < system_.num_cells(); ++c) {
+    models.push_back(system_.cell(c));
+    weights.push_back(system_.cell(c).num_vertices());
+  }
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& p : system_.contacts()) pairs.insert({p.cell_i, p.cell_j});
+  const std::vector<std::pair<int, int>> contacts(pairs.begin(), pairs.end());
+  distributed_ = std::make_unique<DistributedSystem>(comm_, std::move(models), partition_cells(weights, contacts, ranks),
+                                                     system_.adhesion_model());
+  std::vector<double> owned;
+  for (int c : distributed_->owned_cells())
+    owned.insert(owned.end(), y0.begin() + system_.first_dof(c), y0.begin() + system_.first_dof(c) + system_.cell(c).num_dofs());
+  distributed_->update_contacts(owned.data(), true);
+  ida_ = std::make_unique<DistributedIdaIntegrator>(*distributed_, options_);
+  // Event 0: the distributed contact list's margin; then the caller's, on the whole state.
+  std::vector<EventFunction> g;
+  if (system_.has_adhesion()) g.push_back([this](const double* y) { return distributed_->contact_margin(y); });
+  for (std::size_t k = 0; k < events_.size(); ++k)
+    g.push_back([this, k](const double* y) {
+      gather(y, scratch_);
+      return events_[k](scratch_.data());
+    });
+  ida_->set_event_functions(std::move(g));
+  ida_->initialize(t0, owned);
+  pull();
+}
+
+bool ReplicatedStateIntegrator::advance_to(double t_out) {
+  if (!ida_) throw SolverError("ReplicatedStateIntegrator::advance_to called before initialize");
+  const int own = system_.has_adhesion() ? 1 : 0;
+  while (ida_->advance_to(t_out)) {
+    const std::vector<int> found = ida_->events_found();
+    if (own && found[0] != 0) distributed_->update_contacts(ida_->state().data());
+    if (std::any_of(found.begin() + own, found.end(), [](int f) { return f != 0; })) {
+      pull();
+      return true;
+    }
+  }
+  pull();
+  return false;
+}
+
+SolverStatistics ReplicatedStateIntegrator::statistics() const {
+  SolverStatistics s = ida_ ? ida_->statistics() : SolverStatistics{};
+  const double last = s.last_step;
+  s += banked_;
+  s.last_step = last;
+  return s;
+}
+
+}  // namespace activesurf

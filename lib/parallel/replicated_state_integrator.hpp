@@ -1,0 +1,53 @@
+#pragma once
+#include <mpi.h>
+
+#include <memory>
+#include <vector>
+
+#include "parallel/distributed_ida.hpp"
+
+namespace activesurf {
+
+// An Integrator on the whole state of a MechanicsSystem that every rank holds (the run
+// loop's view: output, events, divisions and the intersection guard work on the whole state,
+// replicated), integrating with the cells distributed: each initialize() partitions the
+// system's current cells over the ranks (partition_cells, along the system's contact list)
+// and starts a DistributedIdaIntegrator; after each advance the owned parts are gathered into
+// the whole state on every rank. The distributed contact list has its own event (its margin),
+// handled inside advance_to; the caller's event functions see the whole state.
+// Why replicated: output and restart then are those of a serial run whatever the rank count,
+// and the run loop stays one; the price is a gather per output and per event evaluation
+// (O(unknowns) per rank), acceptable for tens to hundreds of cells, not for thousands
+// (docs/performance.md).
+class ReplicatedStateIntegrator : public Integrator {
+ public:
+  ReplicatedStateIntegrator(MPI_Comm comm, const MechanicsSystem& system, IdaOptions options);
+  ~ReplicatedStateIntegrator() override;
+
+  void initialize(double t0, const std::vector<double>& y0) override;
+  bool advance_to(double t_out) override;
+  void set_event_functions(std::vector<EventFunction> g) override { events_ = std::move(g); }
+  double time() const override { return t_; }
+  const std::vector<double>& state() const override { return y_; }
+  const std::vector<double>& state_derivative() const override { return yp_; }
+  SolverStatistics statistics() const override;
+  // The current distribution (after initialize).
+  const DistributedSystem& distributed() const { return *distributed_; }
+
+ private:
+  // The whole vector from every rank's owned part.
+  void gather(const double* owned, std::vector<double>& whole) const;
+  void pull();
+
+  MPI_Comm comm_;
+  const MechanicsSystem& system_;
+  IdaOptions options_;
+  std::unique_ptr<DistributedSystem> distributed_;
+  std::unique_ptr<DistributedIdaIntegrator> ida_;
+  std::vector<EventFunction> events_;
+  std::vector<double> y_, yp_, scratch_;
+  double t_ = 0;
+  SolverStatistics banked_;
+};
+
+}  // namespace activesurf

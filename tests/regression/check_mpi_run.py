@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""activesurf-run under mpirun: a 4-cell cluster and the doublet on 1 (--distributed), 2 and
+3 ranks give the serial direct run's trajectory to the solvers' tolerance, in a file with
+every dataset of the serial one; a 2-rank run restarted on 1 and on 3 ranks continues like
+the uninterrupted serial run.
+
+Usage: check_mpi_run.py DRIVER POSTPROC_DIR MPIEXEC
+"""
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import report  # noqa: E402
+
+CELL = ("    level: {level}\n    radius: 1.0\n    tension: 1.0\n    bending_modulus: 0.01\n"
+        "    viscosity: 1.0\n    friction: 0.001\n")
+HEAD = """time: {{end: 0.6, output_interval: 0.2}}
+integrator: {{method: ida, relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}}
+adhesion: {{depth: 3.3333333333333335, width: 0.1, r_min: 0.3, skin: 0.1, quadrature_points: 12}}
+cells:
+"""
+
+
+def scenario(centres, level):
+    return HEAD.format() + "".join(f"  - center: [{x}, {y}, {z}]\n" + CELL.format(level=level) for x, y, z in centres)
+
+
+# A tetrahedron, every pair in contact at a gap of 0.4 (within the cut-off): already the
+# compact arrangement. Planar clusters bifurcate (a square picks a diagonal, a rhombus buckles
+# out of plane one way or the other), the branch chosen by round-off: useless for comparing.
+A = 0.8485281374238571  # edge 2 sqrt(2) A = 2.4
+CLUSTER = scenario([(A, A, A), (A, -A, -A), (-A, A, -A), (-A, -A, A)], 1)
+DOUBLET = scenario([(-1.2, 0.0, 0.0), (1.2, 0.0, 0.0)], 2)
+
+
+def run(driver, mpiexec, ranks, yaml_path, out, *extra):
+    cmd = [driver, yaml_path, "--output", out, "--force", *extra]
+    if ranks is not None:
+        cmd = [mpiexec, "--oversubscribe", "-np", str(ranks)] + cmd
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    if p.returncode != 0:
+        print(" ".join(cmd), "->", p.returncode, p.stderr.strip()[-400:])
+    return p.returncode == 0
+
+
+def largest_difference(a, b):
+    """Largest difference of the positions (and pressures) of every cell in every frame,
+    relative to the largest motion of the serial run; None when the files differ in shape."""
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        if sorted(fa["cells"]) != sorted(fb["cells"]) or fa["time"].shape != fb["time"].shape:
+            return None
+        diff, moved = 0.0, 0.0
+        for c in fa["cells"]:
+            pa, pb = np.asarray(fa["cells"][c]["positions"]), np.asarray(fb["cells"][c]["positions"])
+            if pa.shape != pb.shape:
+                return None
+            diff = max(diff, np.abs(pa - pb).max())
+            moved = max(moved, np.abs(pa - pa[0]).max())
+        return diff / moved
+
+
+def same_datasets(a, b):
+    """Every dataset and attribute name of a is in b with the same shape."""
+    names = {}
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        fa.visititems(lambda n, o: names.setdefault(n, o.shape if isinstance(o, h5py.Dataset) else None))
+        for n, shape in names.items():
+            if n not in fb or (shape is not None and fb[n].shape != shape):
+                print("differs:", n)
+                return False
+            if set(fa[n].attrs) != set(fb[n].attrs):
+                print("attributes differ:", n)
+                return False
+    return True
+
+
+def main():
+    driver, postproc, mpiexec = sys.argv[1:4]
+    sys.path.insert(0, postproc)
+    os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")  # CI runs as root
+    os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    checks = {}
+    # Positions agree to ~1e-6 of the motion at rtol 1e-6 (measured: 2e-7 for the cluster at
+    # rtol 1e-7 in test_distributed_ida); a neighbour's force missing across ranks changes
+    # them by a sizeable part of the motion.
+    tolerance = 1e-4
+    with tempfile.TemporaryDirectory() as d:
+        for name, text, counts in (("cluster", CLUSTER, (1, 2, 3)), ("doublet", DOUBLET, (2, 3))):
+            y = os.path.join(d, name + ".yaml")
+            with open(y, "w") as f:
+                f.write(text)
+            serial = os.path.join(d, name + "_serial.h5")
+            ok = run(driver, mpiexec, None, y, serial)
+            checks[f"{name}: the serial run completes"] = ok
+            for n in counts:
+                out = os.path.join(d, f"{name}_np{n}.h5")
+                extra = ("--distributed",) if n == 1 else ()
+                ran = run(driver, mpiexec, n, y, out, *extra)
+                rel = largest_difference(serial, out) if ran and ok else None
+                print(f"{name} on {n} rank(s): positions differ from the serial run by {rel} of the motion")
+                checks[f"{name} on {n} rank(s) equals the serial run"] = rel is not None and rel < tolerance
+                if n == 2:
+                    checks[f"{name}: the 2-rank file has every dataset of the serial one"] = ran and same_datasets(serial, out)
+        # Restart on another rank count: from frame 1 (t = 0.2) of the 2-rank cluster run.
+        y = os.path.join(d, "cluster.yaml")
+        source = os.path.join(d, "cluster_np2.h5")
+        serial = os.path.join(d, "cluster_serial.h5")
+        for n in (None, 3):
+            out = os.path.join(d, f"restart_{n}.h5")
+            ran = run(driver, mpiexec, n, y, out, "--restart", source + ":1")
+            with h5py.File(serial, "r") as fs:
+                expected = {c: np.asarray(fs["cells"][c]["positions"])[-1] for c in fs["cells"]}
+                moved = max(np.abs(np.asarray(fs["cells"][c]["positions"])[-1] - np.asarray(fs["cells"][c]["positions"])[0]).max()
+                            for c in fs["cells"])
+            rel = None
+            if ran:
+                with h5py.File(out, "r") as fr:
+                    rel = max(np.abs(np.asarray(fr["cells"][c]["positions"])[-1] - expected[c]).max() for c in expected) / moved
+            label = "1 rank" if n is None else f"{n} ranks"
+            print(f"2-rank run restarted at t = 0.2 on {label}: final positions differ by {rel} of the motion")
+            checks[f"a 2-rank run restarts on {label} and continues like the uninterrupted run"] = (
+                rel is not None and rel < tolerance)
+    return report(checks)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

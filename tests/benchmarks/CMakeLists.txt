@@ -10,3 +10,7 @@ target_link_libraries(bench_adhesion PRIVATE activesurf_assembly activesurf_warn
 
 add_executable(bench_linear_solvers bench_linear_solvers.cpp)
 target_link_libraries(bench_linear_solvers PRIVATE activesurf_assembly activesurf_warnings)
+
+# Under mpirun: mpirun -np N bench_distributed yaml/sheet_6x6.yaml
+add_executable(bench_distributed bench_distributed.cpp)
+target_link_libraries(bench_distributed PRIVATE activesurf_simulation activesurf_warnings)

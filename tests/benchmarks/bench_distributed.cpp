@@ -1,0 +1,147 @@
+// Distributed cells (docs/performance.md): the pieces of a Newton iteration on a scenario's
+// initial state, per rank count. Run under mpirun: mpirun -np N bench_distributed SCENARIO.yaml
+// [key.path=value ...]. Prints, as the slowest rank's time (a fixed number of calls, ranks
+// synchronised; collective calls cannot be timed by a time budget): one residual, one
+// preconditioner setup (the two Jacobian parts assembled + each owned cell's block
+// factorised), one Jacobian product, one preconditioner solve, and one GMRES solve of IDA's
+// Newton system at c_j = 10 to IDA's tolerance (its iterations); and per rank the cells, the
+// ghosts and the doubles each exchange receives.
+#include <mpi.h>
+#include <nvector/nvector_parallel.h>
+#include <sunlinsol/sunlinsol_spgmr.h>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "assembly/cell_block_factors.hpp"
+#include "bench_timing.hpp"
+#include "parallel/cell_partition.hpp"
+#include "parallel/distributed_system.hpp"
+#include "simulation/scenario.hpp"
+
+using namespace activesurf;
+
+namespace {
+
+struct Newton {
+  DistributedSystem* d;
+  std::vector<double> dy, dydot;
+  double cj;
+  CellBlockFactors blocks;
+};
+
+int times(void* data, N_Vector v, N_Vector z) {
+  auto* n = static_cast<Newton*>(data);
+  n->d->multiply(n->dy, &n->dydot, n->cj, N_VGetArrayPointer(v), N_VGetArrayPointer(z));
+  return 0;
+}
+
+int precondition(void* data, N_Vector r, N_Vector z, double, int) {
+  static_cast<Newton*>(data)->blocks.solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+  return 0;
+}
+
+// Mean seconds of `calls` calls of f on the slowest rank.
+template <typename F>
+double timed(int calls, F&& f) {
+  MPI_Barrier(MPI_COMM_WORLD);
+  const auto t0 = bench::Clock::now();
+  for (int k = 0; k < calls; ++k) f();
+  double t = bench::seconds_since(t0) / calls;
+  MPI_Allreduce(MPI_IN_PLACE, &t, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  if (argc < 2) {
+    if (rank == 0) std::fprintf(stderr, "usage: bench_distributed SCENARIO.yaml [key.path=value ...]\n");
+    MPI_Finalize();
+    return 2;
+  }
+  const Scenario scenario = read_scenario(argv[1], std::vector<std::string>(argv + 2, argv + argc));
+  BuiltSystem built = build_system(scenario);
+  MechanicsSystem& s = *built.system;
+  s.update_contacts(built.y0.data(), true);
+  std::vector<CellModel> models;
+  std::vector<int> weights;
+  for (int c = 0; c < s.num_cells(); ++c) {
+    models.push_back(s.cell(c));
+    weights.push_back(s.cell(c).num_vertices());
+  }
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& p : s.contacts()) pairs.insert({p.cell_i, p.cell_j});
+  const std::vector<std::pair<int, int>> contacts(pairs.begin(), pairs.end());
+  DistributedSystem d(MPI_COMM_WORLD, models, partition_cells(weights, contacts, ranks), s.adhesion_model());
+  std::vector<double> y, yp;
+  for (int c : d.owned_cells())
+    y.insert(y.end(), built.y0.begin() + s.first_dof(c), built.y0.begin() + s.first_dof(c) + s.cell(c).num_dofs());
+  yp.assign(y.size(), 0.01);
+  d.update_contacts(y.data(), true);
+
+  Newton n{&d, {}, {}, 10.0, {}};
+  const int owned_cells = static_cast<int>(d.owned_cells().size());
+  std::vector<double> F(d.owned_size()), w(d.owned_size());
+  const double t_res = timed(5, [&] { d.residual(0.0, y.data(), yp.data(), F.data()); });
+  const double t_setup = timed(2, [&] {
+    d.matrix(0.0, y.data(), yp.data(), 1.0, 0.0, n.dy);
+    d.matrix(0.0, y.data(), yp.data(), 0.0, 1.0, n.dydot);
+    std::vector<double> J(n.dy.size());
+    for (std::size_t e = 0; e < J.size(); ++e) J[e] = n.dy[e] + n.cj * n.dydot[e];
+    n.blocks.factor(d.local().block_pattern(), owned_cells, J.data());
+  });
+  const double t_mult = timed(10, [&] { d.multiply(n.dy, &n.dydot, n.cj, F.data(), w.data()); });
+  const double t_prec = timed(10, [&] { n.blocks.solve(F.data(), w.data()); });
+
+  SUNContext ctx = nullptr;
+  MPI_Comm comm = MPI_COMM_WORLD;
+  SUNContext_Create(&comm, &ctx);
+  N_Vector b = N_VNew_Parallel(comm, d.owned_size(), d.global_size(), ctx), x = N_VClone(b), scale = N_VClone(b);
+  std::copy(F.begin(), F.end(), N_VGetArrayPointer(b));
+  for (int i = 0; i < d.owned_size(); ++i) N_VGetArrayPointer(scale)[i] = 1.0 / (1e-4 * std::abs(y[i]) + 1e-6);
+  SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, 20, ctx);
+  SUNLinSol_SPGMRSetMaxRestarts(ls, 5);
+  SUNLinSolSetATimes(ls, &n, times);
+  SUNLinSolSetPreconditioner(ls, &n, nullptr, precondition);
+  SUNLinSolSetScalingVectors(ls, scale, scale);
+  SUNLinSolInitialize(ls);
+  // IDA's test: the scaled residual below 0.05 x the Newton tolerance 0.33, in the WRMS norm.
+  const double tol = std::sqrt(static_cast<double>(d.global_size())) * 0.05 * 0.33;
+  int iterations = 0;
+  const double t_solve = timed(1, [&] {
+    N_VConst(0.0, x);
+    SUNLinSolSolve(ls, nullptr, x, b, tol);
+    iterations = SUNLinSolNumIters(ls);
+  });
+
+  int ghost_dofs = 0;
+  for (int c : d.ghost_cells()) ghost_dofs += s.cell(c).num_dofs();
+  std::vector<int> row = {owned_cells, static_cast<int>(d.ghost_cells().size()), d.owned_size(), ghost_dofs};
+  std::vector<int> rows(4 * ranks);
+  MPI_Gather(row.data(), 4, MPI_INT, rows.data(), 4, MPI_INT, 0, MPI_COMM_WORLD);
+  if (rank == 0) {
+    std::printf("%s: %d cells, %ld unknowns, %d ranks, %zu contact cell pairs\n", argv[1], s.num_cells(),
+                d.global_size(), ranks, contacts.size());
+    std::printf("seconds (slowest rank): residual %.4f, setup (2 assemblies + block factors) %.4f, J v %.5f, "
+                "preconditioner solve %.5f, GMRES solve %.4f (%d iterations)\n",
+                t_res, t_setup, t_mult, t_prec, t_solve, iterations);
+    for (int r = 0; r < ranks; ++r)
+      std::printf("rank %d: %d cells, %d ghosts, %d owned unknowns, %d doubles received per exchange\n", r,
+                  rows[4 * r], rows[4 * r + 1], rows[4 * r + 2], rows[4 * r + 3]);
+  }
+  SUNLinSolFree(ls);
+  N_VDestroy(b);
+  N_VDestroy(x);
+  N_VDestroy(scale);
+  SUNContext_Free(&ctx);
+  MPI_Finalize();
+  return 0;
+}

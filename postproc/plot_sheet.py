@@ -1,0 +1,99 @@
+"""Epithelial sheets (paper Fig. 5), from relaxed sheet runs at several D~, the last frame
+of each: box plots against D~ of
+
+  volume     the reduced volume v of every cell (Fig. 5B)
+  areas      2 A_ab / A_l of the inner cells with the three simple theories (prism, cylinder
+             with caps, prism with caps) and, inset, their aspect ratio a / h_c (Fig. 5E)
+  polarity   P_z and |P_z| of every cell (Fig. 5G)
+
+Usage: /usr/bin/python3 postproc/plot_sheet.py volume|areas|polarity RUN.h5 [RUN.h5 ...]
+           [--contact-distance d] [--png FILE] [--table]
+D~ = D r_min l / gamma_bar is read from each file's stored configuration (gamma_bar: the
+first cell's tension); the lateral area counts the surface within --contact-distance
+(default r_min + l) of another cell (activesurf/sheet.py). --table prints the medians.
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from activesurf import sheet  # noqa: E402
+from activesurf.doublet_theory import beta  # noqa: E402
+from activesurf.figures import save_and_report  # noqa: E402
+from activesurf.trajectory import Trajectory  # noqa: E402
+
+
+def run_parameters(tr):
+    """(D~, r_min / l, r_min + l) of a run, from its stored configuration."""
+    cfg = yaml.safe_load(tr.configuration)
+    a = cfg.get("adhesion") or {}
+    depth, width, r_min = float(a.get("depth", 0)), float(a.get("width", 1)), float(a.get("r_min", 3 * float(a.get("width", 1))))
+    gamma = float(cfg["cells"][0].get("tension", 1.0))
+    return depth * r_min * width / gamma, r_min / width, r_min + width
+
+
+def observables(paths, contact_distance):
+    out = []
+    for p in paths:
+        tr = Trajectory(p)
+        d_tilde, ratio_rl, default_distance = run_parameters(tr)
+        obs = sheet.frame_observables(tr, tr.frames - 1, contact_distance or default_distance)
+        out.append((d_tilde, ratio_rl, obs, tr.time[-1]))
+    return sorted(out, key=lambda r: r[0])
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("figure", choices=["volume", "areas", "polarity"])
+    ap.add_argument("runs", nargs="+")
+    ap.add_argument("--contact-distance", type=float, default=None)
+    ap.add_argument("--png", default=None)
+    ap.add_argument("--table", action="store_true")
+    args = ap.parse_args(argv)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    data = observables(args.runs, args.contact_distance)
+    d = np.array([r[0] for r in data])
+    width = 0.6 * (np.min(np.diff(d)) if len(d) > 1 else 0.02)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    if args.figure == "volume":
+        series = [r[2]["v"] for r in data]
+        ax.boxplot(series, positions=d, widths=width, manage_ticks=False)
+        ax.set_ylabel("reduced volume v")
+    elif args.figure == "areas":
+        series = [r[2]["ratio"][r[2]["inner"]] for r in data]
+        ax.boxplot(series, positions=d, widths=width, manage_ticks=False)
+        grid = np.linspace(0.0, max(d.max(), 0.05) * 1.05, 40)
+        gamma_l = 1 - beta(data[0][1]) * grid / 2
+        ax.plot(grid, sheet.prism_ratio(gamma_l), label="hexagonal prism")
+        ax.plot(grid, sheet.capped_ratio("cylinder", gamma_l), label="cylinder + caps")
+        ax.plot(grid, sheet.capped_ratio("prism", gamma_l), label="prism + caps")
+        ax.set_ylabel(r"$2A^{ab}/A^{l}$ (inner cells)")
+        ax.legend()
+        inset = ax.inset_axes([0.6, 0.55, 0.35, 0.3])
+        inset.boxplot([r[2]["aspect"][r[2]["inner"]] for r in data], positions=d, widths=width, manage_ticks=False)
+        inset.set_title(r"$a/h_c$", fontsize=8)
+    else:
+        series = [r[2]["P_z"] for r in data]
+        ax.boxplot(series, positions=d, widths=width, manage_ticks=False)
+        ax.plot(d, [np.mean(np.abs(s)) for s in series], "o-", label=r"$\langle |P_z| \rangle$")
+        ax.plot(d, [np.mean(s) for s in series], "s--", label=r"$\langle P_z \rangle$")
+        ax.set_ylabel(r"$P_z$")
+        ax.legend()
+    ax.set_xlabel(r"$\tilde D$")
+    if args.table:
+        for (dt, _, obs, t), s in zip(data, series):
+            print(f"D~ = {dt:.4g} (t = {t:g}): median {np.median(s):.4g}, mean {np.mean(s):.4g}, "
+                  f"min {np.min(s):.4g}, max {np.max(s):.4g}, cells {len(s)}")
+    png = args.png or f"sheet_{args.figure}.png"
+    save_and_report(fig, png)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -3,6 +3,7 @@
 add_library(activesurf_parallel
   cell_partition.cpp
   distributed_system.cpp
+  owned_preconditioner.cpp
   distributed_ida.cpp
   replicated_state_integrator.cpp)
 target_link_libraries(activesurf_parallel

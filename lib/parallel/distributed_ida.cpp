@@ -22,12 +22,12 @@ std::string error_text(const std::exception& e) {
   return dynamic_cast<const std::bad_alloc*>(&e) ? std::string("out of memory") : std::string(e.what());
 }
 
-// The standalone GMRES of the instantaneous flow: A z = b with the cell blocks of A, which
-// are exact here (dF/dydot couples no two cells), so it converges in one or two iterations.
+// The standalone GMRES of the instantaneous flow: A z = b preconditioned by the blocks of A,
+// which are exact here (dF/dydot couples no two cells): one or two iterations.
 struct FlowSolve {
   DistributedSystem* system;
   const std::vector<double>* A;
-  const CellBlockFactors* blocks;
+  const OwnedPreconditioner* blocks;
 };
 
 int flow_times(void* data, N_Vector v, N_Vector z) {
@@ -49,7 +49,10 @@ int flow_preconditioner(void* data, N_Vector r, N_Vector z, double, int) {
 }  // namespace
 
 DistributedIdaIntegrator::DistributedIdaIntegrator(DistributedSystem& system, IdaOptions options)
-    : system_(system), options_(options), comm_(system.comm()) {
+    : system_(system),
+      options_(options),
+      comm_(system.comm()),
+      blocks_(options.linear_solver.distributed_cell_blocks ? OwnedBlocks::cells : OwnedBlocks::rank) {
   check_sundials(SUNContext_Create(&comm_, &ctx_), "SUNContext_Create");
 }
 
@@ -122,7 +125,7 @@ bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp
         if (std::binary_search(pressures.begin(), pressures.end(), static_cast<int>(p.cols[e]))) dF_dydot_[e] = 0;
     newton_.resize(dF_dy_.size());
     for (std::size_t e = 0; e < newton_.size(); ++e) newton_[e] = dF_dy_[e] + cj * dF_dydot_[e];
-    ok = blocks_.factor(system_.local().block_pattern(), static_cast<int>(system_.owned_cells().size()), newton_.data());
+    ok = blocks_.factor(system_, newton_);
     ++assemblies_;
     setup_t_ = t;
     setup_cj_ = cj;
@@ -176,8 +179,7 @@ void DistributedIdaIntegrator::instantaneous_flow(double t, std::vector<double>&
   system_.residual(t, y.data(), zero.data(), N_VGetArrayPointer(b));
   N_VScale(-1.0, b, b);
   system_.matrix(t, y.data(), zero.data(), 0.0, 1.0, A);
-  const bool factored =
-      !any_failed(blocks_.factor(system_.local().block_pattern(), static_cast<int>(system_.owned_cells().size()), A.data()));
+  const bool factored = !any_failed(blocks_.factor(system_, A));
   FlowSolve data{&system_, &A, &blocks_};
   SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, options_.linear_solver.krylov_dimension, ctx_);
   int status = -1;

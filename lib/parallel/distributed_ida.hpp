@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "assembly/cell_block_factors.hpp"
+#include "parallel/owned_preconditioner.hpp"
 #include "integrators/ida_integrator.hpp"
 #include "parallel/distributed_system.hpp"
 
@@ -13,8 +13,8 @@ namespace activesurf {
 // N_Vector (NVECTOR_PARALLEL; each rank's part is its owned vector), the Newton systems are
 // solved by GMRES (SPGMR, right preconditioned) whose products are the exact assembled
 // Jacobian — owned rows times owned and ghost columns, ghost entries exchanged — and whose
-// preconditioner is each owned cell's own diagonal block, factorised on her rank
-// (CellBlockFactors). At every preconditioner setup the two parts dF/dy and dF/dydot are
+// preconditioner is factorised on each rank without communication (OwnedPreconditioner): the
+// rank's whole owned block by default, or each owned cell's own block. At every preconditioner setup the two parts dF/dy and dF/dydot are
 // assembled, so a product uses the current c_j exactly (dF/dy + c_j dF/dydot) while the
 // blocks keep the c_j of their factorisation, as IDA's modified Newton expects.
 // Norms, roots and step decisions are IDA's own global reductions; a callback failing on one
@@ -70,7 +70,7 @@ class DistributedIdaIntegrator : public Integrator {
   void* mem_ = nullptr;
   SUNLinearSolver gmres_ = nullptr;
   std::vector<double> dF_dy_, dF_dydot_, newton_;  // local pattern values
-  CellBlockFactors blocks_;
+  OwnedPreconditioner blocks_;
   double setup_t_ = 0, setup_cj_ = 1;
   long pattern_epoch_ = -1;
   long assemblies_ = 0;

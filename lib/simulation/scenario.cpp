@@ -113,6 +113,10 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
       in.fail("linear_solver", e.what());
     }
     ls.krylov_dimension = in.get<int>("krylov_dimension", ls.krylov_dimension);
+    const std::string blocks = in.get<std::string>("distributed_preconditioner", "rank");
+    if (blocks != "rank" && blocks != "cells")
+      in.fail("distributed_preconditioner", "expected 'rank' or 'cells', got '" + blocks + "'");
+    ls.distributed_cell_blocks = blocks == "cells";
     if (ls.krylov_dimension < 1 || ls.krylov_dimension > 500) in.fail("krylov_dimension", "must be in [1, 500]");
     s.ida.delta_cj_lsetup = in.get<double>("jacobian_cj_change", s.ida.delta_cj_lsetup);
     if (!(s.ida.delta_cj_lsetup > 0 && s.ida.delta_cj_lsetup < 1)) in.fail("jacobian_cj_change", "must be in (0, 1)");

@@ -4,19 +4,21 @@
 // synchronised; collective calls cannot be timed by a time budget): one residual, one
 // preconditioner setup (the two Jacobian parts assembled + each owned cell's block
 // factorised), one Jacobian product, one preconditioner solve, and one GMRES solve of IDA's
-// Newton system at c_j = 10 to IDA's tolerance (its iterations); and per rank the cells, the
-// ghosts and the doubles each exchange receives.
+// Newton system at c_j = 10 to three tolerances (its iterations); and per rank the cells, the
+// ghosts and the doubles each exchange receives. OWNED_BLOCKS=rank (exported to the ranks:
+// mpirun -x OWNED_BLOCKS) preconditions with each rank's whole block instead of the cells'.
 #include <mpi.h>
 #include <nvector/nvector_parallel.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "assembly/cell_block_factors.hpp"
+#include "parallel/owned_preconditioner.hpp"
 #include "bench_timing.hpp"
 #include "parallel/cell_partition.hpp"
 #include "parallel/distributed_system.hpp"
@@ -30,7 +32,7 @@ struct Newton {
   DistributedSystem* d;
   std::vector<double> dy, dydot;
   double cj;
-  CellBlockFactors blocks;
+  OwnedPreconditioner blocks;
 };
 
 int times(void* data, N_Vector v, N_Vector z) {
@@ -87,7 +89,8 @@ int main(int argc, char** argv) {
   yp.assign(y.size(), 0.01);
   d.update_contacts(y.data(), true);
 
-  Newton n{&d, {}, {}, 10.0, {}};
+  const bool rank_blocks = std::getenv("OWNED_BLOCKS") && std::string(std::getenv("OWNED_BLOCKS")) == "rank";
+  Newton n{&d, {}, {}, 10.0, OwnedPreconditioner(rank_blocks ? OwnedBlocks::rank : OwnedBlocks::cells)};
   const int owned_cells = static_cast<int>(d.owned_cells().size());
   std::vector<double> F(d.owned_size()), w(d.owned_size());
   const double t_res = timed(5, [&] { d.residual(0.0, y.data(), yp.data(), F.data()); });
@@ -96,7 +99,7 @@ int main(int argc, char** argv) {
     d.matrix(0.0, y.data(), yp.data(), 0.0, 1.0, n.dydot);
     std::vector<double> J(n.dy.size());
     for (std::size_t e = 0; e < J.size(); ++e) J[e] = n.dy[e] + n.cj * n.dydot[e];
-    n.blocks.factor(d.local().block_pattern(), owned_cells, J.data());
+    n.blocks.factor(d, J);
   });
   const double t_mult = timed(10, [&] { d.multiply(n.dy, &n.dydot, n.cj, F.data(), w.data()); });
   const double t_prec = timed(10, [&] { n.blocks.solve(F.data(), w.data()); });
@@ -113,14 +116,22 @@ int main(int argc, char** argv) {
   SUNLinSolSetPreconditioner(ls, &n, nullptr, precondition);
   SUNLinSolSetScalingVectors(ls, scale, scale);
   SUNLinSolInitialize(ls);
-  // IDA's test: the scaled residual below 0.05 x the Newton tolerance 0.33, in the WRMS norm.
-  const double tol = std::sqrt(static_cast<double>(d.global_size())) * 0.05 * 0.33;
-  int iterations = 0;
-  const double t_solve = timed(1, [&] {
-    N_VConst(0.0, x);
-    SUNLinSolSolve(ls, nullptr, x, b, tol);
-    iterations = SUNLinSolNumIters(ls);
-  });
+  // IDA asks GMRES for a scaled (WRMS-weighted) residual below 0.05 x its Newton tolerance
+  // 0.33; Newton's right-hand sides are the residuals at predicted states, O(1) in that norm,
+  // so a solve must reduce the residual by ~1e-2. Here b = F at the initial state, far from
+  // rest: the iterations for reductions by 1e-2, 1e-4 and 1e-6 of its scaled norm.
+  N_Vector sb = N_VClone(b);
+  N_VProd(scale, b, sb);
+  const double b_norm = std::sqrt(N_VDotProd(sb, sb));
+  N_VDestroy(sb);
+  int iterations[3] = {0, 0, 0};
+  double t_solve[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    t_solve[k] = timed(1, [&] {
+      N_VConst(0.0, x);
+      SUNLinSolSolve(ls, nullptr, x, b, b_norm * std::pow(1e-2, k + 1));
+      iterations[k] = SUNLinSolNumIters(ls);
+    });
 
   int ghost_dofs = 0;
   for (int c : d.ghost_cells()) ghost_dofs += s.cell(c).num_dofs();
@@ -130,9 +141,11 @@ int main(int argc, char** argv) {
   if (rank == 0) {
     std::printf("%s: %d cells, %ld unknowns, %d ranks, %zu contact cell pairs\n", argv[1], s.num_cells(),
                 d.global_size(), ranks, contacts.size());
+    std::printf("preconditioner: %s blocks\n", rank_blocks ? "rank" : "cell");
     std::printf("seconds (slowest rank): residual %.4f, setup (2 assemblies + block factors) %.4f, J v %.5f, "
-                "preconditioner solve %.5f, GMRES solve %.4f (%d iterations)\n",
-                t_res, t_setup, t_mult, t_prec, t_solve, iterations);
+                "preconditioner solve %.5f\n", t_res, t_setup, t_mult, t_prec);
+    std::printf("GMRES to 1e-2 / 1e-4 / 1e-6 of the scaled residual: %.4f / %.4f / %.4f s (%d / %d / %d iterations; "
+                "at most 120)\n", t_solve[0], t_solve[1], t_solve[2], iterations[0], iterations[1], iterations[2]);
     for (int r = 0; r < ranks; ++r)
       std::printf("rank %d: %d cells, %d ghosts, %d owned unknowns, %d doubles received per exchange\n", r,
                   rows[4 * r], rows[4 * r + 1], rows[4 * r + 2], rows[4 * r + 3]);

@@ -10,14 +10,19 @@
 using namespace activesurf;
 using namespace activesurf::testing;
 
-TEST(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
+class DistributedIda : public ::testing::TestWithParam<bool> {};
+
+// Both preconditioners (the rank's block, each cell's block) must give the serial trajectory.
+TEST_P(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
   TestSystem t = make_test_system(square_of_four(), 1, true);
   Distributed d = distribute(t);
   IdaOptions o;
+  o.linear_solver.distributed_cell_blocks = GetParam();
   o.relative_tolerance = 1e-7;
   o.absolute_tolerance = 1e-9;
-  o.linear_solver.kind = LinearSolverKind::klu;
-  IdaIntegrator serial(*t.system, o);
+  IdaOptions serial_options = o;
+  serial_options.linear_solver.kind = LinearSolverKind::klu;
+  IdaIntegrator serial(*t.system, serial_options);
   serial.set_event_functions({[&](const double* y) { return t.system->contact_margin(y); }});
   serial.initialize(0.0, t.y);
   DistributedIdaIntegrator parallel(*d.system, o);
@@ -37,3 +42,6 @@ TEST(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
   const SolverStatistics s = parallel.statistics();
   if (rank() == 0) std::printf("distributed: %s\nserial: %s\n", s.summary().c_str(), serial.statistics().summary().c_str());
 }
+
+INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedIda, ::testing::Values(false, true),
+                         [](const auto& p) { return p.param ? "CellBlocks" : "RankBlocks"; });

@@ -36,6 +36,32 @@ SolverStatistics& SolverStatistics::operator+=(const SolverStatistics& o) {
   return *this;
 }
 
+void apply_ida_options(void* mem, const IdaOptions& o) {
+  check_sundials(IDASetMaxOrd(mem, o.max_order), "IDASetMaxOrd");
+  check_sundials(IDASetMaxNumSteps(mem, o.max_steps), "IDASetMaxNumSteps");
+  check_sundials(IDASetDeltaCjLSetup(mem, o.delta_cj_lsetup), "IDASetDeltaCjLSetup");
+  if (o.max_step > 0) check_sundials(IDASetMaxStep(mem, o.max_step), "IDASetMaxStep");
+  if (o.min_step > 0) check_sundials(IDASetMinStep(mem, o.min_step), "IDASetMinStep");
+  if (o.suppress_algebraic) check_sundials(IDASetSuppressAlg(mem, SUNTRUE), "IDASetSuppressAlg");
+}
+
+SolverStatistics read_ida_counters(void* mem) {
+  SolverStatistics s;
+  long lin_res = 0;
+  check_sundials(IDAGetNumSteps(mem, &s.steps), "IDAGetNumSteps");
+  check_sundials(IDAGetNumResEvals(mem, &s.residual_evaluations), "IDAGetNumResEvals");
+  check_sundials(IDAGetNumLinResEvals(mem, &lin_res), "IDAGetNumLinResEvals");
+  s.residual_evaluations += lin_res;
+  check_sundials(IDAGetNumJacEvals(mem, &s.jacobian_evaluations), "IDAGetNumJacEvals");
+  check_sundials(IDAGetNumLinSolvSetups(mem, &s.linear_setups), "IDAGetNumLinSolvSetups");
+  check_sundials(IDAGetNumNonlinSolvIters(mem, &s.nonlinear_iterations), "IDAGetNumNonlinSolvIters");
+  check_sundials(IDAGetNumNonlinSolvConvFails(mem, &s.nonlinear_failures), "IDAGetNumNonlinSolvConvFails");
+  check_sundials(IDAGetNumErrTestFails(mem, &s.error_test_failures), "IDAGetNumErrTestFails");
+  check_sundials(IDAGetNumLinIters(mem, &s.linear_iterations), "IDAGetNumLinIters");
+  check_sundials(IDAGetLastStep(mem, &s.last_step), "IDAGetLastStep");
+  return s;
+}
+
 void IdaIntegrator::check(int code, const char* call, double t) const {
   if (code >= 0) return;
   throw SolverError(solver_failure(std::string(call) + " failed at t = " + std::to_string(t),
@@ -120,12 +146,7 @@ void IdaIntegrator::create_memory(double t0) {
   check(IDASetId(mem_, id_nv_->v), "IDASetId", t0);
   check(IDASetLinearSolver(mem_, linear_.solver(), linear_.matrix()), "IDASetLinearSolver", t0);
   check(IDASetJacFn(mem_, jacobian), "IDASetJacFn", t0);
-  check(IDASetMaxOrd(mem_, options_.max_order), "IDASetMaxOrd", t0);
-  check(IDASetMaxNumSteps(mem_, options_.max_steps), "IDASetMaxNumSteps", t0);
-  check(IDASetDeltaCjLSetup(mem_, options_.delta_cj_lsetup), "IDASetDeltaCjLSetup", t0);
-  if (options_.max_step > 0) check(IDASetMaxStep(mem_, options_.max_step), "IDASetMaxStep", t0);
-  if (options_.min_step > 0) check(IDASetMinStep(mem_, options_.min_step), "IDASetMinStep", t0);
-  if (options_.suppress_algebraic) check(IDASetSuppressAlg(mem_, SUNTRUE), "IDASetSuppressAlg", t0);
+  apply_ida_options(mem_, options_);
   events_changed_ = true;
 }
 
@@ -209,23 +230,7 @@ void IdaIntegrator::pull() {
   yp_.assign(yp_nv_->data(), yp_nv_->data() + n);
 }
 
-SolverStatistics IdaIntegrator::current_counters() const {
-  SolverStatistics s;
-  if (!mem_) return s;
-  long lin_res = 0;
-  check(IDAGetNumSteps(mem_, &s.steps), "IDAGetNumSteps", t_);
-  check(IDAGetNumResEvals(mem_, &s.residual_evaluations), "IDAGetNumResEvals", t_);
-  check(IDAGetNumLinResEvals(mem_, &lin_res), "IDAGetNumLinResEvals", t_);
-  s.residual_evaluations += lin_res;
-  check(IDAGetNumJacEvals(mem_, &s.jacobian_evaluations), "IDAGetNumJacEvals", t_);
-  check(IDAGetNumLinSolvSetups(mem_, &s.linear_setups), "IDAGetNumLinSolvSetups", t_);
-  check(IDAGetNumNonlinSolvIters(mem_, &s.nonlinear_iterations), "IDAGetNumNonlinSolvIters", t_);
-  check(IDAGetNumNonlinSolvConvFails(mem_, &s.nonlinear_failures), "IDAGetNumNonlinSolvConvFails", t_);
-  check(IDAGetNumErrTestFails(mem_, &s.error_test_failures), "IDAGetNumErrTestFails", t_);
-  check(IDAGetNumLinIters(mem_, &s.linear_iterations), "IDAGetNumLinIters", t_);
-  check(IDAGetLastStep(mem_, &s.last_step), "IDAGetLastStep", t_);
-  return s;
-}
+SolverStatistics IdaIntegrator::current_counters() const { return mem_ ? read_ida_counters(mem_) : SolverStatistics{}; }
 
 SolverStatistics IdaIntegrator::statistics() const {
   SolverStatistics s = current_counters();

@@ -30,6 +30,13 @@ struct IdaOptions {
   bool stop_at_outputs = true;
 };
 
+// IDA's settings that come from the options alone (order and step limits, c_j re-setup,
+// algebraic suppression), for every IDA we create; throws SolverError naming the call.
+void apply_ida_options(void* ida_mem, const IdaOptions& options);
+// IDA's counters (residual evaluations including the linear solver's; jacobian_evaluations
+// from IDAGetNumJacEvals: zero for matrix-free solvers).
+SolverStatistics read_ida_counters(void* ida_mem);
+
 // SUNDIALS IDA (variable-order, variable-step BDF) on the index-1 DAE of MechanicsSystem:
 // differential positions, algebraic pressures (IDASetId), the exact sparse Jacobian
 // alpha = 1, beta = c_j in a CSR SUNMatrix solved by the linear solver of the options

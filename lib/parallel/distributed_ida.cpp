@@ -228,12 +228,7 @@ void DistributedIdaIntegrator::create(double t0) {
   check(IDASetLinearSolver(mem_, gmres_, nullptr), "IDASetLinearSolver", t0);
   check(IDASetPreconditioner(mem_, preconditioner_setup, preconditioner_solve), "IDASetPreconditioner", t0);
   check(IDASetJacTimes(mem_, nullptr, jacobian_times), "IDASetJacTimes", t0);
-  check(IDASetMaxOrd(mem_, options_.max_order), "IDASetMaxOrd", t0);
-  check(IDASetMaxNumSteps(mem_, options_.max_steps), "IDASetMaxNumSteps", t0);
-  check(IDASetDeltaCjLSetup(mem_, options_.delta_cj_lsetup), "IDASetDeltaCjLSetup", t0);
-  if (options_.max_step > 0) check(IDASetMaxStep(mem_, options_.max_step), "IDASetMaxStep", t0);
-  if (options_.min_step > 0) check(IDASetMinStep(mem_, options_.min_step), "IDASetMinStep", t0);
-  if (options_.suppress_algebraic) check(IDASetSuppressAlg(mem_, SUNTRUE), "IDASetSuppressAlg", t0);
+  apply_ida_options(mem_, options_);
   events_changed_ = true;
 }
 
@@ -295,20 +290,9 @@ std::vector<int> DistributedIdaIntegrator::events_found() const {
 }
 
 SolverStatistics DistributedIdaIntegrator::statistics() const {
-  SolverStatistics s;
-  if (!mem_) return s;
-  long lin_res = 0;
-  check(IDAGetNumSteps(mem_, &s.steps), "IDAGetNumSteps", t_);
-  check(IDAGetNumResEvals(mem_, &s.residual_evaluations), "IDAGetNumResEvals", t_);
-  check(IDAGetNumLinResEvals(mem_, &lin_res), "IDAGetNumLinResEvals", t_);
-  s.residual_evaluations += lin_res;
-  s.jacobian_evaluations = assemblies_;
-  check(IDAGetNumLinSolvSetups(mem_, &s.linear_setups), "IDAGetNumLinSolvSetups", t_);
-  check(IDAGetNumNonlinSolvIters(mem_, &s.nonlinear_iterations), "IDAGetNumNonlinSolvIters", t_);
-  check(IDAGetNumNonlinSolvConvFails(mem_, &s.nonlinear_failures), "IDAGetNumNonlinSolvConvFails", t_);
-  check(IDAGetNumErrTestFails(mem_, &s.error_test_failures), "IDAGetNumErrTestFails", t_);
-  check(IDAGetNumLinIters(mem_, &s.linear_iterations), "IDAGetNumLinIters", t_);
-  check(IDAGetLastStep(mem_, &s.last_step), "IDAGetLastStep", t_);
+  if (!mem_) return {};
+  SolverStatistics s = read_ida_counters(mem_);
+  s.jacobian_evaluations = assemblies_;  // matrix-free for IDA: our preconditioner setups assemble
   return s;
 }
 

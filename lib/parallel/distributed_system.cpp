@@ -1,7 +1,10 @@
 #include "parallel/distributed_system.hpp"
 
+#include "parallel/cell_partition.hpp"
+
 #include <algorithm>
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -215,6 +218,29 @@ std::vector<int> DistributedSystem::owned_pressure_dofs() const {
   for (std::size_t k = 0; k < owned_.size(); ++k)
     if (const int p = local_->pressure_dof(static_cast<int>(k)); p >= 0) dofs.push_back(p);
   return dofs;
+}
+
+std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole) {
+  int ranks = 1;
+  check_mpi(MPI_Comm_size(comm, &ranks), "MPI_Comm_size");
+  std::vector<CellModel> models;
+  std::vector<int> weights;
+  for (int c = 0; c < whole.num_cells(); ++c) {
+    models.push_back(whole.cell(c));
+    weights.push_back(whole.cell(c).num_vertices());
+  }
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& p : whole.contacts()) pairs.insert({p.cell_i, p.cell_j});
+  const std::vector<std::pair<int, int>> contacts(pairs.begin(), pairs.end());
+  return std::make_unique<DistributedSystem>(comm, std::move(models), partition_cells(weights, contacts, ranks),
+                                             whole.adhesion_model());
+}
+
+std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full) {
+  std::vector<double> out;
+  for (int c : d.owned_cells())
+    out.insert(out.end(), full + whole.first_dof(c), full + whole.first_dof(c) + whole.cell(c).num_dofs());
+  return out;
 }
 
 }  // namespace activesurf

@@ -103,4 +103,11 @@ class DistributedSystem {
   std::vector<double> y_local_, ydot_local_, v_local_, F_local_;
 };
 
+// The cells of a whole (replicated) system distributed over `comm`: their models as they are
+// now, partitioned along its contact list (partition_cells); call update_contacts with the
+// owned state before evaluating.
+std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole);
+// This rank's part (its owned cells' dofs) of a vector of the whole system.
+std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full);
+
 }  // namespace activesurf

@@ -1,9 +1,7 @@
 #include "parallel/replicated_state_integrator.hpp"
 
 #include <algorithm>
-#include <set>
 
-#include "parallel/cell_partition.hpp"
 
 namespace activesurf {
 
@@ -42,24 +40,10 @@ void ReplicatedStateIntegrator::initialize(double t0, const std::vector<double>&
   check_state_size(system_.layout(), y0.size(), "ReplicatedStateIntegrator::initialize: the initial state");
   if (ida_) banked_ += ida_->statistics();
   ida_.reset();
-  int ranks = 1;
-  MPI_Comm_size(comm_, &ranks);
   // The system's current cells, models as they are now (a reparametrisation may have
   // changed a tension field), partitioned along its contact list.
-  std::vector<CellModel> models;
-  std::vector<int> weights;
-  for (int c = 0; c < system_.num_cells(); ++c) {
-    models.push_back(system_.cell(c));
-    weights.push_back(system_.cell(c).num_vertices());
-  }
-  std::set<std::pair<int, int>> pairs;
-  for (const auto& p : system_.contacts()) pairs.insert({p.cell_i, p.cell_j});
-  const std::vector<std::pair<int, int>> contacts(pairs.begin(), pairs.end());
-  distributed_ = std::make_unique<DistributedSystem>(comm_, std::move(models), partition_cells(weights, contacts, ranks),
-                                                     system_.adhesion_model());
-  std::vector<double> owned;
-  for (int c : distributed_->owned_cells())
-    owned.insert(owned.end(), y0.begin() + system_.first_dof(c), y0.begin() + system_.first_dof(c) + system_.cell(c).num_dofs());
+  distributed_ = distribute_cells(comm_, system_);
+  const std::vector<double> owned = owned_part(system_, *distributed_, y0.data());
   distributed_->update_contacts(owned.data(), true);
   ida_ = std::make_unique<DistributedIdaIntegrator>(*distributed_, options_);
   // Event 0: the distributed contact list's margin; then the caller's, on the whole state.

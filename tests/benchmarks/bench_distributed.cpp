@@ -14,13 +14,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "parallel/owned_preconditioner.hpp"
 #include "bench_timing.hpp"
-#include "parallel/cell_partition.hpp"
 #include "parallel/distributed_system.hpp"
 #include "simulation/scenario.hpp"
 
@@ -73,20 +71,10 @@ int main(int argc, char** argv) {
   BuiltSystem built = build_system(scenario);
   MechanicsSystem& s = *built.system;
   s.update_contacts(built.y0.data(), true);
-  std::vector<CellModel> models;
-  std::vector<int> weights;
-  for (int c = 0; c < s.num_cells(); ++c) {
-    models.push_back(s.cell(c));
-    weights.push_back(s.cell(c).num_vertices());
-  }
-  std::set<std::pair<int, int>> pairs;
-  for (const auto& p : s.contacts()) pairs.insert({p.cell_i, p.cell_j});
-  const std::vector<std::pair<int, int>> contacts(pairs.begin(), pairs.end());
-  DistributedSystem d(MPI_COMM_WORLD, models, partition_cells(weights, contacts, ranks), s.adhesion_model());
-  std::vector<double> y, yp;
-  for (int c : d.owned_cells())
-    y.insert(y.end(), built.y0.begin() + s.first_dof(c), built.y0.begin() + s.first_dof(c) + s.cell(c).num_dofs());
-  yp.assign(y.size(), 0.01);
+  std::unique_ptr<DistributedSystem> distributed = distribute_cells(MPI_COMM_WORLD, s);
+  DistributedSystem& d = *distributed;
+  const std::vector<double> y = owned_part(s, d, built.y0.data());
+  const std::vector<double> yp(y.size(), 0.01);
   d.update_contacts(y.data(), true);
 
   const bool rank_blocks = std::getenv("OWNED_BLOCKS") && std::string(std::getenv("OWNED_BLOCKS")) == "rank";
@@ -139,8 +127,7 @@ int main(int argc, char** argv) {
   std::vector<int> rows(4 * ranks);
   MPI_Gather(row.data(), 4, MPI_INT, rows.data(), 4, MPI_INT, 0, MPI_COMM_WORLD);
   if (rank == 0) {
-    std::printf("%s: %d cells, %ld unknowns, %d ranks, %zu contact cell pairs\n", argv[1], s.num_cells(),
-                d.global_size(), ranks, contacts.size());
+    std::printf("%s: %d cells, %ld unknowns, %d ranks\n", argv[1], s.num_cells(), d.global_size(), ranks);
     std::printf("preconditioner: %s blocks\n", rank_blocks ? "rank" : "cell");
     std::printf("seconds (slowest rank): residual %.4f, setup (2 assemblies + block factors) %.4f, J v %.5f, "
                 "preconditioner solve %.5f\n", t_res, t_setup, t_mult, t_prec);

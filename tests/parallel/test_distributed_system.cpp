@@ -7,6 +7,7 @@
 
 #include <numeric>
 
+#include "parallel/cell_partition.hpp"
 #include "support/distributed_test_systems.hpp"
 
 using namespace activesurf;

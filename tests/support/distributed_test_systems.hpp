@@ -6,7 +6,6 @@
 #include <memory>
 #include <vector>
 
-#include "parallel/cell_partition.hpp"
 #include "parallel/distributed_system.hpp"
 #include "support/test_systems.hpp"
 
@@ -29,29 +28,12 @@ struct Distributed {
   std::vector<double> y, yp;  // owned parts of the serial state
 };
 
-// This rank's part of a serial vector.
-inline std::vector<double> owned_part(const MechanicsSystem& serial, const DistributedSystem& d, const double* full) {
-  std::vector<double> out;
-  for (int c : d.owned_cells()) out.insert(out.end(), full + serial.first_dof(c), full + serial.first_dof(c) + serial.cell(c).num_dofs());
-  return out;
-}
-
 // The serial test system distributed over the world's ranks, partitioned along its contacts.
 inline Distributed distribute(const TestSystem& t) {
-  const MechanicsSystem& s = *t.system;
-  std::vector<CellModel> models;
-  std::vector<int> weights;
-  for (int c = 0; c < s.num_cells(); ++c) {
-    models.push_back(s.cell(c));
-    weights.push_back(s.cell(c).num_vertices());
-  }
-  std::vector<std::pair<int, int>> contacts;
-  for (const auto& p : s.contacts()) contacts.push_back({p.cell_i, p.cell_j});
   Distributed d;
-  d.system = std::make_unique<DistributedSystem>(MPI_COMM_WORLD, models, partition_cells(weights, contacts, world_size()),
-                                                 test_adhesion_model());
-  d.y = owned_part(s, *d.system, t.y.data());
-  d.yp = owned_part(s, *d.system, t.yp.data());
+  d.system = distribute_cells(MPI_COMM_WORLD, *t.system);
+  d.y = owned_part(*t.system, *d.system, t.y.data());
+  d.yp = owned_part(*t.system, *d.system, t.yp.data());
   d.system->update_contacts(d.y.data(), true);
   return d;
 }

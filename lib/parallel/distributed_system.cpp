@@ -146,11 +146,6 @@ void DistributedSystem::exchange(const double* owned, std::vector<double>& local
   }
 }
 
-const std::vector<double>& DistributedSystem::with_ghosts(const double* owned, std::vector<double>& local) {
-  exchange(owned, local);
-  return local;
-}
-
 double DistributedSystem::contact_margin(const double* y) {
   double margin = 1.0;
   if (adhesion_ && contacts_built_) {

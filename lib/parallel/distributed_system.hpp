@@ -74,9 +74,6 @@ class DistributedSystem {
   // The pressure dofs of the owned vector (their columns are dF/dP).
   std::vector<int> owned_pressure_dofs() const;
 
-  // The local vector (owned entries, then the ghosts' from their owners) of an owned one.
-  const std::vector<double>& with_ghosts(const double* owned, std::vector<double>& local);
-
  private:
   void rebuild_local();
   void choose_ghosts(const double* y);

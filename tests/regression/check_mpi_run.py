@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""activesurf-run under mpirun: a 4-cell cluster and the doublet on 1 (--distributed), 2 and
-3 ranks give the serial direct run's trajectory to the solvers' tolerance, in a file with
-every dataset of the serial one; a 2-rank run restarted on 1 and on 3 ranks continues like
-the uninterrupted serial run.
+"""activesurf-run under mpirun: a 4-cell cluster, the doublet and two dividing cells (2 -> 4)
+on 1 (--distributed), 2 and 3 ranks give the serial direct run's trajectory to the solvers'
+tolerance, in a file with every dataset of the serial one; a 2-rank run restarted on 1 and on
+3 ranks continues like the uninterrupted serial run.
 
 Usage: check_mpi_run.py DRIVER POSTPROC_DIR MPIEXEC
 """
@@ -36,6 +36,16 @@ def scenario(centres, level):
 A = 0.8485281374238571  # edge 2 sqrt(2) A = 2.4
 CLUSTER = scenario([(A, A, A), (A, -A, -A), (-A, A, -A), (-A, -A, A)], 1)
 DOUBLET = scenario([(-1.2, 0.0, 0.0), (1.2, 0.0, 0.0)], 2)
+# Two cells far apart dividing at t = 0.3: the cell count changes from 2 (one rank of three
+# owns nothing) to 4, and the run repartitions.
+GROWTH = """time: {end: 0.5, output_interval: 0.25}
+integrator: {method: ida, relative_tolerance: 1.0e-7, absolute_tolerance: 1.0e-9}
+adhesion: {depth: 3.3333333333333335, width: 0.1, r_min: 0.3, skin: 0.1, quadrature_subdivisions: 1}
+growth: {cycle_time: 0.3, separation: 0.2, division_plane: [0, 0, 1]}
+cells:
+  - {center: [0, 0, 0], radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.3}
+  - {center: [5, 0, 0], radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.3}
+"""
 
 
 def run(driver, mpiexec, ranks, yaml_path, out, *extra):
@@ -49,8 +59,8 @@ def run(driver, mpiexec, ranks, yaml_path, out, *extra):
 
 
 def largest_difference(a, b):
-    """Largest difference of the positions (and pressures) of every cell in every frame,
-    relative to the largest motion of the serial run; None when the files differ in shape."""
+    """Largest difference of the positions of every cell in every frame it lives in, relative
+    to the largest motion of the serial run; None when the files differ in cells or shapes."""
     with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
         if sorted(fa["cells"]) != sorted(fb["cells"]) or fa["time"].shape != fb["time"].shape:
             return None
@@ -90,7 +100,8 @@ def main():
     # them by a sizeable part of the motion.
     tolerance = 1e-4
     with tempfile.TemporaryDirectory() as d:
-        for name, text, counts in (("cluster", CLUSTER, (1, 2, 3)), ("doublet", DOUBLET, (2, 3))):
+        for name, text, counts in (("cluster", CLUSTER, (1, 2, 3)), ("doublet", DOUBLET, (2, 3)),
+                                   ("growth", GROWTH, (2, 3))):
             y = os.path.join(d, name + ".yaml")
             with open(y, "w") as f:
                 f.write(text)

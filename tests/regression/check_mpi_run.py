@@ -117,6 +117,14 @@ def main():
                 checks[f"{name} on {n} rank(s) equals the serial run"] = rel is not None and rel < tolerance
                 if n == 2:
                     checks[f"{name}: the 2-rank file has every dataset of the serial one"] = ran and same_datasets(serial, out)
+        # The Euler scheme runs on one rank only: a one-line error on every rank, exit 1.
+        y = os.path.join(d, "euler.yaml")
+        with open(y, "w") as f:
+            f.write(DOUBLET.replace("method: ida", "method: euler"))
+        p = subprocess.run([mpiexec, "--oversubscribe", "-np", "2", driver, y, "--output", os.path.join(d, "e.h5")],
+                           capture_output=True, text=True, timeout=120)
+        checks["euler under mpirun: one-line error, exit 1"] = (
+            p.returncode == 1 and "integrator.method: 'euler' runs on one rank only" in p.stderr)
         # Restart on another rank count: from frame 1 (t = 0.2) of the 2-rank cluster run.
         y = os.path.join(d, "cluster.yaml")
         source = os.path.join(d, "cluster_np2.h5")

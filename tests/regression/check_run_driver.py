@@ -30,6 +30,8 @@ BAD = [
     (GOOD.replace("end: 2.0", "end: -1.0"), "time.end: must be >= 0"),
     (GOOD.replace("viscosity: 1.0", "viscosity: 0"), "cells[0].viscosity: must be positive"),
     (GOOD.replace("method: ida", "method: rk4"), "integrator.method: must be 'ida' or 'euler'"),
+    (GOOD.replace("method: ida", "method: ida, distributed_preconditioner: ranks"),
+     "integrator.distributed_preconditioner: expected 'rank' or 'cells', got 'ranks'"),
     (GOOD.replace("level: 1", "level: two"), "cells[0].level: expected an integer"),
     (GOOD.replace("output_interval: 0.25", "output_interval: 0"), "time.output_interval: must be positive"),
     (GOOD + "adhesion: {depth: 1.0}\n", "adhesion.width: required value is missing"),

@@ -1,13 +1,14 @@
 // Cells distributed over MPI ranks (run by ctest under mpirun with 1, 2 and 3 ranks): the
 // owned rows of the distributed residual and Jacobian products equal the serial system's to
 // round-off, whichever rank a cell's neighbours live on; ranks without cells take part; the
-// partition is balanced and deterministic.
+// partition is balanced and deterministic; the rank-block preconditioner inverts the owned block.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <numeric>
 
 #include "parallel/cell_partition.hpp"
+#include "parallel/owned_preconditioner.hpp"
 #include "support/distributed_test_systems.hpp"
 
 using namespace activesurf;
@@ -104,4 +105,30 @@ TEST(DistributedSystem, RanksWithoutCellsTakePartAndGhostsFollowTheContacts) {
   t.system->residual(0.0, t.y.data(), t.yp.data(), F.data());
   d.system->residual(0.0, d.y.data(), d.yp.data(), Fd.data());
   EXPECT_LT(owned_rows_difference(*t.system, *d.system, F, Fd), 1e-13 * max_abs(F));
+}
+
+TEST(OwnedPreconditioner, TheRankBlockInvertsTheOwnedRowsAndColumns) {
+  const TestSystem t = make_test_system(square_of_four(), 1, true);
+  Distributed d = distribute(t);
+  std::vector<double> A;
+  d.system->matrix(0.3, d.y.data(), d.yp.data(), 1.0, 4.0, A);
+  OwnedPreconditioner P(OwnedBlocks::rank);
+  ASSERT_TRUE(P.factor(*d.system, A));
+  const int n = d.system->owned_size();
+  std::vector<double> r(n), z(n), w(n, 0.0);
+  for (int i = 0; i < n; ++i) r[i] = std::sin(0.3 * i + 0.1);
+  P.solve(r.data(), z.data());
+  // The owned-by-owned block times z gives r back ...
+  const SparsePattern& p = d.system->local().pattern();
+  for (int i = 0; i < n; ++i)
+    for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e)
+      if (p.cols[e] < n) w[i] += A[e] * z[p.cols[e]];
+  double diff = 0;
+  for (int i = 0; i < n; ++i) diff = std::max(diff, std::abs(w[i] - r[i]));
+  EXPECT_LT(diff, 1e-9);
+  // ... and on one rank that block is the whole matrix: the exact inverse.
+  if (world_size() == 1) {
+    d.system->multiply(A, nullptr, 0.0, z.data(), w.data());
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(w[i], r[i], 1e-9);
+  }
 }

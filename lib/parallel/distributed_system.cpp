@@ -104,46 +104,65 @@ void DistributedSystem::choose_ghosts(const double* y) {
   for (int p = 0; p < ranks_; ++p) {
     if (sends[p].empty() && receives[p].empty()) continue;
     std::sort(sends[p].begin(), sends[p].end());
-    plan_.push_back({p, sends[p], receives[p]});
+    Neighbour& n = plan_.emplace_back();
+    n.rank = p;
+    n.send = sends[p];
+    n.receive = receives[p];
+  }
+}
+
+void DistributedSystem::locate_plan() {
+  const int n_owned = static_cast<int>(owned_.size());
+  auto run = [&](int cell) {  // (first local dof, dofs) of a cell in the local system
+    const int at = owners_[cell] == rank_
+                       ? static_cast<int>(std::lower_bound(owned_.begin(), owned_.end(), cell) - owned_.begin())
+                       : n_owned + static_cast<int>(std::lower_bound(ghosts_.begin(), ghosts_.end(), cell) - ghosts_.begin());
+    return std::pair{local_->first_dof(at), cells_[cell].num_dofs()};
+  };
+  for (Neighbour& n : plan_) {
+    n.send_runs.clear();
+    n.receive_runs.clear();
+    int out = 0, in = 0;
+    for (int c : n.send) out += n.send_runs.emplace_back(run(c)).second;
+    for (int c : n.receive) in += n.receive_runs.emplace_back(run(c)).second;
+    n.out.resize(out);
+    n.in.resize(in);
   }
 }
 
 void DistributedSystem::exchange(const double* owned, std::vector<double>& local) {
   local.resize(local_->size());
   std::copy(owned, owned + owned_size_, local.begin());
-  const int n_owned = static_cast<int>(owned_.size());
-  auto local_index = [&](int cell) {  // position of a cell in the local system
-    if (owners_[cell] == rank_) return static_cast<int>(std::lower_bound(owned_.begin(), owned_.end(), cell) - owned_.begin());
-    return n_owned + static_cast<int>(std::lower_bound(ghosts_.begin(), ghosts_.end(), cell) - ghosts_.begin());
-  };
-  std::vector<MPI_Request> requests;
-  std::vector<std::vector<double>> in(plan_.size()), out(plan_.size());
+  std::vector<MPI_Request> requests(2 * plan_.size());
+  for (std::size_t k = 0; k < plan_.size(); ++k)
+    check_mpi(MPI_Irecv(plan_[k].in.data(), static_cast<int>(plan_[k].in.size()), MPI_DOUBLE, plan_[k].rank, 0, comm_,
+                        &requests[k]),
+              "MPI_Irecv");
   for (std::size_t k = 0; k < plan_.size(); ++k) {
-    int size = 0;
-    for (int c : plan_[k].receive) size += cells_[c].num_dofs();
-    in[k].resize(size);
-    requests.emplace_back();
-    check_mpi(MPI_Irecv(in[k].data(), size, MPI_DOUBLE, plan_[k].rank, 0, comm_, &requests.back()), "MPI_Irecv");
-  }
-  for (std::size_t k = 0; k < plan_.size(); ++k) {
-    for (int c : plan_[k].send) {
-      const double* from = owned + local_->first_dof(local_index(c));
-      out[k].insert(out[k].end(), from, from + cells_[c].num_dofs());
+    Neighbour& n = plan_[k];
+    std::size_t at = 0;
+    for (const auto& [first, dofs] : n.send_runs) {
+      std::copy(owned + first, owned + first + dofs, n.out.begin() + at);  // sent cells are owned
+      at += dofs;
     }
-    requests.emplace_back();
-    check_mpi(MPI_Isend(out[k].data(), static_cast<int>(out[k].size()), MPI_DOUBLE, plan_[k].rank, 0, comm_,
-                        &requests.back()),
+    check_mpi(MPI_Isend(n.out.data(), static_cast<int>(n.out.size()), MPI_DOUBLE, n.rank, 0, comm_,
+                        &requests[plan_.size() + k]),
               "MPI_Isend");
   }
   check_mpi(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
-  for (std::size_t k = 0; k < plan_.size(); ++k) {
+  for (const Neighbour& n : plan_) {
     std::size_t at = 0;
-    for (int c : plan_[k].receive) {
-      const int n = cells_[c].num_dofs();
-      std::copy(in[k].begin() + at, in[k].begin() + at + n, local.begin() + local_->first_dof(local_index(c)));
-      at += n;
+    for (const auto& [first, dofs] : n.receive_runs) {
+      std::copy(n.in.begin() + at, n.in.begin() + at + dofs, local.begin() + first);
+      at += dofs;
     }
   }
+}
+
+void DistributedSystem::local_state(const double* y, const double* ydot) {
+  exchange(y, y_local_);
+  ydot_local_.assign(local_->size(), 0.0);  // ghosts' rates are not needed: their terms are not evaluated
+  std::copy(ydot, ydot + owned_size_, ydot_local_.begin());
 }
 
 double DistributedSystem::contact_margin(const double* y) {
@@ -165,6 +184,7 @@ bool DistributedSystem::update_contacts(const double* y, bool force) {
   choose_ghosts(y);
   const bool rebuilt = ghosts_ != before;
   if (rebuilt) rebuild_local();
+  locate_plan();
   exchange(y, y_local_);
   const bool changed = local_->update_contacts(y_local_.data(), true);
   contacts_built_ = true;
@@ -173,9 +193,7 @@ bool DistributedSystem::update_contacts(const double* y, bool force) {
 }
 
 void DistributedSystem::residual(double t, const double* y, const double* ydot, double* F) {
-  exchange(y, y_local_);
-  ydot_local_.assign(local_->size(), 0.0);  // ghosts' rates are not needed: their terms are not evaluated
-  std::copy(ydot, ydot + owned_size_, ydot_local_.begin());
+  local_state(y, ydot);
   F_local_.assign(local_->size(), 0.0);
   local_->residual(t, y_local_.data(), ydot_local_.data(), F_local_.data());
   std::copy(F_local_.begin(), F_local_.begin() + owned_size_, F);
@@ -183,9 +201,7 @@ void DistributedSystem::residual(double t, const double* y, const double* ydot, 
 
 void DistributedSystem::matrix(double t, const double* y, const double* ydot, double alpha, double beta,
                                std::vector<double>& values) {
-  exchange(y, y_local_);
-  ydot_local_.assign(local_->size(), 0.0);
-  std::copy(ydot, ydot + owned_size_, ydot_local_.begin());
+  local_state(y, ydot);
   values.assign(local_->pattern().nnz(), 0.0);
   local_->matrix(t, y_local_.data(), ydot_local_.data(), alpha, beta, values.data());
 }

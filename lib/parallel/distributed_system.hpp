@@ -89,11 +89,19 @@ class DistributedSystem {
   long global_size_ = 0;
   std::unique_ptr<MechanicsSystem> local_;
   // Exchange plan: per neighbouring rank, the owned cells it needs from us and the ghosts it
-  // sends us (cell indices, increasing, so both sides pack and unpack in the same order).
+  // sends us (cell indices, increasing, so both sides pack and unpack in the same order), as
+  // runs (first dof in the local vector, dofs) and the message buffers, all made once per
+  // contact rebuild: exchanges run in every residual and every GMRES product.
   struct Neighbour {
     int rank;
     std::vector<int> send, receive;
+    std::vector<std::pair<int, int>> send_runs, receive_runs;
+    std::vector<double> out, in;
   };
+  // The runs and buffers of the plan for the current local layout.
+  void locate_plan();
+  // y and ydot (owned) into y_local_ and ydot_local_ (ghost positions exchanged, ghost rates 0).
+  void local_state(const double* y, const double* ydot);
   std::vector<Neighbour> plan_;
   bool contacts_built_ = false;
   long pattern_epoch_ = 0;

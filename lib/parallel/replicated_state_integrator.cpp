@@ -12,16 +12,12 @@ ReplicatedStateIntegrator::~ReplicatedStateIntegrator() = default;
 
 void ReplicatedStateIntegrator::gather(const double* owned, std::vector<double>& whole) const {
   const DistributedSystem& d = *distributed_;
-  const int ranks = d.ranks();
-  std::vector<int> counts(ranks, 0), displacements(ranks, 0);
-  for (int c = 0; c < d.num_cells(); ++c) counts[d.owner(c)] += system_.cell(c).num_dofs();
-  for (int r = 1; r < ranks; ++r) displacements[r] = displacements[r - 1] + counts[r - 1];
   std::vector<double> by_rank(system_.size());
-  MPI_Allgatherv(owned, d.owned_size(), MPI_DOUBLE, by_rank.data(), counts.data(), displacements.data(), MPI_DOUBLE,
+  MPI_Allgatherv(owned, d.owned_size(), MPI_DOUBLE, by_rank.data(), counts_.data(), displacements_.data(), MPI_DOUBLE,
                  comm_);
   // Rank r's part holds its cells in increasing index: put each at its place in the layout.
   whole.resize(system_.size());
-  std::vector<int> at = displacements;
+  std::vector<int> at = displacements_;
   for (int c = 0; c < d.num_cells(); ++c) {
     const int n = system_.cell(c).num_dofs();
     int& from = at[d.owner(c)];
@@ -44,6 +40,10 @@ void ReplicatedStateIntegrator::initialize(double t0, const std::vector<double>&
   // changed a tension field), partitioned along its contact list.
   distributed_ = distribute_cells(comm_, system_);
   const std::vector<double> owned = owned_part(system_, *distributed_, y0.data());
+  counts_.assign(distributed_->ranks(), 0);
+  displacements_.assign(distributed_->ranks(), 0);
+  for (int c = 0; c < distributed_->num_cells(); ++c) counts_[distributed_->owner(c)] += system_.cell(c).num_dofs();
+  for (int r = 1; r < distributed_->ranks(); ++r) displacements_[r] = displacements_[r - 1] + counts_[r - 1];
   distributed_->update_contacts(owned.data(), true);
   ida_ = std::make_unique<DistributedIdaIntegrator>(*distributed_, options_);
   // Event 0: the distributed contact list's margin; then the caller's, on the whole state.

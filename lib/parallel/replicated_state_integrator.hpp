@@ -46,6 +46,8 @@ class ReplicatedStateIntegrator : public Integrator {
   std::unique_ptr<DistributedIdaIntegrator> ida_;
   std::vector<EventFunction> events_;
   std::vector<double> y_, yp_, scratch_;
+  // Allgatherv's layout of the owned parts (per rank, in rank order), fixed per partition.
+  std::vector<int> counts_, displacements_;
   double t_ = 0;
   SolverStatistics banked_;
 };

@@ -94,6 +94,7 @@ target_link_libraries(test_events PRIVATE activesurf_events)
 # Distributed cells (MPI): the same tests on 1, 2 and 3 ranks (oversubscribed on 2 cores;
 # CI runs as root, which Open MPI refuses unless told).
 add_executable(test_distributed_system parallel/test_distributed_system.cpp parallel/test_distributed_ida.cpp
+  parallel/test_distributed_euler.cpp
   support/mpi_gtest_main.cpp)
 target_link_libraries(test_distributed_system PRIVATE activesurf_parallel activesurf_geometry GTest::gtest activesurf_warnings)
 target_include_directories(test_distributed_system PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -273,8 +273,9 @@ void MechanicsSystem::assemble(double t, const double* y, const double* ydot,
     }
     blocks = &w.blocks;
   }
-  if (phi && static_cast<int>(phi->size()) != num_cells())
-    throw std::invalid_argument("step evaluation: one incremental dissipation per cell is required");
+  // Cells not evaluated (a distributed rank's ghosts) need none.
+  if (phi && static_cast<int>(phi->size()) < evaluated_cells())
+    throw std::invalid_argument("step evaluation: one incremental dissipation per evaluated cell is required");
   for (int c = 0; c < evaluated_cells(); ++c) {
     const CellModel& m = cell(c);
     const int off = first_dof(c);

@@ -77,7 +77,7 @@ class MechanicsSystem {
   void matrix(double t, const double* y, const double* ydot, double alpha, double beta, double* values) const;
 
   // The semi-implicit Euler step in the new state u = (X^{n+1}, P^{n+1}) with one incremental
-  // dissipation per cell (layout order): G_X = d(Phi + E + W)/dX - P grad V, G_P = V - V0(t),
+  // dissipation per evaluated cell (layout order): G_X = d(Phi + E + W)/dX - P grad V, G_P = V - V0(t),
   // and its Jacobian dG/du. The energies are the same terms as in residual().
   void step_residual(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* G) const;
   void step_matrix(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* values) const;

@@ -92,7 +92,7 @@ int IdaIntegrator::residual(double t, N_Vector y, N_Vector yp, N_Vector r, void*
   try {
     me->system_.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
   } catch (const std::exception& e) {
-    me->callback_error_ = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
+    me->callback_error_ = callback_error_text(e);
     return -1;  // unrecoverable: IDA stops and reports the residual failure
   }
   // A trial state with a degenerate surface gives non-finite values: let IDA cut the step.
@@ -116,7 +116,7 @@ int IdaIntegrator::jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vect
     me->system_.matrix(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 1.0, cj, SUNSparseMatrix_Data(J));
     return 0;
   } catch (const std::exception& e) {
-    me->callback_error_ = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
+    me->callback_error_ = callback_error_text(e);
     return -1;
   }
 }

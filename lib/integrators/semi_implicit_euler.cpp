@@ -134,7 +134,7 @@ int SemiImplicitEuler::kin_residual(N_Vector u, N_Vector G, void* self) {
   try {
     me->step_residual(N_VGetArrayPointer(u), N_VGetArrayPointer(G));
   } catch (const std::exception& e) {
-    me->callback_error_ = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
+    me->callback_error_ = callback_error_text(e);
     return -1;
   }
   const double* g = N_VGetArrayPointer(G);
@@ -150,7 +150,7 @@ int SemiImplicitEuler::kin_jacobian(N_Vector u, N_Vector, SUNMatrix J, void* sel
     me->step_jacobian(N_VGetArrayPointer(u), SUNSparseMatrix_Data(J));
     return 0;
   } catch (const std::exception& e) {
-    me->callback_error_ = dynamic_cast<const std::bad_alloc*>(&e) ? "out of memory" : e.what();
+    me->callback_error_ = callback_error_text(e);
     return -1;
   }
 }

@@ -1,5 +1,7 @@
 #pragma once
 #include <cstdlib>
+#include <exception>
+#include <new>
 #include <string>
 
 #include "assembly/linear_solvers.hpp"  // take_linear_solver_failure
@@ -11,6 +13,12 @@ inline std::string take_flag_name(char* name) {
   std::string out = name ? name : "unknown return flag";
   std::free(name);
   return out;
+}
+
+// What a callback that threw reports once SUNDIALS has failed: the exception's text, or "out
+// of memory" (a bad_alloc's own text says nothing).
+inline std::string callback_error_text(const std::exception& e) {
+  return dynamic_cast<const std::bad_alloc*>(&e) ? std::string("out of memory") : std::string(e.what());
 }
 
 // An error handler for IDASetErrHandlerFn / KINSetErrHandlerFn: instead of SUNDIALS' lines on

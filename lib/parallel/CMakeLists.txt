@@ -1,10 +1,12 @@
 # Cells distributed over MPI ranks (DESIGN.md §4): partition, ghost cells, the distributed
-# residual and matrix products, IDA on a parallel vector. Above assembly and integrators.
+# residual and matrix products, IDA and the Euler reference on a parallel vector. Above assembly and integrators.
 add_library(activesurf_parallel
   cell_partition.cpp
   distributed_system.cpp
   owned_preconditioner.cpp
+  distributed_support.cpp
   distributed_ida.cpp
+  distributed_euler.cpp
   replicated_state_integrator.cpp)
 target_link_libraries(activesurf_parallel
   PUBLIC activesurf_integrators MPI::MPI_C SUNDIALS::nvecparallel

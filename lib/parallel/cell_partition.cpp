@@ -69,4 +69,29 @@ std::vector<int> partition_cells(const std::vector<int>& weights, const std::vec
   return owner;
 }
 
+PartitionQuality partition_quality(const std::vector<int>& owners, const std::vector<int>& weights,
+                                   const std::vector<std::pair<int, int>>& contacts, int ranks) {
+  PartitionQuality q;
+  for (const auto& [i, j] : contacts) q.cut += owners.at(i) != owners.at(j) ? 1 : 0;
+  std::vector<double> load(ranks, 0.0);
+  for (std::size_t c = 0; c < owners.size(); ++c) load.at(owners[c]) += weights.at(c);
+  const double total = std::accumulate(load.begin(), load.end(), 0.0);
+  // Ranks beyond the cell count stay empty by design: balance over the ranks that can work.
+  const int working = std::min<int>(ranks, static_cast<int>(owners.size()));
+  if (total > 0 && working > 0) q.imbalance = *std::max_element(load.begin(), load.end()) / (total / working);
+  return q;
+}
+
+std::optional<std::vector<int>> better_partition(const std::vector<int>& owners, const std::vector<int>& weights,
+                                                 const std::vector<std::pair<int, int>>& contacts, int ranks) {
+  std::vector<int> fresh = partition_cells(weights, contacts, ranks);
+  if (fresh == owners) return std::nullopt;
+  const PartitionQuality now = partition_quality(owners, weights, contacts, ranks);
+  const PartitionQuality then = partition_quality(fresh, weights, contacts, ranks);
+  const bool fewer_cut = then.cut <= now.cut - 2 && then.cut <= 0.75 * now.cut && then.imbalance <= std::max(now.imbalance, 1.1);
+  const bool better_balanced = then.imbalance <= now.imbalance - 0.1 && then.cut <= now.cut;
+  if (fewer_cut || better_balanced) return fresh;
+  return std::nullopt;
+}
+
 }  // namespace activesurf

@@ -10,44 +10,9 @@
 #include <new>
 
 #include "integrators/sundials_messages.hpp"
+#include "parallel/distributed_support.hpp"
 
 namespace activesurf {
-namespace {
-
-N_Vector new_parallel_vector(MPI_Comm comm, int local, long global, SUNContext ctx) {
-  return check_created(N_VNew_Parallel(comm, local, global, ctx), "N_VNew_Parallel");
-}
-
-std::string error_text(const std::exception& e) {
-  return dynamic_cast<const std::bad_alloc*>(&e) ? std::string("out of memory") : std::string(e.what());
-}
-
-// The standalone GMRES of the instantaneous flow: A z = b preconditioned by the blocks of A,
-// which are exact here (dF/dydot couples no two cells): one or two iterations.
-struct FlowSolve {
-  DistributedSystem* system;
-  const std::vector<double>* A;
-  const OwnedPreconditioner* blocks;
-};
-
-int flow_times(void* data, N_Vector v, N_Vector z) {
-  auto* f = static_cast<FlowSolve*>(data);
-  try {
-    f->system->multiply(*f->A, nullptr, 0.0, N_VGetArrayPointer(v), N_VGetArrayPointer(z));
-    return 0;
-  } catch (const std::exception&) {
-    return -1;
-  }
-}
-
-int flow_preconditioner(void* data, N_Vector r, N_Vector z, double, int) {
-  auto* f = static_cast<FlowSolve*>(data);
-  f->blocks->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
-  return 0;
-}
-
-}  // namespace
-
 DistributedIdaIntegrator::DistributedIdaIntegrator(DistributedSystem& system, IdaOptions options)
     : system_(system),
       options_(options),
@@ -79,11 +44,7 @@ void DistributedIdaIntegrator::check(int code, const char* call, double t) const
                                    take_flag_name(IDAGetReturnFlagName(code)), callback_error_, sundials_message_));
 }
 
-bool DistributedIdaIntegrator::any_failed(bool ok) const {
-  int failed = ok ? 0 : 1;
-  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm_);
-  return failed != 0;
-}
+bool DistributedIdaIntegrator::any_failed(bool ok) const { return failed_on_any_rank(comm_, ok); }
 
 void DistributedIdaIntegrator::set_event_functions(std::vector<EventFunction> g) {
   events_ = std::move(g);
@@ -98,7 +59,7 @@ int DistributedIdaIntegrator::residual(double t, N_Vector y, N_Vector yp, N_Vect
     const double* f = N_VGetArrayPointer(r);
     for (int i = 0; i < me->system_.owned_size(); ++i) finite = finite && std::isfinite(f[i]);
   } catch (const std::exception& e) {
-    me->callback_error_ = error_text(e);
+    me->callback_error_ = callback_error_text(e);
     ok = false;
   }
   if (me->any_failed(ok)) return -1;
@@ -131,7 +92,7 @@ bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp
     setup_cj_ = cj;
     pattern_epoch_ = system_.pattern_epoch();
   } catch (const std::exception& e) {
-    callback_error_ = error_text(e);
+    callback_error_ = callback_error_text(e);
     ok = false;
   }
   return !any_failed(ok);
@@ -149,7 +110,7 @@ int DistributedIdaIntegrator::preconditioner_solve(double, N_Vector, N_Vector, N
   try {
     me->blocks_.solve(N_VGetArrayPointer(in), N_VGetArrayPointer(out));
   } catch (const std::exception& e) {
-    me->callback_error_ = error_text(e);
+    me->callback_error_ = callback_error_text(e);
     ok = false;
   }
   return me->any_failed(ok) ? -1 : 0;
@@ -162,53 +123,14 @@ int DistributedIdaIntegrator::jacobian_times(double, N_Vector, N_Vector, N_Vecto
   try {
     me->system_.multiply(me->dF_dy_, &me->dF_dydot_, cj, N_VGetArrayPointer(v), N_VGetArrayPointer(Jv));
   } catch (const std::exception& e) {
-    me->callback_error_ = error_text(e);
+    me->callback_error_ = callback_error_text(e);
     ok = false;
   }
   return me->any_failed(ok) ? -1 : 0;
 }
 
-void DistributedIdaIntegrator::instantaneous_flow(double t, std::vector<double>& y, std::vector<double>& yp) {
-  // F(X, Xdot, P) = F(X, 0, 0) + A (Xdot, P) with A = d/d(Xdot, P) of F: solve A z = -F(X, 0, 0).
-  const int n = system_.owned_size();
-  const std::vector<int> pressures = system_.owned_pressure_dofs();
-  for (int p : pressures) y[p] = 0.0;
-  std::vector<double> zero(n, 0.0), A;
-  N_Vector b = new_parallel_vector(comm_, n, system_.global_size(), ctx_);
-  N_Vector z = N_VClone(b);
-  system_.residual(t, y.data(), zero.data(), N_VGetArrayPointer(b));
-  N_VScale(-1.0, b, b);
-  system_.matrix(t, y.data(), zero.data(), 0.0, 1.0, A);
-  const bool factored = !any_failed(blocks_.factor(system_, A));
-  FlowSolve data{&system_, &A, &blocks_};
-  SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, options_.linear_solver.krylov_dimension, ctx_);
-  int status = -1;
-  if (ls && factored) {
-    SUNLinSol_SPGMRSetMaxRestarts(ls, options_.linear_solver.krylov_restarts);
-    SUNLinSolSetATimes(ls, &data, flow_times);
-    SUNLinSolSetPreconditioner(ls, &data, nullptr, flow_preconditioner);
-    SUNLinSolInitialize(ls);
-    N_VConst(0.0, z);
-    status = SUNLinSolSolve(ls, nullptr, z, b, 1e-12 * std::sqrt(N_VDotProd(b, b)));
-  }
-  const double* zz = N_VGetArrayPointer(z);
-  yp.assign(zz, zz + n);
-  for (int p : pressures) {
-    y[p] = yp[p];
-    yp[p] = 0.0;
-  }
-  if (ls) SUNLinSolFree(ls);
-  N_VDestroy(z);
-  N_VDestroy(b);
-  if (status != 0)
-    throw SolverError("the instantaneous flow (GMRES with the cell blocks) failed with return code " +
-                      std::to_string(status) + (factored ? "" : ": a cell's velocity block is singular"));
-}
-
 void DistributedIdaIntegrator::create(double t0) {
-  const int n = system_.owned_size();
-  const long global = system_.global_size();
-  y_nv_ = new_parallel_vector(comm_, n, global, ctx_);
+  y_nv_ = new_owned_vector(system_, ctx_);
   yp_nv_ = N_VClone(y_nv_);
   id_nv_ = N_VClone(y_nv_);
   const std::vector<double> id = system_.differential_mask();
@@ -238,7 +160,7 @@ void DistributedIdaIntegrator::initialize(double t0, const std::vector<double>& 
                       " entries, this rank's cells " + std::to_string(system_.owned_size()));
   free_memory();  // a new start: a new IDA (the owned cells may have changed)
   y_ = y0;
-  instantaneous_flow(t0, y_, yp_);
+  distributed_instantaneous_flow(system_, t0, y_, yp_, blocks_, options_.linear_solver, ctx_);
   create(t0);
   if (events_changed_) {
     check(IDARootInit(mem_, static_cast<int>(events_.size()), events_.empty() ? nullptr : roots), "IDARootInit", t0);

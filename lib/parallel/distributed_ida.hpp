@@ -5,6 +5,7 @@
 
 #include "parallel/owned_preconditioner.hpp"
 #include "integrators/ida_integrator.hpp"
+#include "parallel/distributed_integrator.hpp"
 #include "parallel/distributed_system.hpp"
 
 namespace activesurf {
@@ -23,7 +24,7 @@ namespace activesurf {
 // The caller drives the contact list as in the serial runs: an event function with the
 // system's contact_margin, and DistributedSystem::update_contacts when it fires; the next
 // advance_to notices a changed pattern and assembles and factorises again.
-class DistributedIdaIntegrator : public Integrator {
+class DistributedIdaIntegrator : public DistributedIntegrator {
  public:
   DistributedIdaIntegrator(DistributedSystem& system, IdaOptions options);
   ~DistributedIdaIntegrator() override;
@@ -42,7 +43,7 @@ class DistributedIdaIntegrator : public Integrator {
   // the preconditioner setups, linear_iterations GMRES's.
   SolverStatistics statistics() const override;
   // After advance_to returned true: which event functions crossed zero (IDAGetRootInfo).
-  std::vector<int> events_found() const;
+  std::vector<int> events_found() const override;
 
  private:
   static int residual(double t, N_Vector y, N_Vector yp, N_Vector r, void* self);
@@ -57,7 +58,6 @@ class DistributedIdaIntegrator : public Integrator {
   bool setup(double t, const double* y, const double* yp, double cj);
   // True on every rank when `ok` is false on any: a collective verdict for callbacks.
   bool any_failed(bool ok) const;
-  void instantaneous_flow(double t, std::vector<double>& y, std::vector<double>& yp);
   void check(int code, const char* call, double t) const;
   void create(double t0);
   void free_memory();

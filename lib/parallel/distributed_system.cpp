@@ -206,6 +206,21 @@ void DistributedSystem::matrix(double t, const double* y, const double* ydot, do
   local_->matrix(t, y_local_.data(), ydot_local_.data(), alpha, beta, values.data());
 }
 
+void DistributedSystem::step_residual(double t, const double* u, const std::vector<IncrementalDissipation>& phi,
+                                      double* G) {
+  exchange(u, y_local_);
+  F_local_.assign(local_->size(), 0.0);
+  local_->step_residual(t, y_local_.data(), phi, F_local_.data());
+  std::copy(F_local_.begin(), F_local_.begin() + owned_size_, G);
+}
+
+void DistributedSystem::step_matrix(double t, const double* u, const std::vector<IncrementalDissipation>& phi,
+                                    std::vector<double>& values) {
+  exchange(u, y_local_);
+  values.assign(local_->pattern().nnz(), 0.0);
+  local_->step_matrix(t, y_local_.data(), phi, values.data());
+}
+
 void DistributedSystem::multiply(const std::vector<double>& A, const std::vector<double>* B, double c, const double* v,
                                  double* w) {
   exchange(v, v_local_);
@@ -231,20 +246,27 @@ std::vector<int> DistributedSystem::owned_pressure_dofs() const {
   return dofs;
 }
 
+CellGraph cell_graph(const MechanicsSystem& whole) {
+  CellGraph g;
+  for (int c = 0; c < whole.num_cells(); ++c) g.weights.push_back(whole.cell(c).num_vertices());
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& p : whole.contacts()) pairs.insert({p.cell_i, p.cell_j});
+  g.contacts.assign(pairs.begin(), pairs.end());
+  return g;
+}
+
+std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole,
+                                                    std::vector<int> owners) {
+  std::vector<CellModel> models;
+  for (int c = 0; c < whole.num_cells(); ++c) models.push_back(whole.cell(c));
+  return std::make_unique<DistributedSystem>(comm, std::move(models), std::move(owners), whole.adhesion_model());
+}
+
 std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole) {
   int ranks = 1;
   check_mpi(MPI_Comm_size(comm, &ranks), "MPI_Comm_size");
-  std::vector<CellModel> models;
-  std::vector<int> weights;
-  for (int c = 0; c < whole.num_cells(); ++c) {
-    models.push_back(whole.cell(c));
-    weights.push_back(whole.cell(c).num_vertices());
-  }
-  std::set<std::pair<int, int>> pairs;
-  for (const auto& p : whole.contacts()) pairs.insert({p.cell_i, p.cell_j});
-  const std::vector<std::pair<int, int>> contacts(pairs.begin(), pairs.end());
-  return std::make_unique<DistributedSystem>(comm, std::move(models), partition_cells(weights, contacts, ranks),
-                                             whole.adhesion_model());
+  const CellGraph g = cell_graph(whole);
+  return distribute_cells(comm, whole, partition_cells(g.weights, g.contacts, ranks));
 }
 
 std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full) {

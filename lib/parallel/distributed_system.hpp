@@ -68,6 +68,11 @@ class DistributedSystem {
   // The owned rows of alpha dF/dy + beta dF/dydot, as values of the local pattern (the
   // ghosts' rows are left incomplete).
   void matrix(double t, const double* y, const double* ydot, double alpha, double beta, std::vector<double>& values);
+  // The semi-implicit Euler step (MechanicsSystem::step_residual, step_matrix) at the new
+  // state u (owned): owned rows, one incremental dissipation per owned cell.
+  void step_residual(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* G);
+  void step_matrix(double t, const double* u, const std::vector<IncrementalDissipation>& phi,
+                   std::vector<double>& values);
   // w = (A + c B) v for matrices A, B of the current local pattern (B may be null); v and w
   // are owned vectors.
   void multiply(const std::vector<double>& A, const std::vector<double>* B, double c, const double* v, double* w);
@@ -108,9 +113,19 @@ class DistributedSystem {
   std::vector<double> y_local_, ydot_local_, v_local_, F_local_;
 };
 
-// The cells of a whole (replicated) system distributed over `comm`: their models as they are
-// now, partitioned along its contact list (partition_cells); call update_contacts with the
-// owned state before evaluating.
+// A whole system's cells as the graph a partition follows: each cell's weight (its
+// control-vertex count) and the cell pairs of its contact list (i < j, once each).
+struct CellGraph {
+  std::vector<int> weights;
+  std::vector<std::pair<int, int>> contacts;
+};
+CellGraph cell_graph(const MechanicsSystem& whole);
+
+// The cells of a whole (replicated) system distributed over `comm` with the given owners (or
+// partitioned along its contact list, partition_cells): their models as they are now; call
+// update_contacts with the owned state before evaluating.
+std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole,
+                                                    std::vector<int> owners);
 std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole);
 // This rank's part (its owned cells' dofs) of a vector of the whole system.
 std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full);

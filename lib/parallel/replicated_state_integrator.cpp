@@ -2,11 +2,14 @@
 
 #include <algorithm>
 
+#include "assembly/sundials_support.hpp"  // SolverError
+#include "parallel/cell_partition.hpp"
 
 namespace activesurf {
 
-ReplicatedStateIntegrator::ReplicatedStateIntegrator(MPI_Comm comm, const MechanicsSystem& system, IdaOptions options)
-    : comm_(comm), system_(system), options_(options) {}
+ReplicatedStateIntegrator::ReplicatedStateIntegrator(MPI_Comm comm, const MechanicsSystem& system,
+                                                     Factory make_integrator)
+    : comm_(comm), system_(system), make_integrator_(std::move(make_integrator)) {}
 
 ReplicatedStateIntegrator::~ReplicatedStateIntegrator() = default;
 
@@ -27,25 +30,33 @@ void ReplicatedStateIntegrator::gather(const double* owned, std::vector<double>&
 }
 
 void ReplicatedStateIntegrator::pull() {
-  t_ = ida_->time();
-  gather(ida_->state().data(), y_);
-  gather(ida_->state_derivative().data(), yp_);
+  t_ = inner_->time();
+  gather(inner_->state().data(), y_);
+  gather(inner_->state_derivative().data(), yp_);
 }
 
 void ReplicatedStateIntegrator::initialize(double t0, const std::vector<double>& y0) {
   check_state_size(system_.layout(), y0.size(), "ReplicatedStateIntegrator::initialize: the initial state");
-  if (ida_) banked_ += ida_->statistics();
-  ida_.reset();
+  int ranks = 1;
+  MPI_Comm_size(comm_, &ranks);
+  const CellGraph g = cell_graph(system_);
+  start(t0, y0, partition_cells(g.weights, g.contacts, ranks));
+}
+
+void ReplicatedStateIntegrator::start(double t0, const std::vector<double>& y0, std::vector<int> owners) {
+  if (inner_) banked_ += inner_->statistics();
+  inner_.reset();
   // The system's current cells, models as they are now (a reparametrisation may have
-  // changed a tension field), partitioned along its contact list.
-  distributed_ = distribute_cells(comm_, system_);
+  // changed a tension field).
+  distributed_ = distribute_cells(comm_, system_, std::move(owners));
+  contacts_checked_ = system_.pattern_version();
   const std::vector<double> owned = owned_part(system_, *distributed_, y0.data());
   counts_.assign(distributed_->ranks(), 0);
   displacements_.assign(distributed_->ranks(), 0);
   for (int c = 0; c < distributed_->num_cells(); ++c) counts_[distributed_->owner(c)] += system_.cell(c).num_dofs();
   for (int r = 1; r < distributed_->ranks(); ++r) displacements_[r] = displacements_[r - 1] + counts_[r - 1];
   distributed_->update_contacts(owned.data(), true);
-  ida_ = std::make_unique<DistributedIdaIntegrator>(*distributed_, options_);
+  inner_ = make_integrator_(*distributed_);
   // Event 0: the distributed contact list's margin; then the caller's, on the whole state.
   std::vector<EventFunction> g;
   if (system_.has_adhesion()) g.push_back([this](const double* y) { return distributed_->contact_margin(y); });
@@ -54,17 +65,33 @@ void ReplicatedStateIntegrator::initialize(double t0, const std::vector<double>&
       gather(y, scratch_);
       return events_[k](scratch_.data());
     });
-  ida_->set_event_functions(std::move(g));
-  ida_->initialize(t0, owned);
+  inner_->set_event_functions(std::move(g));
+  inner_->initialize(t0, owned);
   pull();
 }
 
+bool ReplicatedStateIntegrator::rebalance() {
+  // The whole system's contact list is the same on every rank (replicated state, the same
+  // search), so every rank takes the same decision without asking the others.
+  if (system_.pattern_version() == contacts_checked_) return false;
+  contacts_checked_ = system_.pattern_version();
+  const CellGraph g = cell_graph(system_);
+  std::vector<int> owners(distributed_->num_cells());
+  for (int c = 0; c < distributed_->num_cells(); ++c) owners[c] = distributed_->owner(c);
+  std::optional<std::vector<int>> better = better_partition(owners, g.weights, g.contacts, distributed_->ranks());
+  if (!better) return false;
+  start(t_, y_, std::move(*better));
+  ++repartitions_;
+  return true;
+}
+
 bool ReplicatedStateIntegrator::advance_to(double t_out) {
-  if (!ida_) throw SolverError("ReplicatedStateIntegrator::advance_to called before initialize");
+  if (!inner_) throw SolverError("ReplicatedStateIntegrator::advance_to called before initialize");
+  rebalance();
   const int own = system_.has_adhesion() ? 1 : 0;
-  while (ida_->advance_to(t_out)) {
-    const std::vector<int> found = ida_->events_found();
-    if (own && found[0] != 0) distributed_->update_contacts(ida_->state().data());
+  while (inner_->advance_to(t_out)) {
+    const std::vector<int> found = inner_->events_found();
+    if (own && found[0] != 0) distributed_->update_contacts(inner_->state().data());
     if (std::any_of(found.begin() + own, found.end(), [](int f) { return f != 0; })) {
       pull();
       return true;
@@ -75,7 +102,7 @@ bool ReplicatedStateIntegrator::advance_to(double t_out) {
 }
 
 SolverStatistics ReplicatedStateIntegrator::statistics() const {
-  SolverStatistics s = ida_ ? ida_->statistics() : SolverStatistics{};
+  SolverStatistics s = inner_ ? inner_->statistics() : SolverStatistics{};
   const double last = s.last_step;
   s += banked_;
   s.last_step = last;

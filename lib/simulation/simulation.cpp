@@ -11,6 +11,8 @@
 #include "geometry/surface_integrals.hpp"
 #include "geometry/surface_intersections.hpp"
 #include "mesh/mesh_quality.hpp"
+#include "parallel/distributed_euler.hpp"
+#include "parallel/distributed_ida.hpp"
 #include "parallel/replicated_state_integrator.hpp"
 #include "simulation/xdmf_writer.hpp"
 #include "subdivision/quadrature.hpp"
@@ -48,9 +50,14 @@ Simulation::Simulation(Scenario scenario)
 }
 
 void Simulation::make_integrator() {
-  if (comm_ != MPI_COMM_NULL)
-    integrator_ = std::make_unique<ReplicatedStateIntegrator>(comm_, *built_.system, scenario_.ida);
-  else if (scenario_.method == "ida")
+  if (comm_ != MPI_COMM_NULL) {
+    ReplicatedStateIntegrator::Factory make;
+    if (scenario_.method == "ida")
+      make = [o = scenario_.ida](DistributedSystem& d) { return std::make_unique<DistributedIdaIntegrator>(d, o); };
+    else
+      make = [o = scenario_.euler](DistributedSystem& d) { return std::make_unique<DistributedEuler>(d, o); };
+    integrator_ = std::make_unique<ReplicatedStateIntegrator>(comm_, *built_.system, std::move(make));
+  } else if (scenario_.method == "ida")
     integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
   else
     integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
@@ -58,9 +65,6 @@ void Simulation::make_integrator() {
 }
 
 void Simulation::distribute_over(MPI_Comm comm) {
-  if (scenario_.method != "ida")
-    throw std::invalid_argument("integrator.method: '" + scenario_.method +
-                                "' runs on one rank only; distributed runs use 'ida'");
   comm_ = comm;
   MPI_Comm_rank(comm_, &rank_);
   make_integrator();

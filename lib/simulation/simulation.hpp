@@ -61,11 +61,10 @@ class Simulation {
  public:
   explicit Simulation(Scenario scenario);
 
-  // Runs with the cells distributed over the ranks of `comm` (integrator.method ida only):
-  // every rank calls run() with the same scenario; the state is integrated distributed and
+  // Runs with the cells distributed over the ranks of `comm` (IDA or the Euler reference,
+  // both with GMRES and the per-rank preconditioner): every rank calls run() with the same scenario; the state is integrated distributed and
   // gathered at outputs and events, which every rank handles alike; rank 0 alone writes the
   // trajectory, which is that of a serial run (docs/user-guide.md, Running on several ranks).
-  // Throws std::invalid_argument for the Euler method.
   void distribute_over(MPI_Comm comm);
   bool writes_output() const { return rank_ == 0; }
 

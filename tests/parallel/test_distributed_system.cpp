@@ -50,6 +50,26 @@ TEST(CellPartition, EveryCellHasARankAndTheWeightsAreBalanced) {
   EXPECT_EQ(partition_contiguous({1, 1, 1, 1}, 2), (std::vector<int>{0, 0, 1, 1}));
 }
 
+TEST(CellPartition, RebalancesOnlyWhenTheContactGraphMovedAwayFromThePartition) {
+  const std::vector<int> weights(8, 42);
+  std::vector<std::pair<int, int>> chain, rungs;
+  for (int i = 0; i + 1 < 8; ++i) chain.push_back({i, i + 1});
+  for (int i = 0; i < 4; ++i) rungs.push_back({i, i + 4});  // the chain folded in two
+  const std::vector<int> halves = {0, 0, 0, 0, 1, 1, 1, 1};
+  const PartitionQuality q = partition_quality(halves, weights, rungs, 2);
+  EXPECT_EQ(q.cut, 4);
+  EXPECT_DOUBLE_EQ(q.imbalance, 1.0);
+  EXPECT_DOUBLE_EQ(partition_quality({0, 0, 0, 0, 0, 0, 1, 1}, weights, chain, 2).imbalance, 1.5);
+  EXPECT_FALSE(better_partition(partition_cells(weights, chain, 2), weights, chain, 2)) << "the graph did not change";
+  EXPECT_FALSE(better_partition(halves, weights, chain, 2)) << "cutting the chain once is as good as it gets";
+  const auto moved = better_partition(halves, weights, rungs, 2);
+  ASSERT_TRUE(moved) << "the fold cuts every contact";
+  EXPECT_EQ(partition_quality(*moved, weights, rungs, 2).cut, 0);
+  EXPECT_LE(partition_quality(*moved, weights, rungs, 2).imbalance, 1.1);
+  // A badly balanced partition of an unchanged graph is rebalanced.
+  EXPECT_TRUE(better_partition({0, 0, 0, 0, 0, 0, 1, 1}, weights, chain, 2));
+}
+
 TEST(DistributedSystem, OwnedResidualRowsEqualTheSerialResidual) {
   const TestSystem t = make_test_system(square_of_four(), 1, true);
   ASSERT_FALSE(t.system->contacts().empty());

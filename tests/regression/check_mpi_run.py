@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """activesurf-run under mpirun: a 4-cell cluster, the doublet and two dividing cells (2 -> 4)
 on 1 (--distributed), 2 and 3 ranks give the serial direct run's trajectory to the solvers'
-tolerance, in a file with every dataset of the serial one; a 2-rank run restarted on 1 and on
-3 ranks continues like the uninterrupted serial run.
+tolerance, in a file with every dataset of the serial one; the Euler reference on 2 and 3
+ranks gives the serial Euler run's; a 2-rank run restarted on 1 and on 3 ranks continues like
+the uninterrupted serial run.
 
 Usage: check_mpi_run.py DRIVER POSTPROC_DIR MPIEXEC
 """
@@ -117,14 +118,22 @@ def main():
                 checks[f"{name} on {n} rank(s) equals the serial run"] = rel is not None and rel < tolerance
                 if n == 2:
                     checks[f"{name}: the 2-rank file has every dataset of the serial one"] = ran and same_datasets(serial, out)
-        # The Euler scheme runs on one rank only: a one-line error on every rank, exit 1.
+        # The Euler reference distributed: the same fixed steps, each solved to the Newton
+        # tolerance (1e-10), so the trajectories agree far below the IDA tolerance (measured
+        # 9e-12 of the motion). More friction than above: at 0.001 the cells snap together
+        # faster than a fixed dt = 0.01 resolves, and Newton fails in the serial run too.
         y = os.path.join(d, "euler.yaml")
         with open(y, "w") as f:
-            f.write(DOUBLET.replace("method: ida", "method: euler"))
-        p = subprocess.run([mpiexec, "--oversubscribe", "-np", "2", driver, y, "--output", os.path.join(d, "e.h5")],
-                           capture_output=True, text=True, timeout=120)
-        checks["euler under mpirun: one-line error, exit 1"] = (
-            p.returncode == 1 and "integrator.method: 'euler' runs on one rank only" in p.stderr)
+            f.write(CLUSTER.replace("method: ida,", "method: euler, dt: 0.01,").replace("end: 0.6", "end: 0.2")
+                    .replace("friction: 0.001", "friction: 0.3"))
+        serial = os.path.join(d, "euler_serial.h5")
+        ok = run(driver, mpiexec, None, y, serial)
+        for n in (2, 3):
+            out = os.path.join(d, f"euler_np{n}.h5")
+            ran = run(driver, mpiexec, n, y, out)
+            rel = largest_difference(serial, out) if ran and ok else None
+            print(f"euler cluster on {n} ranks: positions differ from the serial run by {rel} of the motion")
+            checks[f"euler: the cluster on {n} ranks equals the serial Euler run"] = rel is not None and rel < 1e-7
         # Restart on another rank count: from frame 1 (t = 0.2) of the 2-rank cluster run.
         y = os.path.join(d, "cluster.yaml")
         source = os.path.join(d, "cluster_np2.h5")

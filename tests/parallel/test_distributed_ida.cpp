@@ -1,10 +1,12 @@
 // IDA on distributed cells (run under mpirun with 1, 2 and 3 ranks): the trajectory of an
-// adhering 4-cell cluster equals the serial direct run's to the solvers' tolerance.
+// adhering 4-cell cluster equals the serial direct run's to the solvers' tolerance, also when
+// the run moves cells between ranks on the way.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
 #include "integrators/ida_integrator.hpp"
 #include "parallel/distributed_ida.hpp"
+#include "parallel/replicated_state_integrator.hpp"
 #include "support/distributed_test_systems.hpp"
 
 using namespace activesurf;
@@ -45,3 +47,57 @@ TEST_P(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
 
 INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedIda, ::testing::Values(false, true),
                          [](const auto& p) { return p.param ? "CellBlocks" : "RankBlocks"; });
+
+// Rebalancing mid-run: cells 0-2 and 1-3 adhere in two far-apart pairs; started while the
+// whole system's contact list is empty, the cells are cut into index runs {0, 1}, {2, 3} —
+// both pairs across ranks. Once the contact list is built, the next advance moves the cells
+// (on 2 ranks: each pair on one rank) and restarts; the trajectory stays the serial one.
+TEST(ReplicatedState, MovesCellsWhenTheContactGraphDriftsAndKeepsTheSerialTrajectory) {
+  const std::vector<Eigen::Vector3d> pairs = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0),
+                                              Eigen::Vector3d(2.25, 0, 0), Eigen::Vector3d(12.25, 0, 0)};
+  TestSystem t = make_test_system(pairs, 1, true);
+  TestSystem whole = make_test_system(pairs, 1, true);  // the replicated run's own system
+  IdaOptions o;
+  o.relative_tolerance = 1e-7;
+  o.absolute_tolerance = 1e-9;
+  IdaOptions serial_options = o;
+  serial_options.linear_solver.kind = LinearSolverKind::klu;
+  IdaIntegrator serial(*t.system, serial_options);
+  serial.set_event_functions({[&](const double* y) { return t.system->contact_margin(y); }});
+  serial.initialize(0.0, t.y);
+
+  std::vector<double> apart = whole.y;  // every cell 100 further along x than the last
+  for (int c = 0; c < whole.system->num_cells(); ++c)
+    for (int a = 0; a < whole.system->cell(c).num_vertices(); ++a) apart[whole.system->first_dof(c) + 3 * a] += 100.0 * c;
+  whole.system->update_contacts(apart.data(), true);
+  ASSERT_TRUE(whole.system->contacts().empty());
+  ReplicatedStateIntegrator replicated(MPI_COMM_WORLD, *whole.system, [&](DistributedSystem& d) {
+    return std::make_unique<DistributedIdaIntegrator>(d, o);
+  });
+  replicated.set_event_functions({[&](const double* y) { return whole.system->contact_margin(y); }});
+  replicated.initialize(0.0, whole.y);
+  if (world_size() == 2) {
+    EXPECT_NE(replicated.distributed().owner(0), replicated.distributed().owner(2));
+  }
+  whole.system->update_contacts(replicated.state().data(), true);
+  for (double T : {0.05, 0.2}) {
+    while (serial.advance_to(T)) t.system->update_contacts(serial.state().data());
+    while (replicated.advance_to(T)) whole.system->update_contacts(replicated.state().data());
+    double moved = 0, diff = 0;
+    for (std::size_t i = 0; i < t.y.size(); ++i) {
+      moved = std::max(moved, std::abs(serial.state()[i] - t.y[i]));
+      diff = std::max(diff, std::abs(serial.state()[i] - replicated.state()[i]));
+    }
+    if (rank() == 0) std::printf("t = %.2f: moved %.3e, replicated - serial %.3e\n", T, moved, diff);
+    EXPECT_GT(moved, 1e-3);
+    EXPECT_LT(diff, 1e-5 * moved) << "at t = " << T;
+  }
+  if (world_size() == 2) {
+    EXPECT_EQ(replicated.repartitions(), 1);
+    EXPECT_EQ(replicated.distributed().owner(0), replicated.distributed().owner(2));
+    EXPECT_EQ(replicated.distributed().owner(1), replicated.distributed().owner(3));
+  }
+  if (world_size() == 1) {
+    EXPECT_EQ(replicated.repartitions(), 0) << "one rank owns every cell";
+  }
+}

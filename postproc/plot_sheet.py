@@ -68,14 +68,17 @@ def main(argv=None):
     elif args.figure == "areas":
         series = [r[2]["ratio"][r[2]["inner"]] for r in data]
         ax.boxplot(series, positions=d, widths=width, manage_ticks=False)
-        grid = np.linspace(0.0, max(d.max(), 0.05) * 1.05, 40)
+        # The capped theories diverge as D~ -> 0 (no lateral face): draw them from half the
+        # smallest D~ run and scale the axis to the data.
+        grid = np.linspace(0.5 * d.min(), d.max() + 0.5 * d.min(), 60)
         gamma_l = 1 - beta(data[0][1]) * grid / 2
         ax.plot(grid, sheet.prism_ratio(gamma_l), label="hexagonal prism")
         ax.plot(grid, sheet.capped_ratio("cylinder", gamma_l), label="cylinder + caps")
         ax.plot(grid, sheet.capped_ratio("prism", gamma_l), label="prism + caps")
+        ax.set_ylim(0, 1.3 * max(np.max(s) for s in series))
         ax.set_ylabel(r"$2A^{ab}/A^{l}$ (inner cells)")
-        ax.legend()
-        inset = ax.inset_axes([0.6, 0.55, 0.35, 0.3])
+        ax.legend(loc="lower left", fontsize=8)
+        inset = ax.inset_axes([0.62, 0.58, 0.35, 0.35])
         inset.boxplot([r[2]["aspect"][r[2]["inner"]] for r in data], positions=d, widths=width, manage_ticks=False)
         inset.set_title(r"$a/h_c$", fontsize=8)
     else:

@@ -17,6 +17,23 @@ using ConstMap = Eigen::Map<const Eigen::Matrix3Xd>;
 
 }  // namespace
 
+void add_euler_step_counters(void* kin, long setups, double dt, SolverStatistics& s) {
+  long iters = 0, fevals = 0, lin_iters = 0;
+  auto get = [](int code, const char* call) {
+    if (code < 0) throw SolverError(std::string(call) + " failed: " + take_flag_name(KINGetReturnFlagName(code)));
+  };
+  get(KINGetNumNonlinSolvIters(kin, &iters), "KINGetNumNonlinSolvIters");
+  get(KINGetNumFuncEvals(kin, &fevals), "KINGetNumFuncEvals");
+  get(KINGetNumLinIters(kin, &lin_iters), "KINGetNumLinIters");
+  s.steps += 1;
+  s.nonlinear_iterations += iters;
+  s.residual_evaluations += fevals;
+  s.jacobian_evaluations += setups;
+  s.linear_setups += setups;  // exact Newton: one factorisation per Jacobian
+  s.linear_iterations += lin_iters;
+  s.last_step = dt;
+}
+
 void SemiImplicitEuler::check_kin(int code, const char* call, double t) const {
   if (code >= 0) return;
   throw SolverError(solver_failure(std::string(call) + " failed in the Euler step to t = " + std::to_string(t),
@@ -97,19 +114,9 @@ void SemiImplicitEuler::step(double dt) {
   for (int i = 0; i < system_.size(); ++i) u_->data()[i] = y_[i] + dt * yp_[i];
   const int flag = KINSol(kin_, u_->v, KIN_LINESEARCH, scale_->v, scale_->v);
   check_kin(flag, "KINSol", t_next_);
-  // KINSOL's counters restart with every KINSol call: accumulate them per step.
-  long iters = 0, fevals = 0, jevals = 0, lin_iters = 0;
-  check_kin(KINGetNumNonlinSolvIters(kin_, &iters), "KINGetNumNonlinSolvIters", t_next_);
-  check_kin(KINGetNumFuncEvals(kin_, &fevals), "KINGetNumFuncEvals", t_next_);
+  long jevals = 0;
   check_kin(KINGetNumJacEvals(kin_, &jevals), "KINGetNumJacEvals", t_next_);
-  check_kin(KINGetNumLinIters(kin_, &lin_iters), "KINGetNumLinIters", t_next_);
-  stats_.steps += 1;
-  stats_.nonlinear_iterations += iters;
-  stats_.residual_evaluations += fevals;
-  stats_.jacobian_evaluations += jevals;
-  stats_.linear_setups += jevals;  // exact Newton: one factorisation per Jacobian
-  stats_.linear_iterations += lin_iters;
-  stats_.last_step = dt;
+  add_euler_step_counters(kin_, jevals, dt, stats_);
   for (int i = 0; i < system_.size(); ++i) {
     yp_[i] = (u_->data()[i] - y_[i]) / dt;
     y_[i] = u_->data()[i];

@@ -16,6 +16,12 @@ struct EulerOptions {
   LinearSolverOptions linear_solver{};
 };
 
+// Adds one KINSol call's counters (KINSOL restarts them with every call) to `s` as an Euler
+// step of size dt; `setups` is the call's Jacobian assemblies (KINGetNumJacEvals with a
+// matrix, KINGetNumPrecEvals matrix-free), each followed by one factorisation. Throws
+// SolverError naming the getter that failed.
+void add_euler_step_counters(void* kin, long setups, double dt, SolverStatistics& s);
+
 // The paper's reference scheme (Eqs. 12-15): fixed dt; per step one nonlinear solve for
 // (X^{n+1}, P^{n+1}) of  d(Phi + E)/dX - P grad V = 0,  V(X) = V0(t^{n+1})  (position-level
 // volume constraint), with Phi the incremental dissipation of step n (the system's step

@@ -111,18 +111,9 @@ void DistributedEuler::step(double dt) {
   double* u = N_VGetArrayPointer(u_);
   for (int i = 0; i < system_.owned_size(); ++i) u[i] = y_[i] + dt * yp_[i];
   check(KINSol(kin_, u_, KIN_LINESEARCH, scale_, scale_), "KINSol", t_next_);
-  long iters = 0, fevals = 0, setups = 0, lin_iters = 0;
-  check(KINGetNumNonlinSolvIters(kin_, &iters), "KINGetNumNonlinSolvIters", t_next_);
-  check(KINGetNumFuncEvals(kin_, &fevals), "KINGetNumFuncEvals", t_next_);
+  long setups = 0;  // each preconditioner setup assembles the step Jacobian once
   check(KINGetNumPrecEvals(kin_, &setups), "KINGetNumPrecEvals", t_next_);
-  check(KINGetNumLinIters(kin_, &lin_iters), "KINGetNumLinIters", t_next_);
-  stats_.steps += 1;
-  stats_.nonlinear_iterations += iters;
-  stats_.residual_evaluations += fevals;
-  stats_.jacobian_evaluations += setups;  // one assembly per preconditioner setup
-  stats_.linear_setups += setups;
-  stats_.linear_iterations += lin_iters;
-  stats_.last_step = dt;
+  add_euler_step_counters(kin_, setups, dt, stats_);
   for (int i = 0; i < system_.owned_size(); ++i) {
     yp_[i] = (u[i] - y_[i]) / dt;
     y_[i] = u[i];

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <new>
 
 #include "integrators/sundials_messages.hpp"
 #include "parallel/distributed_support.hpp"

@@ -132,7 +132,8 @@ int run(int argc, char** argv, MpiSession& mpi) {
     const std::string solver =
         mpi.size > 1 || distributed
             ? "distributed over " + std::to_string(mpi.size) + " rank(s), GMRES preconditioned by each " +
-                  (scenario.ida.linear_solver.distributed_cell_blocks ? "cell's" : "rank's") + " block"
+                  (scenario.ida.linear_solver.distributed_cell_blocks ? "cell's" : "rank's") + " block, cells moved " +
+                  std::to_string(sim.repartitions()) + " times as the contacts changed"
             : "linear solver: " + linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size()));
     if (sim.system().has_adhesion())
       std::printf("contact list searched %ld times, sparsity pattern built %d times (%s)\n", sim.system().contact_builds(),

@@ -70,6 +70,11 @@ void Simulation::distribute_over(MPI_Comm comm) {
   make_integrator();
 }
 
+int Simulation::repartitions() const {
+  const auto* replicated = dynamic_cast<const ReplicatedStateIntegrator*>(integrator_.get());
+  return replicated ? replicated->repartitions() : 0;
+}
+
 bool Simulation::failed_anywhere(bool ok) const {
   if (comm_ == MPI_COMM_NULL) return !ok;
   int failed = ok ? 0 : 1;

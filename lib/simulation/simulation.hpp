@@ -90,6 +90,9 @@ class Simulation {
     s += earlier_;
     return s;
   }
+  // Distributed runs: how often cells moved between ranks because the contact graph drifted
+  // from the partition (ReplicatedStateIntegrator::repartitions); 0 otherwise.
+  int repartitions() const;
   // The events that changed the state (reparametrisations; divisions), in order.
   const std::vector<ReparametrisationEvent>& events() const { return events_; }
   const std::vector<DivisionEvent>& divisions() const { return divisions_; }

@@ -17,6 +17,36 @@ using ConstMap = Eigen::Map<const Eigen::Matrix3Xd>;
 
 }  // namespace
 
+void apply_euler_newton_options(void* kin, const EulerOptions& options) {
+  auto set = [](int code, const char* call) {
+    if (code < 0) throw SolverError(std::string(call) + " failed: " + take_flag_name(KINGetReturnFlagName(code)));
+  };
+  set(KINSetMaxSetupCalls(kin, 1), "KINSetMaxSetupCalls");
+  set(KINSetFuncNormTol(kin, options.newton_tolerance), "KINSetFuncNormTol");
+  set(KINSetScaledStepTol(kin, 1e-14), "KINSetScaledStepTol");
+  set(KINSetNumMaxIters(kin, options.max_newton_iterations), "KINSetNumMaxIters");
+}
+
+bool advance_in_fixed_steps(double& t, double t_out, double dt, const std::vector<Integrator::EventFunction>& events,
+                            const std::vector<double>& y, const std::function<void(double)>& step,
+                            std::vector<int>* found) {
+  if (found) found->assign(events.size(), 0);
+  std::vector<double> before(events.size());
+  while (t < t_out - 1e-12 * std::max(1.0, std::abs(t_out))) {
+    for (std::size_t k = 0; k < events.size(); ++k) before[k] = events[k](y.data());
+    step(std::min(dt, t_out - t));
+    bool fired = false;
+    for (std::size_t k = 0; k < events.size(); ++k)
+      if (before[k] > 0 && events[k](y.data()) <= 0) {
+        fired = true;
+        if (found) (*found)[k] = -1;
+      }
+    if (fired) return true;
+  }
+  t = std::max(t, t_out);
+  return false;
+}
+
 void add_euler_step_counters(void* kin, long setups, double dt, SolverStatistics& s) {
   long iters = 0, fevals = 0, lin_iters = 0;
   auto get = [](int code, const char* call) {
@@ -75,10 +105,7 @@ void SemiImplicitEuler::initialize(double t0, const std::vector<double>& y0) {
     check_kin(KINInit(kin_, kin_residual, u_->v), "KINInit", t0);
     check_kin(KINSetUserData(kin_, this), "KINSetUserData", t0);
     attach_linear_solver();
-    check_kin(KINSetMaxSetupCalls(kin_, 1), "KINSetMaxSetupCalls", t0);  // exact Newton
-    check_kin(KINSetFuncNormTol(kin_, options_.newton_tolerance), "KINSetFuncNormTol", t0);
-    check_kin(KINSetScaledStepTol(kin_, 1e-14), "KINSetScaledStepTol", t0);
-    check_kin(KINSetNumMaxIters(kin_, options_.max_newton_iterations), "KINSetNumMaxIters", t0);
+    apply_euler_newton_options(kin_, options_);
   } else if (linear_.update(system_, u_->v)) {
     attach_linear_solver();
   }
@@ -90,15 +117,7 @@ void SemiImplicitEuler::initialize(double t0, const std::vector<double>& y0) {
 }
 
 bool SemiImplicitEuler::advance_to(double t_out) {
-  while (t_ < t_out - 1e-12 * std::max(1.0, std::abs(t_out))) {
-    std::vector<double> before;
-    for (const auto& g : events_) before.push_back(g(y_.data()));
-    step(std::min(options_.dt, t_out - t_));
-    for (std::size_t k = 0; k < events_.size(); ++k)
-      if (before[k] > 0 && events_[k](y_.data()) <= 0) return true;  // event within this step
-  }
-  t_ = std::max(t_, t_out);
-  return false;
+  return advance_in_fixed_steps(t_, t_out, options_.dt, events_, y_, [this](double h) { step(h); });
 }
 
 void SemiImplicitEuler::step(double dt) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -21,6 +22,18 @@ struct EulerOptions {
 // matrix, KINGetNumPrecEvals matrix-free), each followed by one factorisation. Throws
 // SolverError naming the getter that failed.
 void add_euler_step_counters(void* kin, long setups, double dt, SolverStatistics& s);
+
+// The Newton settings both Euler integrators give KINSOL: a new Jacobian every iteration
+// (exact Newton), the options' residual tolerance and iteration limit.
+void apply_euler_newton_options(void* kin, const EulerOptions& options);
+
+// The fixed-step loop both Euler integrators run: steps of dt (the last one shorter, to land
+// on t_out) from t, stopping after a step in which an event function fell through zero
+// (found[k] = -1 for those, as IDA's root info, when found is given). step(h) advances the
+// state y and t by h. Returns true on an event; otherwise t = t_out.
+bool advance_in_fixed_steps(double& t, double t_out, double dt, const std::vector<Integrator::EventFunction>& events,
+                            const std::vector<double>& y, const std::function<void(double)>& step,
+                            std::vector<int>* found = nullptr);
 
 // The paper's reference scheme (Eqs. 12-15): fixed dt; per step one nonlinear solve for
 // (X^{n+1}, P^{n+1}) of  d(Phi + E)/dX - P grad V = 0,  V(X) = V0(t^{n+1})  (position-level

@@ -68,14 +68,11 @@ void DistributedEuler::initialize(double t0, const std::vector<double>& y0) {
   check(KINSetLinearSolver(kin_, gmres_, nullptr), "KINSetLinearSolver", t0);
   check(KINSetPreconditioner(kin_, preconditioner_setup, preconditioner_solve), "KINSetPreconditioner", t0);
   check(KINSetJacTimesVecFn(kin_, jacobian_times), "KINSetJacTimesVecFn", t0);
-  check(KINSetMaxSetupCalls(kin_, 1), "KINSetMaxSetupCalls", t0);  // a new Jacobian every iteration
+  apply_euler_newton_options(kin_, options_);  // a new Jacobian every iteration
   // Linear solves to 1e-4 of the Newton residual, not KINSOL's loose default forcing terms:
   // an assembly costs as much as hundreds of GMRES iterations, so few Newton iterations win.
   check(KINSetEtaForm(kin_, KIN_ETACONSTANT), "KINSetEtaForm", t0);
   check(KINSetEtaConstValue(kin_, 1e-4), "KINSetEtaConstValue", t0);
-  check(KINSetFuncNormTol(kin_, options_.newton_tolerance), "KINSetFuncNormTol", t0);
-  check(KINSetScaledStepTol(kin_, 1e-14), "KINSetScaledStepTol", t0);
-  check(KINSetNumMaxIters(kin_, options_.max_newton_iterations), "KINSetNumMaxIters", t0);
   y_ = y0;
   distributed_instantaneous_flow(system_, t0, y_, yp_, blocks_, options_.linear_solver, ctx_);
   t_ = t0;
@@ -84,18 +81,7 @@ void DistributedEuler::initialize(double t0, const std::vector<double>& y0) {
 
 bool DistributedEuler::advance_to(double t_out) {
   if (!kin_) throw SolverError("DistributedEuler::advance_to called before initialize");
-  found_.assign(events_.size(), 0);
-  while (t_ < t_out - 1e-12 * std::max(1.0, std::abs(t_out))) {
-    std::vector<double> before;
-    for (const auto& g : events_) before.push_back(g(y_.data()));
-    step(std::min(options_.dt, t_out - t_));
-    bool fired = false;
-    for (std::size_t k = 0; k < events_.size(); ++k)
-      if (before[k] > 0 && events_[k](y_.data()) <= 0) found_[k] = -1, fired = true;  // falling, as IDA's
-    if (fired) return true;
-  }
-  t_ = std::max(t_, t_out);
-  return false;
+  return advance_in_fixed_steps(t_, t_out, options_.dt, events_, y_, [this](double h) { step(h); }, &found_);
 }
 
 void DistributedEuler::step(double dt) {

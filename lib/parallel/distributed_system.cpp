@@ -255,6 +255,11 @@ CellGraph cell_graph(const MechanicsSystem& whole) {
   return g;
 }
 
+std::vector<int> partition_along_contacts(const MechanicsSystem& whole, int ranks) {
+  const CellGraph g = cell_graph(whole);
+  return partition_cells(g.weights, g.contacts, ranks);
+}
+
 std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole,
                                                     std::vector<int> owners) {
   std::vector<CellModel> models;
@@ -265,8 +270,7 @@ std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const Mechani
 std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole) {
   int ranks = 1;
   check_mpi(MPI_Comm_size(comm, &ranks), "MPI_Comm_size");
-  const CellGraph g = cell_graph(whole);
-  return distribute_cells(comm, whole, partition_cells(g.weights, g.contacts, ranks));
+  return distribute_cells(comm, whole, partition_along_contacts(whole, ranks));
 }
 
 std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full) {

@@ -120,6 +120,8 @@ struct CellGraph {
   std::vector<std::pair<int, int>> contacts;
 };
 CellGraph cell_graph(const MechanicsSystem& whole);
+// The owners partition_cells gives a whole system's cells on `ranks` ranks, along its graph.
+std::vector<int> partition_along_contacts(const MechanicsSystem& whole, int ranks);
 
 // The cells of a whole (replicated) system distributed over `comm` with the given owners (or
 // partitioned along its contact list, partition_cells): their models as they are now; call

@@ -39,8 +39,7 @@ void ReplicatedStateIntegrator::initialize(double t0, const std::vector<double>&
   check_state_size(system_.layout(), y0.size(), "ReplicatedStateIntegrator::initialize: the initial state");
   int ranks = 1;
   MPI_Comm_size(comm_, &ranks);
-  const CellGraph g = cell_graph(system_);
-  start(t0, y0, partition_cells(g.weights, g.contacts, ranks));
+  start(t0, y0, partition_along_contacts(system_, ranks));
 }
 
 void ReplicatedStateIntegrator::start(double t0, const std::vector<double>& y0, std::vector<int> owners) {

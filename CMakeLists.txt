@@ -44,6 +44,32 @@ find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_path(UMFPACK_INCLUDE_DIR suitesparse/umfpack.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+# The BLAS behind UMFPACK's fronts. Debian's alternatives pick one system-wide, and a fresh
+# machine ends up with the multi-threaded OpenBLAS (pulled in by SuiteSparse's and PETSc's -dev
+# packages, priority 100 over the serial build's 90). We pin the serial build into our own
+# programs instead of changing the machine's choice: linked by path as direct dependencies of
+# every executable, the three libraries are loaded from their folder (the executable's runpath)
+# before UMFPACK asks for libblas.so.3, and the loader then reuses them by soname. The BLAS
+# in use and its thread count are reported by `activesurf-run --version` (blas_runtime.hpp).
+# ACTIVESURF_BLAS=system leaves the choice to the alternatives (any build; the programs still
+# use one BLAS thread unless OPENBLAS_NUM_THREADS asks for more).
+set(ACTIVESURF_BLAS "openblas-serial" CACHE STRING "BLAS for UMFPACK: openblas-serial (pinned) or system (the alternatives' choice)")
+set_property(CACHE ACTIVESURF_BLAS PROPERTY STRINGS openblas-serial system)
+add_library(activesurf_blas INTERFACE)
+if(ACTIVESURF_BLAS STREQUAL "openblas-serial")
+  set(serial_dir "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-serial")
+  foreach(lib libblas.so.3 liblapack.so.3 libopenblas.so.0)
+    if(NOT EXISTS "${serial_dir}/${lib}")
+      message(FATAL_ERROR "ACTIVESURF_BLAS=openblas-serial: ${serial_dir}/${lib} is missing "
+                          "(install libopenblas0-serial, or configure with -DACTIVESURF_BLAS=system)")
+    endif()
+  endforeach()
+  # --no-as-needed: our code calls none of their symbols directly, yet they must be loaded first.
+  target_link_libraries(activesurf_blas INTERFACE "-Wl,--push-state,--no-as-needed"
+    "${serial_dir}/libblas.so.3" "${serial_dir}/liblapack.so.3" "${serial_dir}/libopenblas.so.0" "-Wl,--pop-state")
+elseif(NOT ACTIVESURF_BLAS STREQUAL "system")
+  message(FATAL_ERROR "ACTIVESURF_BLAS must be openblas-serial or system, not '${ACTIVESURF_BLAS}'")
+endif()
 # OpenSubdiv is used only as an independent cross-check of our own Loop evaluation.
 # Debian 12's OpenSubdivConfig.cmake references static archives it does not ship, so the
 # library is located directly.

@@ -1,9 +1,10 @@
+add_compile_definitions(ACTIVESURF_VERSION="${PROJECT_VERSION}")
+
 add_executable(activesurf-geometry geometry_report.cpp)
 target_link_libraries(activesurf-geometry PRIVATE activesurf_geometry activesurf_io CLI11::CLI11 activesurf_warnings)
 
 add_executable(activesurf-flow sphere_flow.cpp)
 target_link_libraries(activesurf-flow PRIVATE activesurf_assembly activesurf_io CLI11::CLI11 activesurf_warnings)
-target_compile_definitions(activesurf-flow PRIVATE ACTIVESURF_VERSION="${PROJECT_VERSION}")
 
 add_executable(activesurf-run run.cpp)
 target_link_libraries(activesurf-run PRIVATE activesurf_simulation CLI11::CLI11 activesurf_warnings)

@@ -16,6 +16,7 @@
 
 #include "simulation/simulation.hpp"
 #include "simulation/xdmf_writer.hpp"
+#include "blas_startup.hpp"
 #include "command_line.hpp"
 #include "io/text_parse.hpp"
 
@@ -66,6 +67,7 @@ int run(int argc, char** argv, MpiSession& mpi);
 }  // namespace
 
 int main(int argc, char** argv) {
+  configure_blas_or_exit("activesurf-run", argv);
   MpiSession mpi;
   if (launched_by_mpi()) mpi.start(&argc, &argv);
   return run(argc, argv, mpi);
@@ -91,6 +93,7 @@ int run(int argc, char** argv, MpiSession& mpi) {
   // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported and
   // exits 5 with the earlier frames intact, instead of killing the process.
   std::signal(SIGXFSZ, SIG_IGN);
+  add_version_flag(app);
   if (const auto code = parse_command_line(app, argc, argv)) return *code;
   if (distributed && !mpi.active) mpi.start(&argc, &argv);
   // Only rank 0 speaks; the others' stdout and stderr would repeat it.
@@ -129,6 +132,7 @@ int run(int argc, char** argv, MpiSession& mpi) {
     if (done) std::printf("%s\n", outcome.message.c_str());
     else std::fprintf(stderr, "activesurf-run: %s\n", outcome.message.c_str());
     std::printf("%s\n", sim.statistics().summary().c_str());
+    std::printf("%s\n", current_blas().describe().c_str());
     const std::string solver =
         mpi.size > 1 || distributed
             ? "distributed over " + std::to_string(mpi.size) + " rank(s), GMRES preconditioned by each " +

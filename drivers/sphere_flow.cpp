@@ -8,6 +8,7 @@
 #include <string>
 
 #include "assembly/sphere_flow_study.hpp"
+#include "blas_startup.hpp"
 #include "command_line.hpp"
 #include "geometry/sphere_convergence.hpp"
 #include "io/config_reader.hpp"
@@ -70,6 +71,7 @@ std::string file_text(const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  configure_blas_or_exit("activesurf-flow", argv);
   CLI::App app("Instantaneous flow of a sphere with a tension pattern against the analytic solution "
                "(paper Sec. 3.1), for each bending modulus and mesh level.", "activesurf-flow");
   std::string file, output;
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "HDF5 file, replacing the scenario's 'output'");
   app.add_flag("--force", force, "replace an existing output file (never the scenario)");
   app.footer("Exit codes: 0 done, 1 bad input, 2 bad command line.");
+  add_version_flag(app);
   if (const auto code = parse_command_line(app, argc, argv)) return *code;
   try {
     Scenario s = read_scenario(file);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "blas_startup.hpp"
 #include "command_line.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/output_file.hpp"
@@ -32,6 +33,7 @@ std::vector<double> number_list(const std::string& option, const std::string& te
 }  // namespace
 
 int main(int argc, char** argv) {
+  configure_blas_or_exit("activesurf-workprecision", argv);
   CLI::App app("Adaptive (IDA) against fixed-step (semi-implicit Euler) integration of one scenario: errors "
                "against a tight-tolerance IDA reference, and what each costs.", "activesurf-workprecision");
   std::string file, output = "work_precision.h5", tolerances = "1e-3,1e-4,1e-5,1e-6,1e-7",
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   app.add_option("--output", output, "HDF5 table of the study")->capture_default_str();
   app.add_flag("--force", force, "replace an existing output file (never the scenario)");
   app.footer("Exit codes: 0 done, 1 bad input, 2 bad command line.");
+  add_version_flag(app);
   if (const auto code = parse_command_line(app, argc, argv)) return *code;
   try {
     const std::vector<double> tols = number_list("--tolerances", tolerances), dts = number_list("--time-steps", steps);

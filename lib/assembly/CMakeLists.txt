@@ -6,6 +6,7 @@ add_library(activesurf_assembly
   cell_operator.cpp
   sparse_lu.cpp
   suitesparse_memory.cpp
+  blas_runtime.cpp
   umfpack_linear_solver.cpp
   cell_block_factors.cpp
   block_krylov_solver.cpp
@@ -17,4 +18,4 @@ add_library(activesurf_assembly
   sphere_flow_study.cpp)
 target_link_libraries(activesurf_assembly
   PUBLIC activesurf_model SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::sunlinsolspgmr SUNDIALS::nvecserial
-  PRIVATE ${UMFPACK_LIBRARY} ${METIS_LIBRARY} activesurf_warnings)
+  PRIVATE ${UMFPACK_LIBRARY} ${METIS_LIBRARY} activesurf_blas ${CMAKE_DL_LIBS} activesurf_warnings)

@@ -278,19 +278,7 @@ def main():
         checks["file-size limit: the sidecar names only frames in the file"] = (
             sidecar is not None and len(sidecar.findall(".//Grid[@GridType='Uniform']")) <= 2 * kept)
 
-        # Too little memory for a level-4 cell: one line saying so (not IDA_LSETUP_FAIL), no file.
-        if SANITIZED:
-            print("skipped under sanitizers: out of memory (an address-space limit stops AddressSanitizer itself)")
-        else:
-            starved = os.path.join(tmp, "starved.h5")
-            r = subprocess.run([driver, good, "--set", "cells.0.level=4", "--output", starved], capture_output=True,
-                               text=True, timeout=120,
-                               preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (200 << 20, 200 << 20)))
-            lines = r.stderr.strip().splitlines()
-            checks["out of memory: one line saying so, no file"] = (
-                r.returncode in (1, 3) and len(lines) == 1 and "out of memory" in lines[0]
-                and not os.path.exists(starved))
-
+        # Out of memory: check_blas_runtime.py (with each OpenBLAS build).
         r = run(driver, ["--help"])
         checks["--help lists --force and the exit codes"] = r.returncode == 0 and "--force" in r.stdout and "5 output" in r.stdout
         r = run(driver, [good, "--output"])

@@ -39,6 +39,8 @@ find_package(MPI REQUIRED COMPONENTS C)
 find_package(GTest REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)  # command lines of the drivers (header-only, libcli11-dev)
+# Isotropic remeshing of a cell's limit surface (header-only, libcgal-dev; geometry/remesh.cpp).
+find_package(CGAL 5.5 REQUIRED)
 # UMFPACK (SuiteSparse) and METIS ship no CMake configs in Debian 12: located directly.
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 find_path(UMFPACK_INCLUDE_DIR suitesparse/umfpack.h REQUIRED)

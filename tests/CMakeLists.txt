@@ -26,6 +26,7 @@ activesurf_test(test_geometry
   unit/geometry/test_contact_search.cpp
   unit/geometry/test_surface_intersections.cpp
   unit/geometry/test_shape_speed.cpp
+  unit/geometry/test_remesh.cpp
   verification/test_sphere_convergence.cpp)
 activesurf_test(test_io unit/io/test_config_reader.cpp unit/io/test_trajectory_file.cpp)
 activesurf_test(test_model unit/model/test_energy_terms.cpp unit/model/test_dissipation_terms.cpp

@@ -14,7 +14,7 @@ struct BlasRuntime {
   std::string config;     // OpenBLAS's build description, empty for another BLAS
   std::string threading;  // "serial", "pthreads", "OpenMP", or "unknown" for another BLAS
   int threads = 1;        // threads a BLAS call may use
-  int requested = 0;      // OPENBLAS_NUM_THREADS as configure_blas read it, 0 when unset
+  int requested = 0;      // OPENBLAS_NUM_THREADS as the user set it; 0 when unset or set by the restart below
   std::string describe() const;  // one line for --version and the run summary
 };
 
@@ -28,8 +28,8 @@ BlasRuntime current_blas();
 // The drivers then start themselves again with OPENBLAS_NUM_THREADS=1 (blas_startup.hpp).
 bool blas_started_unrequested_threads();
 
-// Names the environment variable that marks OPENBLAS_NUM_THREADS as set by that restart
-// rather than by the user (the report says "asked for" only for the user's count).
+// The environment variable that marks OPENBLAS_NUM_THREADS as set by that restart rather than
+// by the user (BlasRuntime::requested counts only the user's).
 inline constexpr const char* blas_threads_default_marker = "ACTIVESURF_BLAS_THREADS_DEFAULTED";
 
 // Called by every driver before anything else computes. One BLAS thread per process (an MPI

@@ -7,5 +7,6 @@ add_library(activesurf_geometry
   sphere_convergence.cpp
   contact_search.cpp
   limit_tessellation.cpp
-  surface_intersections.cpp)
-target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE nanoflann::nanoflann activesurf_warnings)
+  surface_intersections.cpp
+  remesh.cpp)
+target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE nanoflann::nanoflann CGAL::CGAL activesurf_warnings)

@@ -2,12 +2,15 @@
 // back d/2 from the plane through its centroid.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <Eigen/Geometry>
 #include <numbers>
 
 #include "events/division.hpp"
 #include "geometry/limit_tessellation.hpp"
+#include "geometry/remesh.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "geometry/surface_intersections.hpp"
@@ -102,4 +105,30 @@ TEST(Division, HertwigNormalOfElongatedOblateAndRoundCells) {
   EXPECT_GT(std::abs(oblate.dot(expected)), 0.9999);
   EXPECT_LT(std::abs(oblate.dot(R.col(2))), 1e-4);
   EXPECT_EQ(hertwig_normal(tessellator.tessellate(sphere), draw), draw);
+}
+
+TEST(Division, RemeshedDaughterKeepsTheQualityBoundsAndItsVolume) {
+  // A daughter's half-shape (a cut cell with a tightly rounded rim), fitted on an icosphere as
+  // the division builds it, remeshed at a level-3 edge of the unit mother. Its control net is
+  // not better than the division's (measured: aspect 2.01 -> 2.34, max I 9.4 -> 12.2): the
+  // control points stand off the surface at the rim, whose curvature the uniform target edge
+  // does not resolve. Bounds of issue 19 checked: aspect <= 2.5, valences 5..7, volume kept.
+  const ControlMesh ico = make_icosphere(3);
+  const Eigen::Matrix3Xd X = fit_sphere(ico.mesh, ico.positions, 1.0);
+  const DivisionShapes s =
+      divide_shape(LimitTessellator(ico.mesh).tessellate(X), Eigen::Vector3d(0.3, -0.5, 0.8).normalized(), 0.1, ico);
+  const Remeshed r = remesh_limit_surface(ico.mesh, s.daughters[0], 0.13);
+  const double after = worst_aspect_ratio(r.control.mesh, r.control.positions);
+  std::printf("daughter: worst aspect ratio %.2f as divided, %.2f remeshed; max I %.2f, %.2f\n",
+              worst_aspect_ratio(ico.mesh, s.daughters[0]), after,
+              mesh_quality(ico.mesh, s.daughters[0]).max_I, mesh_quality(r.control.mesh, r.control.positions).max_I);
+  EXPECT_LE(after, 2.5);
+  int low = 99, high = 0;
+  for (int v = 0; v < r.control.mesh.num_vertices(); ++v)
+    low = std::min(low, r.control.mesh.valence(v)), high = std::max(high, r.control.mesh.valence(v));
+  EXPECT_GE(low, 5);
+  EXPECT_LE(high, 7);
+  const double old_volume = measure_surface(BasisTable(ico.mesh, triangle_rule(6)), s.daughters[0]).volume;
+  EXPECT_NEAR(measure_surface(BasisTable(r.control.mesh, triangle_rule(6)), r.control.positions).volume, old_volume,
+              1e-12 * old_volume);
 }

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "geometry/limit_positions.hpp"
+#include "geometry/limit_tessellation.hpp"
+#include "geometry/remesh.hpp"
+#include "geometry/sphere_convergence.hpp"
+#include "geometry/sphere_fit.hpp"
+#include "geometry/surface_integrals.hpp"
+#include "mesh/loop_subdivision.hpp"
+#include "subdivision/quadrature.hpp"
+
+using namespace activesurf;
+
+namespace {
+
+// The unit sphere's Loop fit on the level-`level` icosphere, stretched to semi-axes `axes`.
+ControlMesh ellipsoid(int level, const Eigen::Vector3d& axes) {
+  ControlMesh c = make_icosphere(level);
+  c.positions = axes.asDiagonal() * fit_sphere(c.mesh, c.positions, 1.0);
+  return c;
+}
+
+double volume(const ControlMesh& c) { return measure_surface(BasisTable(c.mesh, triangle_rule(6)), c.positions).volume; }
+
+// Largest | |x| - 1 | over a 12-point rule on every element.
+double distance_to_unit_sphere(const ControlMesh& c) {
+  double d = 0;
+  for_each_surface_point(BasisTable(c.mesh, triangle_rule(12)), c.positions,
+                         [&](int, int, const SurfacePoint& p, double) { d = std::max(d, std::abs(p.x.norm() - 1)); });
+  return d;
+}
+
+void expect_well_shaped(const ControlMesh& c, double bound) {
+  EXPECT_LE(worst_aspect_ratio(c.mesh, c.positions), bound);
+  int low = 99, high = 0;
+  for (int v = 0; v < c.mesh.num_vertices(); ++v) low = std::min(low, c.mesh.valence(v)), high = std::max(high, c.mesh.valence(v));
+  EXPECT_GE(low, 5);  // the isotropic remeshing alone leaves some of 4 and 8
+  EXPECT_LE(high, 7);
+}
+
+}  // namespace
+
+TEST(LoopSubdivision, KeepsTheLimitSurface) {
+  // The refined mesh's limit points at the old vertices and edges are the old limit surface's
+  // points there (corners and edge midpoints, as the tessellation evaluates them).
+  const ControlMesh coarse = ellipsoid(2, {1.3, 0.9, 0.7});
+  const ControlMesh fine = loop_subdivide(coarse);
+  ASSERT_EQ(fine.mesh.num_vertices(), coarse.mesh.num_vertices() + static_cast<int>(coarse.mesh.edges().size()));
+  const Tessellation t = LimitTessellator(coarse.mesh).tessellate(coarse.positions);
+  const Eigen::Matrix3Xd x = limit_positions(fine.mesh, fine.positions);
+  double worst = 0;
+  for (Eigen::Index a = 0; a < x.cols(); ++a) {
+    double nearest = 1e9;
+    for (const auto& p : t.vertices) nearest = std::min(nearest, (p - x.col(a)).norm());
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(Remesh, SphereGetsWellShapedTrianglesAndConvergesToItsSurface) {
+  // A sphere fitted on a fine mesh (level 4, |r - 1| ~ 1e-6) remeshed at shrinking edges. The
+  // new surface approaches it at fourth order (interpolation between points on the sphere)
+  // down to target edges of 0.2; below, the distance stalls near 1e-3 (the surface bulges next
+  // to vertices of valence 7, still open), guarded here as a regression bound.
+  const ControlMesh sphere = ellipsoid(4, {1, 1, 1});
+  std::vector<double> h, distance;
+  for (double target : {0.4, 0.28, 0.2, 0.14}) {
+    const Remeshed r = remesh_limit_surface(sphere.mesh, sphere.positions, target);
+    SCOPED_TRACE(target);
+    expect_well_shaped(r.control, 2.5);
+    EXPECT_NEAR(volume(r.control), volume(sphere), 1e-12 * volume(sphere));
+    h.push_back(target);
+    distance.push_back(distance_to_unit_sphere(r.control));
+    std::printf("target edge %.2f: %d control vertices, worst aspect %.3f, distance %.2e\n", target,
+                r.control.mesh.num_vertices(), worst_aspect_ratio(r.control.mesh, r.control.positions), distance.back());
+  }
+  const auto orders = observed_orders(h, distance);
+  EXPECT_GT(orders[0], 3.0);  // 0.4 -> 0.28 (measured 4.8)
+  EXPECT_GT(orders[1], 3.0);  // 0.28 -> 0.2 (measured 4.7); 0.2 -> 0.14 measured 1.9
+  EXPECT_LT(distance.back(), 1.5e-3);  // regression guard: measured 1.0e-3
+}
+
+TEST(Remesh, EllipsoidKeepsItsVolumeAndShape) {
+  const ControlMesh cell = ellipsoid(3, {1.3, 0.877, 0.877});
+  const Remeshed r = remesh_limit_surface(cell.mesh, cell.positions, 0.2);
+  expect_well_shaped(r.control, 2.5);
+  EXPECT_NEAR(volume(r.control), volume(cell), 1e-10 * volume(cell));
+  EXPECT_NEAR(r.volume_scale, 1.0, 1e-3);
+}

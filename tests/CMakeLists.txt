@@ -89,9 +89,11 @@ set_tests_properties(python_reader_every_column PROPERTIES FIXTURES_REQUIRED ref
 add_test(NAME driver_run_end_to_end
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_run_driver.py
           $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc)
+add_library(never_returning_dgemm SHARED support/never_returning_dgemm.c)
 add_test(NAME driver_blas_runtime
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_blas_runtime.py
-          $<TARGET_FILE:activesurf-run> ${ACTIVESURF_BLAS} /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+          $<TARGET_FILE:activesurf-run> ${ACTIVESURF_BLAS} /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+          $<TARGET_FILE:never_returning_dgemm>)
 activesurf_test(test_events unit/events/test_reparametrisation.cpp unit/events/test_division.cpp)
 target_link_libraries(test_events PRIVATE activesurf_events)
 

@@ -4,9 +4,10 @@ one BLAS thread unless OPENBLAS_NUM_THREADS asks otherwise; out of memory ends a
 one line, both with the build's BLAS and with the multi-threaded OpenBLAS put in its place
 through the environment (LD_PRELOAD; skipped, with the reason, where it is not installed).
 
-Usage: check_blas_runtime.py DRIVER BLAS_CHOICE LIBDIR
-  BLAS_CHOICE  the build's ACTIVESURF_BLAS (openblas-serial: the pinned serial build)
-  LIBDIR       the multiarch library folder holding openblas-serial/ and openblas-pthread/
+Usage: check_blas_runtime.py DRIVER BLAS_CHOICE LIBDIR HANGING_DGEMM
+  BLAS_CHOICE    the build's ACTIVESURF_BLAS (openblas-serial: the pinned serial build)
+  LIBDIR         the multiarch library folder holding openblas-serial/ and openblas-pthread/
+  HANGING_DGEMM  a library whose dgemm_ never returns (a BLAS waiting for memory forever)
 """
 import os
 import re
@@ -67,7 +68,7 @@ def threads_during_run(driver, scenario, output, env):
 
 
 def main():
-    driver, choice, libdir = sys.argv[1], sys.argv[2], sys.argv[3]
+    driver, choice, libdir, hanging = sys.argv[1:5]
     pthread_dir = os.path.join(libdir, "openblas-pthread")
     pthread = {"LD_PRELOAD": ":".join(os.path.join(pthread_dir, f) for f in
                                       ("libblas.so.3", "liblapack.so.3", "libopenblas.so.0"))}
@@ -120,8 +121,16 @@ def main():
         # (128 MiB a thread), (b) room for the buffer, not for a level-4 cell's set-up. OpenBLAS
         # 0.3.21 retries a buffer it cannot map forever: a regression spins into the timeout.
         if SANITIZED:
-            print("skipped under sanitizers: out of memory (an address-space limit stops AddressSanitizer itself)")
+            print("skipped under sanitizers: out of memory (an address-space limit stops AddressSanitizer itself) "
+                  "and the watchdog (a preloaded library must not come before AddressSanitizer's)")
             return report(checks)
+        # A BLAS whose first call never returns (one whose buffer is larger than the room tried):
+        # the watchdog ends the run after its 30 s with one line (a hang runs into run()'s timeout).
+        r = run(driver, ["--version"], env={"LD_PRELOAD": hanging})
+        lines = r.stderr.strip().splitlines()
+        checks["a first BLAS call that never returns: the watchdog's one line, exit 1"] = (
+            r.returncode == 1 and len(lines) == 1 and "the BLAS did not get its work buffers in 30 s" in lines[0])
+
         builds = [("the build's BLAS", {})]
         if have_pthread:
             builds += [("pthread OpenBLAS", pthread), ("pthread OpenBLAS, 2 threads", {**pthread, "OPENBLAS_NUM_THREADS": "2"})]

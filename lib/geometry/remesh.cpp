@@ -86,12 +86,14 @@ bool flip(ControlMesh& c, int p, int q) {
   return true;
 }
 
-// Brings valences into 5..7 by edge flips, one at a time. Other valences are legal for Loop
-// surfaces, but the control points that interpolate a smooth surface stand far off it around
-// them: a valence-4 vertex makes control triangles of aspect ratio 10 where the rest are
-// below 2.5. A vertex of valence below 5 gains one by flipping an edge a-b across from it; one
-// above 7 loses one by flipping one of its own edges; only flips that leave every other
-// valence in 5..7 are taken. Returns the number of flips.
+// Brings valences into 5..7 by edge flips, one at a time, and removes 7s where that also
+// removes 5s. Other valences are legal for Loop surfaces, but the control points that
+// interpolate a smooth surface stand far off it around them (a valence-4 vertex makes control
+// triangles of aspect ratio 10 where the rest are below 2.5), and beside a 7 the limit surface
+// bulges off a sphere by ~1e-3 of its radius. A vertex of valence below 5 gains one by flipping
+// an edge a-b across from it; one above 6 loses one by flipping one of its own edges v-a, if
+// the two vertices across it are 5s (for a 7) or at most 6s (for more). Only flips that leave
+// every valence in 5..7 are taken. Returns the number of flips.
 int even_out_valences(ControlMesh& c) {
   int flips = 0;
   for (bool changed = true; changed;) {
@@ -106,9 +108,10 @@ int even_out_valences(ControlMesh& c) {
         if (n < 5) {  // a and b lose one, the vertex across a-b gains one
           const int x = mesh.third_vertex(b, a);
           if (val(a) >= 6 && val(b) >= 6 && x >= 0 && val(x) <= 6) changed = flip(c, a, b);
-        } else if (n > 7) {  // v and a lose one, the two vertices across v-a gain one
+        } else if (n > 6) {  // v and a lose one, the two vertices across v-a gain one
           const int r = mesh.third_vertex(v, a), s = mesh.third_vertex(a, v);
-          if (val(a) >= 6 && r >= 0 && s >= 0 && val(r) <= 6 && val(s) <= 6) changed = flip(c, v, a);
+          const int room = n > 7 ? 6 : 5;  // a 7 only where it removes 5s as well
+          if (val(a) >= 6 && r >= 0 && s >= 0 && val(r) <= room && val(s) <= room) changed = flip(c, v, a);
         }
       }
     }

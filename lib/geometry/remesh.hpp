@@ -15,8 +15,9 @@ namespace activesurf {
 //    Polygon_mesh_processing::isotropic_remeshing: splits, collapses, flips towards valence 6,
 //    tangential relaxation, projection back onto the fine surface).
 // 3. Valences are brought into 5..7 by edge flips (the remeshing leaves a few of 4 and 8,
-//    around which the control points stand off the surface in ill-shaped triangles), and the
-//    vertices relaxed: each moved to the mean of its ring and back onto the fine surface.
+//    around which the control points stand off the surface in ill-shaped triangles), 7s are
+//    removed where the flip turns two 5s into 6s, and the vertices relaxed: each moved to the
+//    mean of its ring and back onto the fine surface.
 // 4. Control points whose limit points are those vertices (fit_limit_points), then one Loop
 //    subdivision step: Loop patches here allow one irregular vertex a triangle, which a
 //    remeshed mesh does not give and its subdivision does. The limit surface is unchanged by
@@ -26,7 +27,8 @@ namespace activesurf {
 // 5. The control points are scaled about their centroid to the old enclosed volume (Loop
 //    surfaces are affine-invariant, so the volume is matched to round-off).
 // Distance to the old surface: fourth order in the target edge down to ~0.2 of the radius, then
-// it stalls near 1e-3 of the radius (the surface bulges beside vertices of valence 7).
+// slower (9.5e-4 of the radius at 0.14): the surface bulges beside the vertices of valence 7
+// that the flips leave.
 struct Remeshed {
   ControlMesh control;
   double volume_scale = 1;  // the linear scale of step 5 (1 + O(h^4))

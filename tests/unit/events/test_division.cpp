@@ -110,7 +110,7 @@ TEST(Division, HertwigNormalOfElongatedOblateAndRoundCells) {
 TEST(Division, RemeshedDaughterKeepsTheQualityBoundsAndItsVolume) {
   // A daughter's half-shape (a cut cell with a tightly rounded rim), fitted on an icosphere as
   // the division builds it, remeshed at a level-3 edge of the unit mother. Its control net is
-  // not better than the division's (measured: aspect 2.01 -> 2.34, max I 9.4 -> 12.2): the
+  // not better than the division's (measured: aspect 2.01 -> 2.19, max I 9.4 -> 10.7): the
   // control points stand off the surface at the rim, whose curvature the uniform target edge
   // does not resolve. Bounds of issue 19 checked: aspect <= 2.5, valences 5..7, volume kept.
   const ControlMesh ico = make_icosphere(3);

@@ -64,8 +64,8 @@ TEST(LoopSubdivision, KeepsTheLimitSurface) {
 TEST(Remesh, SphereGetsWellShapedTrianglesAndConvergesToItsSurface) {
   // A sphere fitted on a fine mesh (level 4, |r - 1| ~ 1e-6) remeshed at shrinking edges. The
   // new surface approaches it at fourth order (interpolation between points on the sphere)
-  // down to target edges of 0.2; below, the distance stalls near 1e-3 (the surface bulges next
-  // to vertices of valence 7, still open), guarded here as a regression bound.
+  // down to target edges of 0.2; below, it falls more slowly (the surface bulges next to the
+  // remaining vertices of valence 7, still open), guarded here by a regression bound.
   const ControlMesh sphere = ellipsoid(4, {1, 1, 1});
   std::vector<double> h, distance;
   for (double target : {0.4, 0.28, 0.2, 0.14}) {
@@ -80,8 +80,8 @@ TEST(Remesh, SphereGetsWellShapedTrianglesAndConvergesToItsSurface) {
   }
   const auto orders = observed_orders(h, distance);
   EXPECT_GT(orders[0], 3.0);  // 0.4 -> 0.28 (measured 4.8)
-  EXPECT_GT(orders[1], 3.0);  // 0.28 -> 0.2 (measured 4.7); 0.2 -> 0.14 measured 1.9
-  EXPECT_LT(distance.back(), 1.5e-3);  // regression guard: measured 1.0e-3
+  EXPECT_GT(orders[1], 3.0);  // 0.28 -> 0.2 (measured 4.7); 0.2 -> 0.14 measured 2.2
+  EXPECT_LT(distance.back(), 1.2e-3);  // regression guard: measured 9.5e-4
 }
 
 TEST(Remesh, EllipsoidKeepsItsVolumeAndShape) {

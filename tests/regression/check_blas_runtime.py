@@ -105,7 +105,10 @@ def main():
         checks["OPENBLAS_NUM_THREADS that is not a count: one line, exit 1"] = (
             r.returncode == 1 and len(lines) == 1 and "OPENBLAS_NUM_THREADS='two' is not a positive integer" in lines[0])
 
-        if have_pthread:
+        if SANITIZED:
+            print("skipped under sanitizers: the pthread OpenBLAS (a preloaded library must not come before "
+                  "AddressSanitizer's)")
+        elif have_pthread:
             r = run(driver, ["--version"], env=pthread)
             line = blas_line(r.stdout) or ""
             checks["pthread OpenBLAS through LD_PRELOAD: it runs, with one thread by default"] = (

@@ -1,11 +1,15 @@
 #pragma once
 // Meshes and configurations shared by several tests.
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "geometry/sphere_fit.hpp"
+#include "geometry/surface_integrals.hpp"
 #include "mesh/icosphere.hpp"
+#include "subdivision/quadrature.hpp"
 
 namespace activesurf::testing {
 
@@ -55,6 +59,19 @@ inline int first_element(const TriangleMesh& m, bool regular) {
 // Element coordinates (s1, s2) of corner k of an element.
 inline Eigen::Vector2d corner_coordinates(int k) {
   return k == 0 ? Eigen::Vector2d(0, 0) : k == 1 ? Eigen::Vector2d(1, 0) : Eigen::Vector2d(0, 1);
+}
+
+// The volume enclosed by a control mesh's limit surface (6-point rule on every element).
+inline double enclosed_volume(const TriangleMesh& mesh, const Positions& X) {
+  return measure_surface(BasisTable(mesh, triangle_rule(6)), X).volume;
+}
+
+// The smallest and largest valence of a mesh.
+inline std::pair<int, int> valence_range(const TriangleMesh& mesh) {
+  std::pair<int, int> r{mesh.valence(0), mesh.valence(0)};
+  for (int v = 1; v < mesh.num_vertices(); ++v)
+    r = {std::min(r.first, mesh.valence(v)), std::max(r.second, mesh.valence(v))};
+  return r;
 }
 
 }  // namespace activesurf::testing

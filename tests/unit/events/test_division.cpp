@@ -16,6 +16,7 @@
 #include "geometry/surface_intersections.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "subdivision/quadrature.hpp"
+#include "support/test_meshes.hpp"
 
 using namespace activesurf;
 
@@ -123,12 +124,9 @@ TEST(Division, RemeshedDaughterKeepsTheQualityBoundsAndItsVolume) {
               worst_aspect_ratio(ico.mesh, s.daughters[0]), after,
               mesh_quality(ico.mesh, s.daughters[0]).max_I, mesh_quality(r.control.mesh, r.control.positions).max_I);
   EXPECT_LE(after, 2.5);
-  int low = 99, high = 0;
-  for (int v = 0; v < r.control.mesh.num_vertices(); ++v)
-    low = std::min(low, r.control.mesh.valence(v)), high = std::max(high, r.control.mesh.valence(v));
+  const auto [low, high] = activesurf::testing::valence_range(r.control.mesh);
   EXPECT_GE(low, 5);
   EXPECT_LE(high, 7);
-  const double old_volume = measure_surface(BasisTable(ico.mesh, triangle_rule(6)), s.daughters[0]).volume;
-  EXPECT_NEAR(measure_surface(BasisTable(r.control.mesh, triangle_rule(6)), r.control.positions).volume, old_volume,
-              1e-12 * old_volume);
+  const double old_volume = activesurf::testing::enclosed_volume(ico.mesh, s.daughters[0]);
+  EXPECT_NEAR(activesurf::testing::enclosed_volume(r.control.mesh, r.control.positions), old_volume, 1e-12 * old_volume);
 }

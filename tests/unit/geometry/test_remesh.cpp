@@ -12,6 +12,7 @@
 #include "geometry/surface_integrals.hpp"
 #include "mesh/loop_subdivision.hpp"
 #include "subdivision/quadrature.hpp"
+#include "support/test_meshes.hpp"
 
 using namespace activesurf;
 
@@ -24,7 +25,7 @@ ControlMesh ellipsoid(int level, const Eigen::Vector3d& axes) {
   return c;
 }
 
-double volume(const ControlMesh& c) { return measure_surface(BasisTable(c.mesh, triangle_rule(6)), c.positions).volume; }
+double volume(const ControlMesh& c) { return activesurf::testing::enclosed_volume(c.mesh, c.positions); }
 
 // Largest | |x| - 1 | over a 12-point rule on every element.
 double distance_to_unit_sphere(const ControlMesh& c) {
@@ -36,8 +37,7 @@ double distance_to_unit_sphere(const ControlMesh& c) {
 
 void expect_well_shaped(const ControlMesh& c, double bound) {
   EXPECT_LE(worst_aspect_ratio(c.mesh, c.positions), bound);
-  int low = 99, high = 0;
-  for (int v = 0; v < c.mesh.num_vertices(); ++v) low = std::min(low, c.mesh.valence(v)), high = std::max(high, c.mesh.valence(v));
+  const auto [low, high] = activesurf::testing::valence_range(c.mesh);
   EXPECT_GE(low, 5);  // the isotropic remeshing alone leaves some of 4 and 8
   EXPECT_LE(high, 7);
 }

@@ -128,6 +128,7 @@ int run(int argc, char** argv, MpiSession& mpi) {
     if (tty) std::fprintf(stderr, "\n");
     for (const auto& e : sim.events()) std::printf("%s\n", e.describe().c_str());
     for (const auto& d : sim.divisions()) std::printf("%s\n", d.describe().c_str());
+    for (const auto& r : sim.remeshes()) std::printf("%s\n", r.describe().c_str());
     const bool done = outcome.status == Simulation::Outcome::reached_end || outcome.status == Simulation::Outcome::equilibrium;
     if (done) std::printf("%s\n", outcome.message.c_str());
     else std::fprintf(stderr, "activesurf-run: %s\n", outcome.message.c_str());

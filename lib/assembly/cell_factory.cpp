@@ -18,19 +18,20 @@ std::vector<double> sample_tension(const CellParameters& p, const BasisTable& ta
   return gamma;
 }
 
+CellModel make_cell_on_mesh(std::shared_ptr<const TriangleMesh> mesh, const CellParameters& p) {
+  auto table = std::make_shared<const BasisTable>(*mesh, triangle_rule(p.quadrature_points));
+  TensionTerm tension(*table, p.tension);
+  return CellModel{std::move(mesh), std::move(table), std::move(tension), BendingTerm(p.kappa, p.spontaneous_curvature),
+                   DissipationTerm(p.viscosity, p.friction), p.pressure};
+}
+
 SphereCell make_sphere_cell(int level, double radius, const Eigen::Vector3d& centre, const CellParameters& p) {
   ControlMesh ico = make_icosphere(level);
-  auto mesh = std::make_shared<const TriangleMesh>(std::move(ico.mesh));
-  Eigen::Matrix3Xd X = fit_sphere(*mesh, ico.positions, radius, centre);
-  auto table = std::make_shared<const BasisTable>(*mesh, triangle_rule(p.quadrature_points));
-
-  std::vector<double> gamma = sample_tension(p, *table, X, centre, radius);
-
-  PressureControl pressure = p.pressure;
-  if (pressure.constrained && pressure.target_volume == 0) pressure.target_volume = measure_surface(*table, X).volume;
-  CellModel model{mesh, table, TensionTerm(*table, std::move(gamma)),
-                  BendingTerm(p.kappa, p.spontaneous_curvature), DissipationTerm(p.viscosity, p.friction),
-                  pressure};
+  CellModel model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(std::move(ico.mesh)), p);
+  Eigen::Matrix3Xd X = fit_sphere(*model.mesh, ico.positions, radius, centre);
+  if (!p.tension_pattern.empty()) model.tension = TensionTerm(*model.table, sample_tension(p, *model.table, X, centre, radius));
+  PressureControl& pressure = model.pressure;
+  if (pressure.constrained && pressure.target_volume == 0) pressure.target_volume = measure_surface(*model.table, X).volume;
   return {std::move(model), std::move(X)};
 }
 

@@ -29,6 +29,12 @@ struct SphereCell {
 std::vector<double> sample_tension(const CellParameters& p, const BasisTable& table, const Positions& X,
                                    const Eigen::Vector3d& centre, double radius);
 
+// A cell on the control mesh `mesh` (any closed Loop mesh: an icosphere, a remeshed surface):
+// its quadrature table, the uniform tension, bending, dissipation and pressure control of `p`
+// (a tension pattern is sampled by the caller, who knows the material coordinates; a zero
+// target volume is left for the caller too).
+CellModel make_cell_on_mesh(std::shared_ptr<const TriangleMesh> mesh, const CellParameters& p);
+
 // A cell whose limit surface is fitted to the sphere |x - centre| = radius on an icosphere
 // of the given level. A tension pattern is sampled at the quadrature points of that initial
 // sphere and then carried with the material points.

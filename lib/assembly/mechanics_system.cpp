@@ -51,8 +51,22 @@ CellId MechanicsSystem::add_cell(CellModel model, CellId id) {
   if (id < next_id_)
     throw std::invalid_argument("cell id " + std::to_string(id) + " was handed out before (ids are never reused; the next free one is " +
                                 std::to_string(next_id_) + ")");
-  if (!model.mesh || !model.table) throw std::invalid_argument("add_cell: the cell has no mesh or basis table");
+  auto entry = make_entry(std::move(model));
   next_id_ = id + 1;
+  cells_.push_back(std::move(entry));
+  layout_.ids.push_back(id);
+  rebuild_layout();
+  return id;
+}
+
+void MechanicsSystem::replace_cell(CellId id, CellModel model) {
+  const int c = layout_.index_of(id);
+  cells_[c] = make_entry(std::move(model));
+  rebuild_layout();
+}
+
+std::unique_ptr<MechanicsSystem::CellEntry> MechanicsSystem::make_entry(CellModel model) {
+  if (!model.mesh || !model.table) throw std::invalid_argument("add_cell: the cell has no mesh or basis table");
   auto entry = std::make_unique<CellEntry>(CellEntry{std::move(model), nullptr, nullptr});
   const TriangleMesh* mesh = entry->model.mesh.get();
   auto& pattern = pattern_cache_[{mesh, entry->model.has_pressure_dof()}];
@@ -63,10 +77,7 @@ CellId MechanicsSystem::add_cell(CellModel model, CellId id) {
     if (!table) table = std::make_shared<const BasisTable>(*entry->model.mesh, adhesion_->rule);
     entry->interaction_table = table;
   }
-  cells_.push_back(std::move(entry));
-  layout_.ids.push_back(id);
-  rebuild_layout();
-  return id;
+  return entry;
 }
 
 void MechanicsSystem::remove_cell(CellId id) {

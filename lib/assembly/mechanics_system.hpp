@@ -45,6 +45,9 @@ class MechanicsSystem {
   // the contact list: call update_contacts(y, true) with the new state before evaluating.
   CellId add_cell(CellModel model, CellId id = -1);
   void remove_cell(CellId id);
+  // Gives cell `id` another model (a new control mesh after remeshing), keeping its id and its
+  // place in the layout; the layout changes as with add_cell.
+  void replace_cell(CellId id, CellModel model);
 
   const Layout& layout() const { return layout_; }
   std::uint64_t layout_epoch() const { return layout_.epoch; }
@@ -127,6 +130,7 @@ class MechanicsSystem {
     std::shared_ptr<const CellPattern> pattern;
     std::shared_ptr<const BasisTable> interaction_table;  // with adhesion
   };
+  std::unique_ptr<CellEntry> make_entry(CellModel model);
   void rebuild_layout();
   // The interaction points of every element in contact at state y, with their second
   // derivatives, computed only when y differs from the last call's (curvature_sums: whether

@@ -1,15 +1,35 @@
 #pragma once
 #include <hdf5.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace activesurf {
 
-// A small RAII layer over the HDF5 C API for what activesurf writes: groups, 1-D/2-D double
-// and int datasets, and scalar/string attributes. Errors throw std::runtime_error naming
-// the file and object. flush() makes everything written so far durable, so a run killed
-// later leaves a readable file.
+// The HDF5 layer every activesurf file is written through: whole datasets and scalar
+// attributes on an open file, errors thrown as std::runtime_error naming the file
+// (`file_path`) and the object. Hdf5File (the study files) and TrajectoryWriter (SWMR
+// trajectories, which manage their own file and extendible datasets) both use these.
+namespace hdf5 {
+void write(hid_t file, const std::string& file_path, const std::string& dataset, const std::vector<double>& data,
+           const std::vector<hsize_t>& dims);
+void write(hid_t file, const std::string& file_path, const std::string& dataset, const std::vector<int>& data,
+           const std::vector<hsize_t>& dims);
+// An attribute `name` on the object (group or dataset) at absolute path `object`.
+void attribute(hid_t file, const std::string& file_path, const std::string& object, const std::string& name,
+               const std::string& value);
+void attribute(hid_t file, const std::string& file_path, const std::string& object, const std::string& name,
+               double value);
+void attribute(hid_t file, const std::string& file_path, const std::string& object, const std::string& name,
+               int value);
+void attribute(hid_t file, const std::string& file_path, const std::string& object, const std::string& name,
+               std::int64_t value);
+}  // namespace hdf5
+
+// A small RAII file for what the study drivers write: groups, 1-D/2-D double and int
+// datasets, and scalar/string attributes. flush() makes everything written so far durable,
+// so a run killed later leaves a readable file.
 class Hdf5File {
  public:
   static Hdf5File create(const std::string& path);  // truncates

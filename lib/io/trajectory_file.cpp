@@ -1,5 +1,7 @@
 #include "io/trajectory_file.hpp"
 
+#include "io/hdf5_file.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
@@ -74,43 +76,20 @@ void append_row(const std::string& path, hid_t set, int row, int frame, const vo
   }
 }
 
-void string_attribute(hid_t file, const std::string& name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.empty() ? 1 : value.size());
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, type, value.c_str());
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-}
-
 }  // namespace
 
 namespace {
 
-void write_triangles(hid_t file, const std::string& path, const std::string& name, const std::vector<int>& triangles) {
-  const hsize_t dims[2] = {triangles.size() / 3, 3};
-  const hid_t space = H5Screate_simple(2, dims, nullptr);
-  const hid_t set = H5Dcreate2(file, name.c_str(), H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const herr_t status = set < 0 ? -1 : H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, triangles.data());
-  if (set >= 0) H5Dclose(set);
-  H5Sclose(space);
-  if (status < 0) fail(path, "cannot write " + name);
-}
-
-template <class T>
-void number_attribute(hid_t object, const char* name, T value, hid_t type) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, type, &value);
-  H5Aclose(attr);
-  H5Sclose(space);
-}
-
 const char* const kCellDatasets[] = {"positions", "velocities", "scalars", "surface_positions", "surface_velocities"};
 
 }  // namespace
+
+const char* const kTrajectoryLayout =
+    "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions (F_c x N x 3), velocities (F_c x N x 3), "
+    "scalars (F_c x 6: pressure, volume, area, energy, adhesion energy share, contact area), surface_triangles "
+    "(4T x 3), surface_positions (F_c x M x 3), surface_velocities (F_c x M x 3)}, <c> the cell id, its F_c rows the "
+    "frames first_frame, first_frame + 1, ... (attributes first_frame, parent, birth_time, generation, founder, "
+    "birth_volume); after the k-th remesh of a cell the same datasets (and first_frame) in cells/<c>/mesh_<k>";
 
 TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<CellTopology>& cells,
                                    const std::vector<std::pair<std::string, std::string>>& metadata)
@@ -134,13 +113,14 @@ void TrajectoryWriter::open_for_swmr(bool create, const std::vector<std::pair<st
     time_ = H5Dopen2(file_, "/time", H5P_DEFAULT);
     statistics_ = H5Dopen2(file_, "/statistics", H5P_DEFAULT);
     for (auto& [id, d] : cells_) {
-      const std::string g = "/cells/" + std::to_string(id) + "/";
+      const std::string g = written_[d.written].group + "/";
       hid_t* sets[] = {&d.positions, &d.velocities, &d.scalars, &d.surface_positions, &d.surface_velocities};
       for (int k = 0; k < 5; ++k) *sets[k] = H5Dopen2(file_, (g + kCellDatasets[k]).c_str(), H5P_DEFAULT);
     }
     return;
   }
-  for (const auto& [name, value] : metadata) string_attribute(file_, name, value);
+  for (const auto& [name, value] : metadata) hdf5::attribute(file_, path_, "/", name, value);
+  hdf5::attribute(file_, path_, "/", "layout", std::string(kTrajectoryLayout));
   H5Gclose(H5Gcreate2(file_, "/cells", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   time_ = extendible(file_, path_, "/time", {}, H5T_NATIVE_DOUBLE);
   statistics_ = extendible(file_, path_, "/statistics", {kStatistics}, H5T_NATIVE_DOUBLE);
@@ -151,24 +131,28 @@ void TrajectoryWriter::create_cell(const CellTopology& cell) {
   const std::string g = "/cells/" + std::to_string(cell.id);
   const hid_t group = H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (group < 0) fail(path_, "cannot create group " + g);
-  number_attribute<int>(group, "first_frame", frames_, H5T_NATIVE_INT);
-  number_attribute<std::int64_t>(group, "parent", cell.lineage.parent, H5T_NATIVE_INT64);
-  number_attribute<double>(group, "birth_time", cell.lineage.birth_time, H5T_NATIVE_DOUBLE);
-  number_attribute<int>(group, "generation", cell.lineage.generation, H5T_NATIVE_INT);
-  number_attribute<int>(group, "founder", cell.lineage.founder, H5T_NATIVE_INT);
-  number_attribute<double>(group, "birth_volume", cell.lineage.birth_volume, H5T_NATIVE_DOUBLE);
   H5Gclose(group);
-  write_triangles(file_, path_, g + "/triangles", cell.triangles);
-  write_triangles(file_, path_, g + "/surface_triangles", cell.surface_triangles);
+  hdf5::attribute(file_, path_, g, "parent", cell.lineage.parent);
+  hdf5::attribute(file_, path_, g, "birth_time", cell.lineage.birth_time);
+  hdf5::attribute(file_, path_, g, "generation", cell.lineage.generation);
+  hdf5::attribute(file_, path_, g, "founder", cell.lineage.founder);
+  hdf5::attribute(file_, path_, g, "birth_volume", cell.lineage.birth_volume);
+  create_mesh(cell, 0, g);
+}
+
+void TrajectoryWriter::create_mesh(const CellTopology& cell, int mesh, const std::string& g) {
+  hdf5::attribute(file_, path_, g, "first_frame", frames_);
+  hdf5::write(file_, path_, g + "/triangles", cell.triangles, {cell.triangles.size() / 3, 3});
+  hdf5::write(file_, path_, g + "/surface_triangles", cell.surface_triangles, {cell.surface_triangles.size() / 3, 3});
   const auto n = static_cast<hsize_t>(cell.num_vertices), m = static_cast<hsize_t>(cell.num_surface_points);
-  written_.push_back({cell, frames_, 0});
+  written_.push_back({cell, frames_, 0, mesh, g});
   CellDatasets d{written_.size() - 1,
                  extendible(file_, path_, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/scalars", {6}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/surface_positions", {m, 3}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/surface_velocities", {m, 3}, H5T_NATIVE_DOUBLE)};
-  cells_.emplace(cell.id, std::move(d));
+  cells_[cell.id] = d;
 }
 
 void TrajectoryWriter::close_datasets() {
@@ -184,10 +168,18 @@ TrajectoryWriter::~TrajectoryWriter() {
   if (file_ >= 0) H5Fclose(file_);
 }
 
-void TrajectoryWriter::add_cells(const std::vector<CellTopology>& cells) {
+void TrajectoryWriter::prepare(const std::vector<CellTopology>& living) {
+  std::vector<const CellTopology*> born, remeshed;
+  for (const CellTopology& cell : living) {
+    if (cell.id < 0) fail(path_, "a cell needs an id to be added to the file");
+    const auto found = cells_.find(cell.id);
+    if (found == cells_.end())
+      born.push_back(&cell);
+    else if (written_[found->second.written].topology.triangles != cell.triangles)
+      remeshed.push_back(&cell);
+  }
+  if (born.empty() && remeshed.empty()) return;
   if (failed_) fail(path_, "an earlier frame could not be written; the file is closed to further frames");
-  for (const CellTopology& cell : cells)
-    if (cell.id < 0 || cells_.count(cell.id)) fail(path_, "a new cell needs an id not in the file yet");
   // Closing leaves a complete file (every frame so far); a reader opening it meanwhile sees that.
   close_datasets();
   if (H5Fclose(file_) < 0) {
@@ -196,7 +188,18 @@ void TrajectoryWriter::add_cells(const std::vector<CellTopology>& cells) {
     throw TrajectoryWriteError(path_ + ": cannot close the file to add cells");
   }
   open_for_swmr(false, {});
-  for (const CellTopology& cell : cells) create_cell(cell);
+  for (const CellTopology* cell : born) create_cell(*cell);
+  for (const CellTopology* cell : remeshed) {
+    CellDatasets& old = cells_.at(cell->id);
+    for (hid_t set : {old.positions, old.velocities, old.scalars, old.surface_positions, old.surface_velocities})
+      H5Dclose(set);
+    const int mesh = written_[old.written].mesh + 1;
+    const std::string g = "/cells/" + std::to_string(cell->id) + "/mesh_" + std::to_string(mesh);
+    const hid_t group = H5Gcreate2(file_, g.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (group < 0) fail(path_, "cannot create group " + g);
+    H5Gclose(group);
+    create_mesh(*cell, mesh, g);
+  }
   if (H5Fstart_swmr_write(file_) < 0) {
     a_write_failed = true;
     failed_ = true;
@@ -342,47 +345,71 @@ std::vector<std::int64_t> cell_ids(const std::string& path, hid_t file) {
   return ids;
 }
 
-}  // namespace
 
-int trajectory_frame_count(const std::string& path) {
-  const ReadFile f(path);
-  const hid_t set = open_dataset(path, f.id, "/time");
+// The number of complete frames (their times are written last).
+int frame_count(const std::string& path, hid_t file) {
+  const hid_t set = open_dataset(path, file, "/time");
   const auto d = dims_of(set);
   H5Dclose(set);
   return static_cast<int>(d.at(0));
 }
 
+// The groups holding a cell's stretches, in order: the cell's own group (its first mesh),
+// then mesh_1, mesh_2, ... (its remeshes).
+std::vector<std::string> stretch_groups(hid_t file, const std::string& cell_group) {
+  std::vector<std::string> out{cell_group};
+  for (int k = 1;; ++k) {
+    const std::string g = cell_group + "/mesh_" + std::to_string(k);
+    if (H5Lexists(file, g.c_str(), H5P_DEFAULT) <= 0) return out;
+    out.push_back(g);
+  }
+}
+
+}  // namespace
+
+int trajectory_frame_count(const std::string& path) {
+  const ReadFile f(path);
+  return frame_count(path, f.id);
+}
+
 TrajectoryFrame read_trajectory_frame(const std::string& path, int frame) {
-  const int count = trajectory_frame_count(path);
+  const ReadFile f(path);
+  const int count = frame_count(path, f.id);
   const int requested = frame;
   if (frame < 0) frame += count;
   if (frame < 0 || frame >= count)
     fail(path, "has " + std::to_string(count) + " frames (0 to " + std::to_string(count - 1) + ", or -1 to -" +
                    std::to_string(count) + " from the end); frame " + std::to_string(requested) + " does not exist");
-  const ReadFile f(path);
   TrajectoryFrame out;
   out.time = read_row(path, f.id, "/time", frame).at(0);
   out.statistics = read_row(path, f.id, "/statistics", frame);
   for (const std::int64_t id : cell_ids(path, f.id)) {
-    const std::string g = "/cells/" + std::to_string(id);
-    const hid_t group = H5Gopen2(f.id, g.c_str(), H5P_DEFAULT);
-    if (group < 0) fail(path, "is damaged: cannot read " + g);
+    const std::string cell_group = "/cells/" + std::to_string(id);
     CellFrame cf;
     cf.id = id;
-    const int first = attribute_or<int>(group, "first_frame", 0, H5T_NATIVE_INT);
-    cf.lineage.parent = attribute_or<std::int64_t>(group, "parent", -1, H5T_NATIVE_INT64);
-    cf.lineage.birth_time = attribute_or<double>(group, "birth_time", 0.0, H5T_NATIVE_DOUBLE);
-    cf.lineage.generation = attribute_or<int>(group, "generation", 0, H5T_NATIVE_INT);
-    cf.lineage.founder = attribute_or<int>(group, "founder", static_cast<int>(id), H5T_NATIVE_INT);
-    cf.lineage.birth_volume = attribute_or<double>(group, "birth_volume", 0.0, H5T_NATIVE_DOUBLE);
-    H5Gclose(group);
-    // The cell lives in frames first .. first + rows - 1 (a row of an unfinished last frame,
-    // beyond the complete frames, is never asked for).
-    const hid_t scalars = open_dataset(path, f.id, g + "/scalars");
-    const int rows = static_cast<int>(dims_of(scalars).at(0));
-    H5Dclose(scalars);
-    if (frame < first || frame >= first + rows) continue;
-    const int row = frame - first;
+    // The stretch (mesh) of the cell that holds the frame, if any: it lives in frames
+    // first .. first + rows - 1 there (a row of an unfinished last frame, beyond the
+    // complete frames, is never asked for).
+    std::string g;
+    int row = -1;
+    for (const std::string& stretch : stretch_groups(f.id, cell_group)) {
+      const hid_t group = H5Gopen2(f.id, stretch.c_str(), H5P_DEFAULT);
+      if (group < 0) fail(path, "is damaged: cannot read " + stretch);
+      const int first = attribute_or<int>(group, "first_frame", 0, H5T_NATIVE_INT);
+      if (stretch == cell_group) {
+        cf.lineage.parent = attribute_or<std::int64_t>(group, "parent", -1, H5T_NATIVE_INT64);
+        cf.lineage.birth_time = attribute_or<double>(group, "birth_time", 0.0, H5T_NATIVE_DOUBLE);
+        cf.lineage.generation = attribute_or<int>(group, "generation", 0, H5T_NATIVE_INT);
+        cf.lineage.founder = attribute_or<int>(group, "founder", static_cast<int>(id), H5T_NATIVE_INT);
+        cf.lineage.birth_volume = attribute_or<double>(group, "birth_volume", 0.0, H5T_NATIVE_DOUBLE);
+      }
+      H5Gclose(group);
+      const hid_t scalars = open_dataset(path, f.id, stretch + "/scalars");
+      const int rows = static_cast<int>(dims_of(scalars).at(0));
+      H5Dclose(scalars);
+      if (frame >= first && frame < first + rows) g = stretch, row = frame - first;
+    }
+    if (row < 0) continue;
     cf.triangles = read_triangles(path, f.id, g + "/triangles");
     cf.positions = read_row(path, f.id, g + "/positions", row);
     cf.velocities = read_row(path, f.id, g + "/velocities", row);

@@ -51,13 +51,20 @@ struct TrajectoryWriteError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The layout of a trajectory file in one line, written to its `layout` attribute (the
+// table in docs/output-format.md spells it out).
+extern const char* const kTrajectoryLayout;
+
 // HDF5 trajectory written in SWMR mode (single writer, multiple readers): frames are
 // appended to extendible datasets, each append flushed, so a run killed at any moment leaves
 // a file that opens with every completed frame (HDF5's SWMR guarantee). The set of cells may
 // change between frames (division): each cell has its group /cells/<id>, created when the
 // cell first appears, holding the rows of the frames it lives in, from its `first_frame` on.
-// SWMR cannot create groups, so adding cells closes the file (complete on disk), reopens it,
-// creates the groups and starts SWMR writing again. Layout in docs/output-format.md.
+// A cell's control mesh may change too (remeshing) while its id stays: the rows on its first
+// mesh are in /cells/<id>, those on its k-th new mesh in /cells/<id>/mesh_<k> (triangles and
+// the per-frame datasets, with its own `first_frame`).
+// SWMR cannot create groups, so adding cells or meshes closes the file (complete on disk),
+// reopens it, creates the groups and starts SWMR writing again. Layout in docs/output-format.md.
 class TrajectoryWriter {
  public:
   struct CellTopology {
@@ -68,10 +75,13 @@ class TrajectoryWriter {
     std::int64_t id = -1;        // -1: the cell's position in the constructor's list
     CellLineage lineage;
   };
-  // A cell as written so far: its topology and the frames it holds (first_frame + k, k < rows).
+  // The frames of one cell on one control mesh, as written so far: its topology, the frames
+  // first_frame + k (k < rows), and the group holding its datasets.
   struct WrittenCell {
     CellTopology topology;
     int first_frame = 0, rows = 0;
+    int mesh = 0;       // 0: the cell's first mesh, k: its k-th remesh
+    std::string group;  // "/cells/<id>" or "/cells/<id>/mesh_<k>"
   };
   TrajectoryWriter(const std::string& path, const std::vector<CellTopology>& cells,
                    const std::vector<std::pair<std::string, std::string>>& metadata);
@@ -79,25 +89,28 @@ class TrajectoryWriter {
   TrajectoryWriter(const TrajectoryWriter&) = delete;
   TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
 
-  // New cells, written from the next frame on (ids not used before in this file).
-  void add_cells(const std::vector<CellTopology>& cells);
+  // Makes the file ready for a frame of the cells `living` (ids >= 0): a cell not in the file
+  // gets its group, one whose control triangles differ from its current mesh's gets a new
+  // mesh group; both take effect from the next frame. Nothing is reopened when nothing changed.
+  void prepare(const std::vector<CellTopology>& living);
   // Appends a frame of the living cells (each known; a cell that misses a frame has ended
   // and cannot come back).
   void append(const TrajectoryFrame& frame, const std::vector<double>& statistics);
   int frames() const { return frames_; }
   const std::string& path() const { return path_; }
-  // Every cell of the file, living or ended, in the order they were added.
+  // Every stretch of every cell of the file, living or ended, in the order they were added.
   const std::vector<WrittenCell>& cells() const { return written_; }
-  bool has_cell(std::int64_t id) const { return cells_.count(id) > 0; }
 
  private:
   void open_for_swmr(bool create, const std::vector<std::pair<std::string, std::string>>& metadata);
   void create_cell(const CellTopology& cell);
+  // The datasets of a cell's stretch on a new mesh, in `group` (existing).
+  void create_mesh(const CellTopology& cell, int mesh, const std::string& group);
   void close_datasets();
   hid_t file_ = -1;
   std::string path_;
   struct CellDatasets {
-    std::size_t written;  // its entry in written_
+    std::size_t written;  // its current stretch in written_
     hid_t positions, velocities, scalars, surface_positions, surface_velocities;
   };
   int frames_ = 0;

@@ -2,6 +2,8 @@
 add_library(activesurf_simulation
   cell_cycles.cpp
   cell_division.cpp
+  cell_remeshing.cpp
+  material_points.cpp
   scenario.cpp
   simulation.cpp
   xdmf_writer.cpp

@@ -7,33 +7,12 @@
 
 #include "events/division.hpp"
 #include "geometry/surface_integrals.hpp"
+#include "mesh/mesh_validation.hpp"
 #include "simulation/counter_random.hpp"
+#include "simulation/material_points.hpp"
 #include "simulation/simulation.hpp"
 
 namespace activesurf {
-namespace {
-
-// The material coordinates of a daughter's control points, taken from the mother's nearest
-// limit point (the tessellation is linear in the control points, so tessellating the
-// mother's material coordinates gives those of her limit points). Only a tension pattern
-// reads them; the cut surface gets the material of the mother's nearest rim.
-Eigen::Matrix3Xd resample_material(const Tessellation& mother_surface, const Tessellation& mother_material,
-                                   const Eigen::Matrix3Xd& daughter) {
-  Eigen::Matrix3Xd out(3, daughter.cols());
-  for (Eigen::Index j = 0; j < daughter.cols(); ++j) {
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t nearest = 0;
-    for (std::size_t i = 0; i < mother_surface.vertices.size(); ++i) {
-      const double d = (mother_surface.vertices[i] - daughter.col(j)).squaredNorm();
-      if (d < best) best = d, nearest = i;
-    }
-    out.col(j) = mother_material.vertices[nearest].normalized();  // patterns read directions
-  }
-  return out;
-}
-
-}  // namespace
-
 std::string DivisionEvent::describe() const {
   std::string out = "division at t = " + std::to_string(time) + ":";
   for (const Division& d : divisions) {
@@ -107,7 +86,14 @@ std::optional<Simulation::Outcome> Simulation::divide(double t, const std::vecto
     for (int k = 0; k < 2; ++k) {
       const SphereCell& proto = cell_template(parent.founder);
       Daughter d{next_cell_id_++, proto.model, shapes.daughters[k],
-                 patterned ? resample_material(surface, material, shapes.daughters[k]) : proto.positions};
+                 patterned ? nearest_material(surface, material, shapes.daughters[k]) : proto.positions};
+      if (scenario_.remesh_daughters) {
+        // The half-shape fitted on the icosphere, then a fresh mesh of that limit surface.
+        CellOnMesh fresh = remeshed_cell(proto.model, d.positions, spec, proto.model.pressure, surface, material);
+        d.model = std::move(fresh.model);
+        d.positions = std::move(fresh.positions);
+        d.material = std::move(fresh.material);
+      }
       // V0 = the volume at birth, growing from there: V0(t') = V_b (1 + (t' - t) / t_D).
       const double volume = measure_surface(*d.model.table, d.positions).volume;
       d.model.pressure.volume_rate = volume / cycles_.cycle_time(d.id);
@@ -168,22 +154,59 @@ void Simulation::rebuild_from_frame(const TrajectoryFrame& f, const std::string&
       throw std::runtime_error(cell + " descends from scenario cell " + std::to_string(cf.lineage.founder) +
                                ", which the scenario does not have");
     const SphereCell& proto = cell_template(cf.lineage.founder);
+    const CellSpec& spec = scenario_.cells[cf.lineage.founder];
+    std::vector<int> founder_triangles;
+    for (const auto& tri : proto.model.mesh->triangles())
+      founder_triangles.insert(founder_triangles.end(), tri.begin(), tri.end());
+    const bool founder_mesh = cf.triangles == founder_triangles;
+    // A cell on its founder's mesh shares it; a remeshed one (or a daughter built by
+    // remeshing) gets its own mesh from the file, checked as any control mesh is.
     CellModel model = proto.model;
-    std::vector<int> triangles;
-    for (const auto& tri : model.mesh->triangles()) triangles.insert(triangles.end(), tri.begin(), tri.end());
-    if (cf.triangles != triangles || cf.positions.size() != 3 * std::size_t(model.num_vertices()))
+    if (!founder_mesh && !remeshes_cells())
       throw std::runtime_error(cell + " does not have the mesh of its founder in the scenario (level " +
-                               std::to_string(scenario_.cells[cf.lineage.founder].level) + ")");
-    const double rate = cf.lineage.birth_volume / cycles_.cycle_time(cf.id);
+                               std::to_string(spec.level) + "), and the scenario does not remesh");
+    if (!founder_mesh) {
+      if (cf.triangles.empty() || cf.triangles.size() % 3 != 0 || cf.positions.size() % 3 != 0)
+        throw std::runtime_error(cell + " has no control mesh in the file");
+      const int n = static_cast<int>(cf.positions.size() / 3);
+      std::vector<Triangle> triangles(cf.triangles.size() / 3);
+      for (std::size_t k = 0; k < triangles.size(); ++k)
+        for (int j = 0; j < 3; ++j) {
+          const int v = cf.triangles[3 * k + j];
+          if (v < 0 || v >= n) throw std::runtime_error(cell + ": a control triangle names vertex " + std::to_string(v) +
+                                                        " of " + std::to_string(n));
+          triangles[k][j] = v;
+        }
+      try {
+        validate_closed_manifold(n, triangles);
+        auto mesh = std::make_shared<const TriangleMesh>(n, std::move(triangles));
+        validate_loop_patches(*mesh);
+        model = make_cell_on_mesh(std::move(mesh), spec.parameters);
+        model.pressure = proto.model.pressure;
+      } catch (const std::exception& e) {
+        throw std::runtime_error(cell + ": its control mesh is not a closed Loop mesh (" + e.what() + ")");
+      }
+    }
+    // A growing cell's target volume starts from its birth volume; without growth it stays it.
+    const double cycle = cycles_.cycle_time(cf.id);
+    const double rate = cycle > 0 ? cf.lineage.birth_volume / cycle : 0.0;
     model.pressure.volume_rate = rate;
     model.pressure.target_volume = cf.lineage.birth_volume - rate * cf.lineage.birth_time;
+    if (cf.positions.size() != 3 * std::size_t(model.num_vertices()))
+      throw std::runtime_error(cell + " has " + std::to_string(cf.positions.size() / 3) + " control points for a mesh of " +
+                               std::to_string(model.num_vertices()) + " vertices");
+    // Not stored in the file: a restarted patterned cell reads its pattern on the mesh's own
+    // sphere, or a remeshed one in the directions of its points from their centroid
+    // (docs/output-format.md).
+    const Eigen::Map<const Eigen::Matrix3Xd> X(cf.positions.data(), 3, model.num_vertices());
+    built_.material[cf.id] =
+        founder_mesh ? proto.positions : Eigen::Matrix3Xd((X.colwise() - X.rowwise().mean()).colwise().normalized());
+    if (!founder_mesh && !spec.parameters.tension_pattern.empty())
+      model.tension = TensionTerm(*model.table, pattern_tension_at_points(spec, *model.table, built_.material[cf.id]));
     built_.y0.insert(built_.y0.end(), cf.positions.begin(), cf.positions.end());
     if (model.has_pressure_dof()) built_.y0.push_back(cf.pressure);
     sys.add_cell(std::move(model), cf.id);
-    built_.specs[cf.id] = scenario_.cells[cf.lineage.founder];
-    // Not stored in the file: a restarted patterned cell reads its pattern on the mesh's own
-    // sphere (docs/output-format.md).
-    built_.material[cf.id] = proto.positions;
+    built_.specs[cf.id] = spec;
     lineage_[cf.id] = cf.lineage;
     cycles_.add(cf.id, cf.lineage.birth_time);
     next_cell_id_ = std::max(next_cell_id_, cf.id + 1);

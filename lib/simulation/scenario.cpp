@@ -142,6 +142,15 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     if (!(s.reparametrisation.max_move > 0 && s.reparametrisation.max_move <= 0.5)) r.fail("max_move", "must be in (0, 0.5]");
     r.finish();
   }
+  if (cfg.has("remeshing")) {
+    auto r = cfg.section("remeshing");
+    s.remesh_aspect_ratio = non_negative(r, "aspect_ratio", 0.0);
+    if (s.remesh_aspect_ratio > 0 && s.remesh_aspect_ratio < 2)
+      r.fail("aspect_ratio", "a remeshed cell's worst triangle has an aspect ratio up to ~2.5 (1 = equilateral): "
+                             "a threshold below 2 would remesh it again at once");
+    s.remesh_daughters = r.get<bool>("daughters", false);
+    r.finish();
+  }
   if (cfg.has("adhesion")) {
     auto a = cfg.section("adhesion");
     s.adhesion_depth = a.require<double>("depth");

@@ -109,7 +109,16 @@ void Simulation::restart_from(const std::string& h5_path, int frame) {
   const MechanicsSystem& sys = *built_.system;
   bool founders = static_cast<int>(f.cells.size()) == sys.num_cells();
   for (std::size_t c = 0; founders && c < f.cells.size(); ++c) founders = f.cells[c].id == sys.cell_id(static_cast<int>(c));
-  if (!founders && cycles_.dividing()) {
+  // The scenario's cells, but some on a mesh of their own (remeshed): rebuilt from the file
+  // when the scenario remeshes (otherwise a mesh that is not the scenario's is refused below).
+  bool own_meshes = false;
+  for (std::size_t c = 0; founders && c < f.cells.size(); ++c) {
+    std::vector<int> triangles;
+    for (const auto& tri : sys.cell(static_cast<int>(c)).mesh->triangles())
+      triangles.insert(triangles.end(), tri.begin(), tri.end());
+    own_meshes = own_meshes || f.cells[c].triangles != triangles;
+  }
+  if ((!founders && cycles_.dividing()) || (founders && own_meshes && remeshes_cells())) {
     rebuild_from_frame(f, h5_path);
   } else {
     if (static_cast<int>(f.cells.size()) != sys.num_cells())
@@ -241,6 +250,8 @@ void Simulation::handle_events(double t) {
   // cut-off) and the pattern perhaps: the integrators rebuild their linear solver and go on.
   built_.system->update_contacts(integrator_->state().data());
   if (auto event = maybe_reparametrise(t)) events_.push_back(std::move(*event));
+  // Where reparametrisation could not restore a mesh (or none is configured), a new one.
+  if (auto event = maybe_remesh(t)) remeshes_.push_back(std::move(*event));
 }
 
 std::string Simulation::intersections(const std::vector<Tessellation>& surfaces) const {
@@ -279,13 +290,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
       {"configuration", scenario_.resolved},
       {"code", "activesurf " ACTIVESURF_VERSION},
       {"units", "lengths in l, tensions in gamma_bar, times in tau = eta / gamma_bar "
-                "(the scenario's numbers are used as given)"},
-      {"layout", "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions "
-                 "(F_c x N x 3), velocities (F_c x N x 3), scalars (F_c x 6: pressure, volume, "
-                 "area, energy, adhesion energy share, contact area), surface_triangles "
-                 "(4T x 3), surface_positions (F_c x M x 3), surface_velocities (F_c x M x 3)}, "
-                 "<c> the cell id, its F_c rows the frames first_frame, first_frame + 1, ... "
-                 "(attributes first_frame, parent, birth_time, generation, founder, birth_volume)"}};
+                "(the scenario's numbers are used as given)"}};
   // Rank 0 writes; the others take part in everything else (distribute_over). A file that
   // cannot be created stops every rank with rank 0's reason.
   std::unique_ptr<TrajectoryWriter> writer;
@@ -313,11 +318,10 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
     last_surfaces_ = limit_surfaces(integrator_->state());
     if (writer) {
       try {
-        // Cells born since the last frame (divisions) get their groups first.
-        std::vector<TrajectoryWriter::CellTopology> born;
-        for (int c = 0; c < sys.num_cells(); ++c)
-          if (!writer->has_cell(sys.cell_id(c))) born.push_back(topology(c, last_surfaces_[c]));
-        if (!born.empty()) writer->add_cells(born);
+        // Cells born (divisions) or remeshed since the last frame get their groups first.
+        std::vector<TrajectoryWriter::CellTopology> living;
+        for (int c = 0; c < sys.num_cells(); ++c) living.push_back(topology(c, last_surfaces_[c]));
+        writer->prepare(living);
         writer->append(frame_at(t, integrator_->state(), integrator_->state_derivative(), last_surfaces_), stats_row());
       } catch (const TrajectoryWriteError& e) {
         write_error = e.what();
@@ -365,13 +369,15 @@ Simulation::Outcome Simulation::advance(const std::vector<double>& times,
                                            std::to_string(times.size() - 1) + " (t = " + std::to_string(times.back()) +
                                            ") in " + scenario_.output};
     }
+    // Events due at the output time first, so that the frame holds the state the run goes on
+    // from (a restart from it then continues as the run did).
+    handle_events(t_out);
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, statistics().steps});
     if (const std::string hit = intersections(last_surfaces_); !hit.empty())
       return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
                                                "); that state is frame " + std::to_string(times.size() - 1) + " in " +
                                                scenario_.output};
-    handle_events(t_out);
     if (scenario_.equilibrium_speed > 0) {
       const double speed = shape_speed(integrator_->state(), integrator_->state_derivative());
       if (speed < scenario_.equilibrium_speed) {

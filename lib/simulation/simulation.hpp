@@ -46,6 +46,19 @@ struct DivisionEvent {
   std::string describe() const;  // one line
 };
 
+// A remeshing event, as data: when, and per cell its mesh before and after.
+struct RemeshEvent {
+  double time = 0;
+  struct Cell {
+    CellId id;
+    int vertices_before, vertices_after;
+    double aspect_before, aspect_after;  // worst control-triangle aspect ratio (1 = equilateral)
+    double volume_change;                // relative, of the limit surface
+  };
+  std::vector<Cell> cells;
+  std::string describe() const;  // one line
+};
+
 // Runs a scenario: integrates to every output time (IDA stop times or Euler steps), writes
 // a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (the
 // shape at rest: no cell's limit surface moves normal to itself, rigid motion removed,
@@ -96,6 +109,7 @@ class Simulation {
   // The events that changed the state (reparametrisations; divisions), in order.
   const std::vector<ReparametrisationEvent>& events() const { return events_; }
   const std::vector<DivisionEvent>& divisions() const { return divisions_; }
+  const std::vector<RemeshEvent>& remeshes() const { return remeshes_; }
   // Where each cell living now or earlier in this run comes from.
   const std::map<CellId, CellLineage>& lineage() const { return lineage_; }
   // Doubtful settings found at construction (e.g. a potential narrower than the spacing of
@@ -115,7 +129,19 @@ class Simulation {
   const LimitTessellator& tessellator(int c);
   // Applies the reparametrisation event if due, and says what it did.
   std::optional<ReparametrisationEvent> maybe_reparametrise(double t);
-  // After an integrator event: refresh the contact list, reparametrise if due.
+  // Remeshes the cells whose worst triangle exceeds the scenario's aspect-ratio threshold.
+  std::optional<RemeshEvent> maybe_remesh(double t);
+  // A cell of `spec` on a fresh control mesh of the limit surface of `old` at X (control points,
+  // material coordinates by the nearest point of `material`, the tessellated material
+  // coordinates of `surface`; empty without a pattern) with the pressure control `pressure`.
+  struct CellOnMesh {
+    CellModel model;
+    Eigen::Matrix3Xd positions, material;
+    double aspect_ratio = 0;
+  };
+  CellOnMesh remeshed_cell(const CellModel& old, const Eigen::Matrix3Xd& X, const CellSpec& spec,
+                           const PressureControl& pressure, const Tessellation& surface, const Tessellation& material);
+  // After an integrator event: refresh the contact list, reparametrise if due, remesh if due.
   void handle_events(double t);
   // "" when the limit surfaces do not intersect, else a description of the first crossings.
   std::string intersections(const std::vector<Tessellation>& surfaces) const;
@@ -129,6 +155,8 @@ class Simulation {
   bool failed_anywhere(bool ok) const;
   // A fresh cell of founder `founder`'s parameters and mesh, and its unit-sphere points.
   const SphereCell& cell_template(int founder);
+  // Whether cells may get meshes other than their founder's icosphere (remeshing is on).
+  bool remeshes_cells() const { return scenario_.remesh_aspect_ratio > 0 || scenario_.remesh_daughters; }
   // Replaces the system's cells by those of a restart frame (ids, lineage, state).
   void rebuild_from_frame(const TrajectoryFrame& f, const std::string& h5_path);
   // The output topology of cell c, with its limit-surface tessellation.
@@ -148,12 +176,14 @@ class Simulation {
   double last_reparametrisation_ = 0;
   std::vector<ReparametrisationEvent> events_;
   std::vector<DivisionEvent> divisions_;
+  std::vector<RemeshEvent> remeshes_;
   std::map<CellId, CellLineage> lineage_;
   CellCycles cycles_;
   CellId next_cell_id_ = 0;
   std::map<int, SphereCell> templates_;  // per founder
   std::vector<std::string> warnings_;
-  std::map<CellId, LimitTessellator> tessellators_;  // per cell id (meshes fixed for a cell's life)
+  // Per cell id, for its current mesh (dropped when the cell is remeshed).
+  std::map<CellId, LimitTessellator> tessellators_;
   std::map<CellId, Eigen::SparseMatrix<double>> limit_matrices_;  // the same: control -> limit points
   std::vector<Tessellation> last_surfaces_;  // of the last frame written
 };

@@ -63,9 +63,11 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, const 
         const int row = f - cell.first_frame;
         if (row < 0 || row >= cell.rows) continue;  // not alive at frame f
         const auto& t = cell.topology;
-        const std::string g = "/cells/" + std::to_string(t.id), name = "cell " + std::to_string(t.id);
-        grid(name, "surface_", t.num_surface_points, static_cast<int>(t.surface_triangles.size() / 3), row, cell.rows, g);
-        grid(name + " control mesh", "", t.num_vertices, static_cast<int>(t.triangles.size() / 3), row, cell.rows, g);
+        const std::string name = "cell " + std::to_string(t.id);
+        grid(name, "surface_", t.num_surface_points, static_cast<int>(t.surface_triangles.size() / 3), row, cell.rows,
+             cell.group);
+        grid(name + " control mesh", "", t.num_vertices, static_cast<int>(t.triangles.size() / 3), row, cell.rows,
+             cell.group);
       }
       out << "</Grid>\n";
     }

@@ -3,6 +3,10 @@ import h5py
 import numpy as np
 
 
+COLUMNS = ["pressure", "volume", "area", "energy", "adhesion_energy", "contact_area"]
+MESH_DATA = ["triangles", "positions", "velocities", "surface_triangles", "surface_positions", "surface_velocities"]
+
+
 class Trajectory:
     """Frames of a run: times, and per cell (by increasing id) positions/velocities
     (F_c x N x 3) of the control points, triangles (T x 3), scalars (pressure, volume, area,
@@ -12,8 +16,14 @@ class Trajectory:
     frames the cell lives in: the frames first_frame, first_frame + 1, ... (`frames`, indices
     into `time`); a cell of a run without divisions lives in every frame. Each cell also has
     its lineage: id, parent (-1 for a scenario cell), birth_time, generation, founder (the
-    scenario cell it descends from) and birth_volume. Opens files that are still being written
-    (HDF5 SWMR) or were cut short by a killed run."""
+    scenario cell it descends from) and birth_volume.
+
+    A cell remeshed during the run has several control meshes: cell["meshes"] lists them in
+    order, each a dict with its own first_frame, frames, the six mesh datasets above and the
+    scalars of its frames; such a cell's top-level mesh datasets are None (its scalars still
+    span its whole life). `living(frame)` gives each living cell on the mesh it has in that
+    frame, so code written for one mesh per cell reads remeshed cells too. Opens files that
+    are still being written (HDF5 SWMR) or were cut short by a killed run."""
 
     def __init__(self, path):
         self.path = str(path)
@@ -23,35 +33,47 @@ class Trajectory:
             self.time = np.asarray(f["time"])
             self.configuration = _text(f.attrs.get("configuration", b""))
             self.statistics = np.asarray(f["statistics"])[: len(self.time)]
-            self.cells = []
-            for name in sorted(f["cells"].keys(), key=int):
-                g = f["cells"][name]
-                first = int(g.attrs.get("first_frame", 0))
-                # Cell data is written before the time: trim to the complete frames.
-                n = max(0, min(g["scalars"].shape[0], len(self.time) - first))
-                scalars = np.asarray(g["scalars"])[:n]
-                self.cells.append({
-                    "id": int(name),
-                    "parent": int(g.attrs.get("parent", -1)),
-                    "birth_time": float(g.attrs.get("birth_time", 0.0)),
-                    "generation": int(g.attrs.get("generation", 0)),
-                    "founder": int(g.attrs.get("founder", int(name))),
-                    "birth_volume": float(g.attrs.get("birth_volume", 0.0)),
-                    "first_frame": first,
-                    "frames": np.arange(first, first + n),
-                    "triangles": np.asarray(g["triangles"]),
-                    "positions": np.asarray(g["positions"])[:n],
-                    "velocities": np.asarray(g["velocities"])[:n],
-                    "pressure": scalars[:, 0],
-                    "volume": scalars[:, 1],
-                    "area": scalars[:, 2],
-                    "energy": scalars[:, 3],
-                    "adhesion_energy": scalars[:, 4],
-                    "contact_area": scalars[:, 5],
-                    "surface_triangles": np.asarray(g["surface_triangles"]) if "surface_triangles" in g else None,
-                    "surface_positions": np.asarray(g["surface_positions"])[:n] if "surface_positions" in g else None,
-                    "surface_velocities": np.asarray(g["surface_velocities"])[:n] if "surface_velocities" in g else None,
-                })
+            self.cells = [self._read_cell(f["cells"][name], int(name))
+                          for name in sorted(f["cells"].keys(), key=int)]
+
+    def _read_mesh(self, g):
+        first = int(g.attrs.get("first_frame", 0))
+        # Cell data is written before the time: trim to the complete frames.
+        n = max(0, min(g["scalars"].shape[0], len(self.time) - first))
+        scalars = np.asarray(g["scalars"])[:n]
+        mesh = {"first_frame": first, "frames": np.arange(first, first + n)}
+        for name in MESH_DATA:
+            if name not in g:  # files written before the limit-surface datasets existed
+                mesh[name] = None
+            elif name.endswith("triangles"):
+                mesh[name] = np.asarray(g[name])
+            else:
+                mesh[name] = np.asarray(g[name])[:n]
+        for s, name in enumerate(COLUMNS):
+            mesh[name] = scalars[:, s]
+        return mesh
+
+    def _read_cell(self, g, id):
+        meshes = [self._read_mesh(g)]
+        while f"mesh_{len(meshes)}" in g:
+            meshes.append(self._read_mesh(g[f"mesh_{len(meshes)}"]))
+        meshes = [m for m in meshes if len(m["frames"]) > 0 or m is meshes[0]]
+        cell = {
+            "id": id,
+            "parent": int(g.attrs.get("parent", -1)),
+            "birth_time": float(g.attrs.get("birth_time", 0.0)),
+            "generation": int(g.attrs.get("generation", 0)),
+            "founder": int(g.attrs.get("founder", id)),
+            "birth_volume": float(g.attrs.get("birth_volume", 0.0)),
+            "first_frame": meshes[0]["first_frame"],
+            "frames": np.concatenate([m["frames"] for m in meshes]),
+            "meshes": meshes,
+        }
+        for name in COLUMNS:
+            cell[name] = np.concatenate([m[name] for m in meshes])
+        for name in MESH_DATA:
+            cell[name] = meshes[0][name] if len(meshes) == 1 else None
+        return cell
 
     @property
     def frames(self):
@@ -59,10 +81,17 @@ class Trajectory:
 
     def living(self, frame):
         """The cells living in `frame` (negative counts from the end), as (cell, row) pairs:
-        cell["positions"][row] is that cell in that frame."""
+        cell["positions"][row] is that cell in that frame (a remeshed cell: a view of it on the
+        mesh of that frame, its scalars and mesh data rows from that mesh's first frame)."""
         if frame < 0:
             frame += self.frames
-        return [(c, frame - c["first_frame"]) for c in self.cells if c["first_frame"] <= frame < c["first_frame"] + len(c["frames"])]
+        out = []
+        for c in self.cells:
+            for m in c["meshes"]:
+                if m["first_frame"] <= frame < m["first_frame"] + len(m["frames"]):
+                    view = c if len(c["meshes"]) == 1 else {**c, **m}
+                    out.append((view, frame - m["first_frame"]))
+        return out
 
 
 def reduced_volume(volume, area):

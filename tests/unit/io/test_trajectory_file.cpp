@@ -13,7 +13,7 @@ TEST(TrajectoryFile, EveryColumnRoundTripsExactly) {
   const std::string path = ::testing::TempDir() + "traj_roundtrip.h5";
   ref::write(path);
   EXPECT_EQ(trajectory_frame_count(path), ref::kFrames);
-  for (int k : {0, 1, 2, 3, -1}) {
+  for (int k : {0, 1, 2, 3, 4, -1}) {
     const int frame = k < 0 ? ref::kFrames + k : k;
     const TrajectoryFrame r = read_trajectory_frame(path, k);
     const TrajectoryFrame e = ref::frame(frame);
@@ -28,7 +28,7 @@ TEST(TrajectoryFile, EveryColumnRoundTripsExactly) {
       EXPECT_EQ(r.cells[c].lineage.generation, expected.generation);
       EXPECT_EQ(r.cells[c].lineage.founder, expected.founder);
       EXPECT_EQ(r.cells[c].lineage.birth_volume, expected.birth_volume);
-      EXPECT_EQ(r.cells[c].triangles, ref::kTriangles);
+      EXPECT_EQ(r.cells[c].triangles, ref::triangles(frame, static_cast<int>(e.cells[c].id)));
       EXPECT_EQ(r.cells[c].positions, e.cells[c].positions);
       EXPECT_EQ(r.cells[c].velocities, e.cells[c].velocities);
       EXPECT_EQ(r.cells[c].pressure, e.cells[c].pressure);
@@ -58,7 +58,7 @@ TEST(TrajectoryFile, UnreadableOrForeignFilesAndMissingFramesGiveClearErrors) {
   EXPECT_NE(message(text, 0).find("cannot open as an HDF5 file"), std::string::npos);
   const std::string path = ::testing::TempDir() + "traj_short.h5";
   {
-    TrajectoryWriter w(path, {ref::topology(0), ref::topology(1)}, {});
+    TrajectoryWriter w(path, {ref::topology(0, 0), ref::topology(0, 1)}, {});
     w.append(ref::frame(0), {});
   }
   EXPECT_NE(message(path, 5).find("has 1 frames (0 to 0, or -1 to -1 from the end); frame 5 does not exist"),
@@ -79,18 +79,19 @@ TEST(TrajectoryFile, ChangingCellsStayReadableAndConsistent) {
     }
     return std::string();
   };
-  TrajectoryWriter w(path, {ref::topology(0), ref::topology(1)}, {});
+  TrajectoryWriter w(path, {ref::topology(0, 0), ref::topology(0, 1)}, {});
   w.append(ref::frame(0), ref::statistics(0));
   w.append(ref::frame(1), ref::statistics(1));
-  w.add_cells({ref::topology(2), ref::topology(3)});
+  w.prepare({ref::topology(2, 0), ref::topology(2, 2), ref::topology(2, 3)});
   EXPECT_EQ(read_trajectory_frame(path, 1).cells.at(1).positions, ref::frame(1).cells.at(1).positions);
-  EXPECT_NE(message([&] { w.add_cells({ref::topology(2)}); }).find("a new cell needs an id not in the file yet"),
-            std::string::npos);
+  TrajectoryWriter::CellTopology anonymous = ref::topology(2, 2);
+  anonymous.id = -1;
+  EXPECT_NE(message([&] { w.prepare({anonymous}); }).find("a cell needs an id"), std::string::npos);
   TrajectoryFrame unknown = ref::frame(2);
   unknown.cells[1].id = 7;
   EXPECT_NE(message([&] { w.append(unknown, {}); }).find("frame has cell 7, which is not in the file"), std::string::npos);
   w.append(ref::frame(2), ref::statistics(2));
-  TrajectoryFrame back = ref::frame(3);
+  TrajectoryFrame back = ref::frame(2);
   back.cells[1].id = 1;  // the mother, ended at frame 1
   EXPECT_NE(message([&] { w.append(back, {}); }).find("cell 1 missed a frame"), std::string::npos);
   EXPECT_EQ(w.frames(), 3);
@@ -98,4 +99,13 @@ TEST(TrajectoryFile, ChangingCellsStayReadableAndConsistent) {
   ASSERT_EQ(last.cells.size(), 3u);
   EXPECT_EQ(last.cells[2].id, 3);
   EXPECT_EQ(last.cells[2].positions, ref::frame(2).cells[2].positions);
+  // A remeshed cell must be written on its new mesh: a frame of the old vertex count is refused.
+  w.prepare({ref::topology(3, 0), ref::topology(3, 2), ref::topology(3, 3)});
+  EXPECT_NE(message([&] { w.append(ref::frame(2), {}); }).find("frame has the wrong vertex count"), std::string::npos);
+  w.append(ref::frame(3), ref::statistics(3));
+  EXPECT_EQ(read_trajectory_frame(path, -1).cells.at(0).triangles, ref::triangles(3, 0));
+  EXPECT_EQ(read_trajectory_frame(path, -2).cells.at(0).triangles, ref::triangles(2, 0));
+  ASSERT_EQ(w.cells().size(), 5u);  // cells 0, 1, 2, 3 and cell 0's second mesh
+  EXPECT_EQ(w.cells().back().group, "/cells/0/mesh_1");
+  EXPECT_EQ(w.cells().back().first_frame, 3);
 }

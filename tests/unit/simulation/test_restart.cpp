@@ -72,7 +72,9 @@ TEST(ReparametrisationEvent, PeriodicReparametrisationKeepsVolumeAndRestartsTheI
     EXPECT_LT(e.cells[0].max_I_after, e.cells[0].max_I_before);
   }
   const auto first = read_trajectory_frame(s.output, 0), last = read_trajectory_frame(s.output, -1);
-  EXPECT_NEAR(last.cells[0].volume / first.cells[0].volume, 1.0, 1e-4);
+  // The last frame holds the state after the event at t = 1 (what a restart continues from):
+  // the volume the constraint kept, changed by that reparametrisation's own (reported) change.
+  EXPECT_NEAR(last.cells[0].volume / first.cells[0].volume, 1.0 + sim.events()[1].cells[0].volume_change, 1e-5);
   EXPECT_EQ(last.time, 1.0);
 }
 

@@ -1,0 +1,103 @@
+// The part of the run loop that gives cells new control meshes: remeshing events, and the
+// remeshed cell that division builds its daughters from when asked to.
+#include <cmath>
+#include <cstdio>
+
+#include "geometry/remesh.hpp"
+#include "geometry/surface_integrals.hpp"
+#include "simulation/material_points.hpp"
+#include "simulation/simulation.hpp"
+
+namespace activesurf {
+namespace {
+
+// The target edge of a remeshed cell of level L. The surface of a remeshed mesh is that of the
+// coarse mesh CGAL makes at twice the target (remesh_limit_surface, step 4), so that coarse
+// mesh gets the resolution of the cell's level: equilateral triangles as many as the level's
+// icosphere has (20 * 4^L) covering the cell's area A. The control net is one subdivision
+// finer: ~4x the level's vertices. Measured on a spheroid 2.6 x 0.62 x 0.62 at level 2 (tips of
+// curvature radius 0.15): a coarse mesh at the level's own count (target = the level's edge)
+// gives aspect ratios of 8-12 and a volume 13 % short before its rescaling; at this target
+// 2.3 and 0.4 %.
+double target_edge(double area, int level) {
+  const double triangles = 20.0 * std::pow(4.0, level);
+  return 0.5 * std::sqrt(4.0 * area / (std::sqrt(3.0) * triangles));
+}
+
+}  // namespace
+
+std::string RemeshEvent::describe() const {
+  std::string out = "remeshing at t = " + std::to_string(time) + ":";
+  for (const Cell& c : cells) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, " cell %ld aspect ratio %.2f -> %.2f, %d -> %d vertices (volume %+.1e)",
+                  static_cast<long>(c.id), c.aspect_before, c.aspect_after, c.vertices_before, c.vertices_after,
+                  c.volume_change);
+    out += buf;
+  }
+  return out;
+}
+
+Simulation::CellOnMesh Simulation::remeshed_cell(const CellModel& old, const Eigen::Matrix3Xd& X,
+                                                 const CellSpec& spec, const PressureControl& pressure,
+                                                 const Tessellation& surface, const Tessellation& material) {
+  const double area = measure_surface(*old.table, X).area;
+  const Remeshed r = remesh_limit_surface(*old.mesh, X, target_edge(area, spec.level));
+  CellOnMesh out{make_cell_on_mesh(std::make_shared<const TriangleMesh>(r.control.mesh), spec.parameters),
+                 r.control.positions, {}, 0};
+  out.model.pressure = pressure;
+  out.aspect_ratio = worst_aspect_ratio(*out.model.mesh, out.positions);
+  if (!spec.parameters.tension_pattern.empty()) {
+    out.material = nearest_material(surface, material, out.positions);
+    out.model.tension = TensionTerm(*out.model.table, pattern_tension_at_points(spec, *out.model.table, out.material));
+  } else {
+    out.material = out.positions;  // unused without a pattern; kept the size of the positions
+  }
+  return out;
+}
+
+std::optional<RemeshEvent> Simulation::maybe_remesh(double t) {
+  const double threshold = scenario_.remesh_aspect_ratio;
+  if (threshold <= 0) return std::nullopt;
+  MechanicsSystem& sys = *built_.system;
+  const std::vector<double> y = integrator_->state();
+  RemeshEvent event{t, {}};
+  std::vector<double> next;
+  std::vector<std::pair<CellId, CellOnMesh>> replaced;
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const CellModel& m = sys.cell(c);
+    const CellId id = sys.cell_id(c);
+    const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
+    const double aspect = worst_aspect_ratio(*m.mesh, X);
+    const auto own = y.begin() + sys.first_dof(c);
+    if (aspect <= threshold) {
+      next.insert(next.end(), own, own + m.num_dofs());
+      continue;
+    }
+    const CellSpec& spec = built_.specs.at(id);
+    const bool patterned = !spec.parameters.tension_pattern.empty();
+    const Tessellation surface = tessellator(c).tessellate(X);
+    const Tessellation material = patterned ? tessellator(c).tessellate(built_.material.at(id)) : Tessellation{};
+    CellOnMesh fresh = remeshed_cell(m, X, spec, m.pressure, surface, material);
+    const double before = measure_surface(*m.table, X).volume;
+    const double after = measure_surface(*fresh.model.table, fresh.positions).volume;
+    event.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect, fresh.aspect_ratio,
+                           after / before - 1});
+    next.insert(next.end(), fresh.positions.data(), fresh.positions.data() + fresh.positions.size());
+    // The pressure as it was: a first guess, which the consistent start re-solves.
+    if (m.has_pressure_dof()) next.push_back(y[sys.pressure_dof(c)]);
+    replaced.emplace_back(id, std::move(fresh));
+  }
+  if (replaced.empty()) return std::nullopt;
+  for (auto& [id, fresh] : replaced) {
+    built_.material[id] = std::move(fresh.material);
+    sys.replace_cell(id, std::move(fresh.model));
+    tessellators_.erase(id);
+    limit_matrices_.erase(id);
+  }
+  sys.update_contacts(next.data(), true);
+  integrator_->initialize(t, next);
+  return event;
+}
+
+}  // namespace activesurf

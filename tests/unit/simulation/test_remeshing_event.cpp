@@ -1,0 +1,102 @@
+// The remeshing event in a run: a spheroid relaxing to a sphere from a mesh stretched past the
+// aspect-ratio threshold gets a new control mesh at the first output, goes on as the run on its
+// old mesh does, and a restart from a frame after the remesh continues the run exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "io/trajectory_file.hpp"
+#include "simulation/simulation.hpp"
+
+using namespace activesurf;
+
+namespace {
+
+// An elongated spheroid on a level-2 icosphere (its worst triangle's aspect ratio ~3.5, past
+// the threshold 2.5 when remeshing is on) relaxing towards a sphere.
+Scenario spheroid(double t_end, bool remesh, const std::string& name, int level = 2) {
+  const std::string path = ::testing::TempDir() + name + ".yaml";
+  std::ofstream(path) << "time: {end: " << t_end << ", output_interval: 0.25}\n"
+                      << "integrator: {method: ida, relative_tolerance: 1.0e-7, absolute_tolerance: 1.0e-9}\n"
+                      << (remesh ? "remeshing: {aspect_ratio: 2.5}\n" : "")
+                      << "cells:\n  - {semi_axes: [2.6, 0.62, 0.62], level: " << level << ", tension: 1.0, bending_modulus: 0.02,"
+                      << " viscosity: 1.0, friction: 0.3}\n";
+  Scenario s = read_scenario(path);
+  s.output = ::testing::TempDir() + name + ".h5";
+  return s;
+}
+
+}  // namespace
+
+TEST(RemeshingEvent, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithoutIt) {
+  Scenario plain = spheroid(0.75, false, "spheroid_plain"), remeshed = spheroid(0.75, true, "spheroid_remeshed");
+  Scenario finer = spheroid(0.75, false, "spheroid_level3", 3);
+  Simulation without(plain);
+  without.run();
+  Simulation with(remeshed);
+  with.run();
+  Simulation(finer).run();
+  EXPECT_TRUE(without.remeshes().empty());
+  ASSERT_EQ(with.remeshes().size(), 1u);
+  const RemeshEvent& e = with.remeshes().front();
+  std::printf("%s\n", e.describe().c_str());
+  EXPECT_DOUBLE_EQ(e.time, 0.25);
+  ASSERT_EQ(e.cells.size(), 1u);
+  EXPECT_GT(e.cells[0].aspect_before, 2.5);
+  EXPECT_LE(e.cells[0].aspect_after, 2.5);
+  EXPECT_LT(std::abs(e.cells[0].volume_change), 1e-9);  // the volume row's target is unchanged
+
+  // The frame at the event holds the new mesh; the earlier ones the old.
+  const TrajectoryFrame before = read_trajectory_frame(remeshed.output, 0), at = read_trajectory_frame(remeshed.output, 1);
+  EXPECT_EQ(before.cells[0].positions.size(), 3u * 162);
+  EXPECT_EQ(at.cells[0].positions.size(), 3u * e.cells[0].vertices_after);
+  EXPECT_NE(at.cells[0].triangles, before.cells[0].triangles);
+  // Volume after the pressure re-solve: the constraint's, unchanged by the remesh.
+  const TrajectoryFrame plain_at = read_trajectory_frame(plain.output, 1);
+  EXPECT_NEAR(at.cells[0].volume / plain_at.cells[0].volume, 1.0, 1e-6);
+
+  // The remeshed surface is the old one to the resolution of the level (the uniform target
+  // edge rounds the tips, curvature radius ~0.2 here, a little: its area, at the same volume,
+  // is 0.3 % smaller). From there the shape goes on relaxing as without the remesh: at the end
+  // the two runs differ by no more than that step plus the discretisation difference between
+  // level 2 and level 3 (the remeshed net is ~level 3), a small fraction of how far the area
+  // fell meanwhile. A remesh that spoiled the flow would let the difference grow.
+  const double step = at.cells[0].area - plain_at.cells[0].area;
+  const double a2 = read_trajectory_frame(plain.output, -1).cells[0].area;
+  const double a3 = read_trajectory_frame(finer.output, -1).cells[0].area;
+  const double ar = read_trajectory_frame(remeshed.output, -1).cells[0].area;
+  const double fell = plain_at.cells[0].area - a2;
+  std::printf("area at t = 0.25: %+.4f by the remesh; at t = 0.75: %.6f level 2, %.6f level 3, %.6f remeshed (fell by "
+              "%.4f since t = 0.25)\n", step, a2, a3, ar, fell);
+  EXPECT_LT(std::abs(step), 0.005 * plain_at.cells[0].area);
+  EXPECT_GT(fell, 0.5);
+  EXPECT_LT(std::abs(ar - a2), std::abs(step) + std::abs(a2 - a3));
+  EXPECT_LT(std::abs(ar - a2), 0.1 * fell);
+}
+
+TEST(RemeshingEvent, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
+  Scenario full = spheroid(0.75, true, "remesh_full"), half = spheroid(0.5, true, "remesh_half");
+  Simulation uninterrupted(full);
+  uninterrupted.run();
+  ASSERT_EQ(uninterrupted.remeshes().size(), 1u);
+  ASSERT_LT(uninterrupted.remeshes()[0].time, 0.5);  // the restart frame is after it
+  Simulation(half).run();
+  Scenario rest = spheroid(0.75, true, "remesh_rest");
+  Simulation continued(rest);
+  continued.restart_from(half.output, -1);
+  continued.run();
+  EXPECT_TRUE(continued.remeshes().empty());  // restarted on the remeshed mesh: nothing to do
+  const TrajectoryFrame a = read_trajectory_frame(full.output, -1), b = read_trajectory_frame(rest.output, -1);
+  ASSERT_EQ(a.cells[0].triangles, b.cells[0].triangles);
+  ASSERT_EQ(a.cells[0].positions.size(), b.cells[0].positions.size());
+  const auto start = read_trajectory_frame(half.output, -1).cells[0].positions;
+  double diff = 0, moved = 0;
+  for (std::size_t i = 0; i < a.cells[0].positions.size(); ++i) {
+    diff = std::max(diff, std::abs(a.cells[0].positions[i] - b.cells[0].positions[i]));
+    moved = std::max(moved, std::abs(a.cells[0].positions[i] - start[i]));
+  }
+  std::printf("max |full - restarted| = %.2e (moved %.2e since the restart frame)\n", diff, moved);
+  EXPECT_GT(moved, 1e-2);
+  EXPECT_LT(diff, 1e-6);
+}

@@ -94,10 +94,9 @@ std::optional<Simulation::Outcome> Simulation::divide(double t, const std::vecto
         d.positions = std::move(fresh.positions);
         d.material = std::move(fresh.material);
       }
-      // V0 = the volume at birth, growing from there: V0(t') = V_b (1 + (t' - t) / t_D).
+      // V0 = the volume at birth, growing from there (set_target_volume).
       const double volume = measure_surface(*d.model.table, d.positions).volume;
-      d.model.pressure.volume_rate = volume / cycles_.cycle_time(d.id);
-      d.model.pressure.target_volume = volume - d.model.pressure.volume_rate * t;
+      set_target_volume(d.model.pressure, volume, t, cycles_.cycle_time(d.id));
       if (patterned) d.model.tension = TensionTerm(*d.model.table, pattern_tension_at_points(spec, *d.model.table, d.material));
       lineage_[d.id] = CellLineage{mother, t, parent.generation + 1, parent.founder, volume};
       record.daughters[k] = d.id;
@@ -187,11 +186,7 @@ void Simulation::rebuild_from_frame(const TrajectoryFrame& f, const std::string&
         throw std::runtime_error(cell + ": its control mesh is not a closed Loop mesh (" + e.what() + ")");
       }
     }
-    // A growing cell's target volume starts from its birth volume; without growth it stays it.
-    const double cycle = cycles_.cycle_time(cf.id);
-    const double rate = cycle > 0 ? cf.lineage.birth_volume / cycle : 0.0;
-    model.pressure.volume_rate = rate;
-    model.pressure.target_volume = cf.lineage.birth_volume - rate * cf.lineage.birth_time;
+    set_target_volume(model.pressure, cf.lineage.birth_volume, cf.lineage.birth_time, cycles_.cycle_time(cf.id));
     if (cf.positions.size() != 3 * std::size_t(model.num_vertices()))
       throw std::runtime_error(cell + " has " + std::to_string(cf.positions.size() / 3) + " control points for a mesh of " +
                                std::to_string(model.num_vertices()) + " vertices");

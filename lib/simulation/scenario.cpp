@@ -264,6 +264,11 @@ double GrowthSpec::cycle_time_of(std::uint64_t cell) const {
   return cycle_time * (1 + spread * u);
 }
 
+void set_target_volume(PressureControl& p, double birth_volume, double birth_time, double cycle_time) {
+  p.volume_rate = cycle_time > 0 ? birth_volume / cycle_time : 0.0;
+  p.target_volume = birth_volume - p.volume_rate * birth_time;
+}
+
 long scenario_unknowns(const Scenario& s) {
   long n = 0;
   for (const CellSpec& c : s.cells) {
@@ -298,12 +303,11 @@ BuiltSystem build_system(const Scenario& s) {
     SphereCell cell = make_sphere_cell(spec.level, 1.0, Eigen::Vector3d::Zero(), spec.parameters);
     const Eigen::Matrix3Xd material = cell.positions;
     cell.positions = (spec.semi_axes.asDiagonal() * cell.positions).colwise() + spec.center;
+    // Born at t = 0 with its initial volume. The scenario's cells get ids 0, 1, ... in order
+    // (add_cell below), the counter of their draws.
     if (cell.model.pressure.constrained)
-      cell.model.pressure.target_volume = measure_surface(*cell.model.table, cell.positions).volume;
-    // Born at t = 0 with its initial volume: V0(t) = V0(0) (1 + t / t_D). The scenario's cells
-    // get ids 0, 1, ... in order (add_cell below), the counter of their draws.
-    if (s.growth.cycle_time > 0)
-      cell.model.pressure.volume_rate = cell.model.pressure.target_volume / s.growth.cycle_time_of(k);
+      set_target_volume(cell.model.pressure, measure_surface(*cell.model.table, cell.positions).volume, 0.0,
+                        s.growth.cycle_time_of(k));
     out.y0.insert(out.y0.end(), cell.positions.data(), cell.positions.data() + cell.positions.size());
     if (cell.model.pressure.constrained) out.y0.push_back(0.0);
     const CellId id = out.system->add_cell(std::move(cell.model));

@@ -43,6 +43,11 @@ struct GrowthSpec {
   bool divides() const { return cycle_time > 0 && divide; }
 };
 
+// The growth law (paper Sec. 3.4), the one place it is written: a cell born at t_b with volume
+// V_b has the target volume V0(t) = V_b (1 + (t - t_b) / t_D) while it grows (its cycle time
+// t_D > 0), and V_b without growth (t_D = 0).
+void set_target_volume(PressureControl& p, double birth_volume, double birth_time, double cycle_time);
+
 // A validated run description (docs/yaml-reference.md lists every key, unit and default).
 struct Scenario {
   std::vector<CellSpec> cells;

@@ -14,3 +14,6 @@ target_link_libraries(bench_linear_solvers PRIVATE activesurf_assembly activesur
 # Under mpirun: mpirun -np N bench_distributed yaml/sheet_6x6.yaml
 add_executable(bench_distributed bench_distributed.cpp)
 target_link_libraries(bench_distributed PRIVATE activesurf_simulation activesurf_warnings)
+
+add_executable(bench_remesh bench_remesh.cpp)
+target_link_libraries(bench_remesh PRIVATE activesurf_geometry activesurf_warnings)

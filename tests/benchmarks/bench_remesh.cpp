@@ -1,0 +1,40 @@
+// Cost of remeshing a cell onto its own limit surface (remesh_limit_surface) at the target
+// the run loop uses (half the edge of the level's icosphere over the cell's area), on a
+// sphere and an elongated spheroid, with the quality and size of the result.
+// Usage: bench_remesh [min_level max_level]
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "bench_timing.hpp"
+#include "geometry/remesh.hpp"
+#include "geometry/sphere_fit.hpp"
+#include "geometry/surface_integrals.hpp"
+#include "mesh/icosphere.hpp"
+
+using namespace activesurf;
+
+int main(int argc, char** argv) {
+  const int lo = argc > 2 ? std::atoi(argv[1]) : 2, hi = argc > 2 ? std::atoi(argv[2]) : 3;
+  std::printf("%5s %-22s %8s %10s %10s %12s %10s\n", "level", "shape", "N_v", "N_v after", "aspect", "remesh [s]",
+              "scale - 1");
+  for (int level = lo; level <= hi; ++level) {
+    const ControlMesh ico = make_icosphere(level);
+    const Eigen::Matrix3Xd sphere = fit_sphere(ico.mesh, ico.positions, 1.0);
+    const struct {
+      const char* name;
+      Eigen::Vector3d axes;
+    } shapes[] = {{"sphere", {1, 1, 1}}, {"spheroid 2.6x0.62x0.62", {2.6, 0.62, 0.62}}};
+    for (const auto& shape : shapes) {
+      const Eigen::Matrix3Xd X = shape.axes.asDiagonal() * sphere;
+      const double area = measure_surface(BasisTable(ico.mesh, triangle_rule(6)), X).area;
+      const double target = 0.5 * std::sqrt(4.0 * area / (std::sqrt(3.0) * 20.0 * std::pow(4.0, level)));
+      const double seconds = bench::time_per_call([&] { remesh_limit_surface(ico.mesh, X, target); }, 2.0);
+      const Remeshed r = remesh_limit_surface(ico.mesh, X, target);
+      std::printf("%5d %-22s %8d %10d %10.2f %12.3f %10.2e\n", level, shape.name, ico.mesh.num_vertices(),
+                  r.control.mesh.num_vertices(), worst_aspect_ratio(r.control.mesh, r.control.positions), seconds,
+                  r.volume_scale - 1);
+    }
+  }
+  return 0;
+}

@@ -345,7 +345,6 @@ std::vector<std::int64_t> cell_ids(const std::string& path, hid_t file) {
   return ids;
 }
 
-
 // The number of complete frames (their times are written last).
 int frame_count(const std::string& path, hid_t file) {
   const hid_t set = open_dataset(path, file, "/time");

@@ -63,7 +63,8 @@ struct RemeshEvent {
 // a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (the
 // shape at rest: no cell's limit surface moves normal to itself, rigid motion removed,
 // faster than the scenario's tolerance). Events stop the integrator in
-// between: a distorted mesh (reparametrisation) and an expiring contact list (adhesion);
+// between: a distorted mesh (reparametrisation, then remeshing where that is not enough) and an
+// expiring contact list (adhesion); events due at an output time are handled before its frame;
 // with growth, the integrator also stops at every division time, where each dividing cell is
 // replaced by its two daughters (a new layout; the integrators restart from it).
 // After every frame the limit surfaces are checked for intersections (with themselves or
@@ -106,7 +107,7 @@ class Simulation {
   // Distributed runs: how often cells moved between ranks because the contact graph drifted
   // from the partition (ReplicatedStateIntegrator::repartitions); 0 otherwise.
   int repartitions() const;
-  // The events that changed the state (reparametrisations; divisions), in order.
+  // The events that changed the state (reparametrisations; divisions; remeshes), in order.
   const std::vector<ReparametrisationEvent>& events() const { return events_; }
   const std::vector<DivisionEvent>& divisions() const { return divisions_; }
   const std::vector<RemeshEvent>& remeshes() const { return remeshes_; }
@@ -131,9 +132,11 @@ class Simulation {
   std::optional<ReparametrisationEvent> maybe_reparametrise(double t);
   // Remeshes the cells whose worst triangle exceeds the scenario's aspect-ratio threshold.
   std::optional<RemeshEvent> maybe_remesh(double t);
-  // A cell of `spec` on a fresh control mesh of the limit surface of `old` at X (control points,
-  // material coordinates by the nearest point of `material`, the tessellated material
-  // coordinates of `surface`; empty without a pattern) with the pressure control `pressure`.
+  // A cell of `spec` with the pressure control `pressure` on a fresh control mesh of the limit
+  // surface of `old` at X: its model, control points and the worst aspect ratio of its net.
+  // With a tension pattern, the material coordinates of the new points come from the nearest
+  // point of `surface` (an old limit surface tessellated) in `material` (the old material
+  // coordinates tessellated alike); without one, `material` is unused.
   struct CellOnMesh {
     CellModel model;
     Eigen::Matrix3Xd positions, material;

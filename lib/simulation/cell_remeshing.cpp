@@ -70,7 +70,8 @@ std::optional<RemeshEvent> Simulation::maybe_remesh(double t) {
     const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
     const double aspect = worst_aspect_ratio(*m.mesh, X);
     const auto own = y.begin() + sys.first_dof(c);
-    if (aspect <= threshold) {
+    // At a located root the worst ratio equals the threshold to IDA's root tolerance.
+    if (aspect <= threshold * (1 - 1e-6)) {
       next.insert(next.end(), own, own + m.num_dofs());
       continue;
     }

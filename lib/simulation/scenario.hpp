@@ -61,7 +61,8 @@ struct Scenario {
   ReparametrisationOptions reparametrisation;
   // Remeshing (a new control mesh of the cell's own limit surface, remesh_limit_surface): a
   // cell whose worst control triangle's aspect ratio exceeds remesh_aspect_ratio after
-  // reparametrisation (checked at every output and event stop; 0: never), and with
+  // reparametrisation (an event function, and checked at every output and event stop; 0:
+  // never), and with
   // remesh_daughters every daughter at birth.
   double remesh_aspect_ratio = 0;
   bool remesh_daughters = false;

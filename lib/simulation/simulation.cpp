@@ -7,6 +7,7 @@
 #include <set>
 
 #include "geometry/limit_positions.hpp"
+#include "geometry/remesh.hpp"
 #include "geometry/shape_speed.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "geometry/surface_intersections.hpp"
@@ -92,13 +93,25 @@ double Simulation::worst_mesh_quality(const double* y) const {
   return worst;
 }
 
+double Simulation::worst_aspect_ratio_of_cells(const double* y) const {
+  const MechanicsSystem& s = *built_.system;
+  double worst = 0;
+  for (int c = 0; c < s.num_cells(); ++c)
+    worst = std::max(worst, worst_aspect_ratio(*s.cell(c).mesh, Eigen::Map<const Eigen::Matrix3Xd>(
+                                                                    y + s.first_dof(c), 3, s.cell(c).num_vertices())));
+  return worst;
+}
+
 // Event functions, falling through zero: threshold - the worst I_e over all cells (a triangle
-// became too distorted), and the contact-list margin; IDA root finding locates the times.
-// Both read the current cells of the system, whatever they are.
+// became too distorted), the same for the worst aspect ratio (remeshing), and the contact-list
+// margin; IDA root finding locates the times. All read the current cells of the system,
+// whatever they are.
 void Simulation::set_event_functions() {
   std::vector<Integrator::EventFunction> g;
   if (scenario_.reparametrisation_threshold > 0)
     g.push_back([this](const double* y) { return scenario_.reparametrisation_threshold - worst_mesh_quality(y); });
+  if (scenario_.remesh_aspect_ratio > 0)
+    g.push_back([this](const double* y) { return scenario_.remesh_aspect_ratio - worst_aspect_ratio_of_cells(y); });
   if (scenario_.adhesion_depth > 0)
     g.push_back([this](const double* y) { return built_.system->contact_margin(y); });
   integrator_->set_event_functions(std::move(g));

@@ -168,6 +168,8 @@ class Simulation {
   double shape_speed(const std::vector<double>& y, const std::vector<double>& yp);
   // Largest I_e (paper Eq. 29) over every cell's control triangles.
   double worst_mesh_quality(const double* y) const;
+  // Largest aspect ratio over every cell's control triangles (the remeshing criterion).
+  double worst_aspect_ratio_of_cells(const double* y) const;
 
   Scenario scenario_;
   MPI_Comm comm_ = MPI_COMM_NULL;  // distributed runs

@@ -100,3 +100,31 @@ TEST(RemeshingEvent, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
   EXPECT_GT(moved, 1e-2);
   EXPECT_LT(diff, 1e-6);
 }
+
+TEST(RemeshingEvent, ThresholdIsLocatedByRootFinding) {
+  // A tension gradient drags the material towards one pole and shears the triangles there;
+  // the worst aspect ratio passes 2 between two outputs. The remesh must happen where it
+  // does, at the root IDA locates, not at the next output.
+  const std::string path = ::testing::TempDir() + "remesh_root.yaml";
+  std::ofstream(path) << "time: {end: 8.0, output_interval: 2.0}\n"
+                      << "integrator: {method: ida, relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}\n"
+                      << "remeshing: {aspect_ratio: 2.0}\n"
+                      << "cells:\n  - {radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.5,\n"
+                      << "     tension_pattern: [{A: 0, a: 0, value: 3.5449077018110318}, {A: 1, a: 0, value: 1.5}]}\n";
+  Scenario s = read_scenario(path);
+  s.output = ::testing::TempDir() + "remesh_root.h5";
+  Simulation sim(s);
+  sim.run();
+  ASSERT_EQ(sim.remeshes().size(), 1u);
+  const RemeshEvent& e = sim.remeshes().front();
+  std::printf("%s\n", e.describe().c_str());
+  EXPECT_GT(e.time, 0.0);
+  EXPECT_GT(std::abs(e.time / 2.0 - std::round(e.time / 2.0)), 1e-3);  // not an output time
+  EXPECT_NEAR(e.cells[0].aspect_before, 2.0, 1e-3);                    // at the crossing
+  EXPECT_LT(e.cells[0].aspect_after, 1.5);
+  // The frames before the event are on the old mesh, those after on the new one.
+  for (int k = 0; k < trajectory_frame_count(s.output); ++k) {
+    const TrajectoryFrame f = read_trajectory_frame(s.output, k);
+    EXPECT_EQ(f.cells[0].positions.size(), 3u * (f.time < e.time ? 42 : e.cells[0].vertices_after)) << "frame " << k;
+  }
+}

@@ -34,10 +34,12 @@ class Doublet:
         self.contact_fraction = np.array([c["contact_area"] / c["area"] for c in t.cells])  # 2 x F
         self.pressure = np.array([c["pressure"] for c in t.cells])
         self.reduced_volume = np.array([reduced_volume(c["volume"], c["area"]) for c in t.cells])
-        self.centres = np.array([c["positions"].mean(axis=1) for c in t.cells])  # 2 x F x 3
+        # Over every mesh a cell had (a remeshed cell: its frames on each, in order).
+        self.centres = np.array([np.concatenate([m["positions"].mean(axis=1) for m in c["meshes"]])
+                                 for c in t.cells])  # 2 x F x 3
         self.centre_distance = np.linalg.norm(self.centres[1] - self.centres[0], axis=1)
         # Mean control edge length h of the first frame (both cells share the mesh level here).
-        tri, x = t.cells[0]["triangles"], t.cells[0]["positions"][0]
+        tri, x = t.cells[0]["meshes"][0]["triangles"], t.cells[0]["meshes"][0]["positions"][0]
         edges = {tuple(sorted((int(a), int(b)))) for f in tri for a, b in ((f[0], f[1]), (f[1], f[2]), (f[2], f[0]))}
         self.mean_edge_length = float(np.mean([np.linalg.norm(x[a] - x[b]) for a, b in edges]))
 

@@ -87,13 +87,6 @@ std::optional<Simulation::Outcome> Simulation::divide(double t, const std::vecto
       const SphereCell& proto = cell_template(parent.founder);
       Daughter d{next_cell_id_++, proto.model, shapes.daughters[k],
                  patterned ? nearest_material(surface, material, shapes.daughters[k]) : proto.positions};
-      if (scenario_.remesh_daughters) {
-        // The half-shape fitted on the icosphere, then a fresh mesh of that limit surface.
-        CellOnMesh fresh = remeshed_cell(proto.model, d.positions, spec, proto.model.pressure, surface, material);
-        d.model = std::move(fresh.model);
-        d.positions = std::move(fresh.positions);
-        d.material = std::move(fresh.material);
-      }
       // V0 = the volume at birth, growing from there (set_target_volume).
       const double volume = measure_surface(*d.model.table, d.positions).volume;
       set_target_volume(d.model.pressure, volume, t, cycles_.cycle_time(d.id));

@@ -1,5 +1,4 @@
-// The part of the run loop that gives cells new control meshes: remeshing events, and the
-// remeshed cell that division builds its daughters from when asked to.
+// The part of the run loop that gives cells new control meshes: remeshing events.
 #include <cmath>
 #include <cstdio>
 

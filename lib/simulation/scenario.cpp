@@ -148,7 +148,6 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     if (s.remesh_aspect_ratio > 0 && s.remesh_aspect_ratio < 2)
       r.fail("aspect_ratio", "a remeshed cell's worst triangle has an aspect ratio up to ~2.5 (1 = equilateral): "
                              "a threshold below 2 would remesh it again at once");
-    s.remesh_daughters = r.get<bool>("daughters", false);
     r.finish();
   }
   if (cfg.has("adhesion")) {

@@ -62,10 +62,8 @@ struct Scenario {
   // Remeshing (a new control mesh of the cell's own limit surface, remesh_limit_surface): a
   // cell whose worst control triangle's aspect ratio exceeds remesh_aspect_ratio after
   // reparametrisation (an event function, and checked at every output and event stop; 0:
-  // never), and with
-  // remesh_daughters every daughter at birth.
+  // never). Daughters are born on the founder's icosphere and remeshed like any cell.
   double remesh_aspect_ratio = 0;
-  bool remesh_daughters = false;
   // Cell-cell adhesion (paper Eqs. 16, 25-27); depth 0 disables it.
   double adhesion_depth = 0, adhesion_width = 0.02, adhesion_r_min = 0.06, adhesion_skin = 0.02;
   int adhesion_quadrature_points = 12;

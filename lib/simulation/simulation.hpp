@@ -159,7 +159,7 @@ class Simulation {
   // A fresh cell of founder `founder`'s parameters and mesh, and its unit-sphere points.
   const SphereCell& cell_template(int founder);
   // Whether cells may get meshes other than their founder's icosphere (remeshing is on).
-  bool remeshes_cells() const { return scenario_.remesh_aspect_ratio > 0 || scenario_.remesh_daughters; }
+  bool remeshes_cells() const { return scenario_.remesh_aspect_ratio > 0; }
   // Replaces the system's cells by those of a restart frame (ids, lineage, state).
   void rebuild_from_frame(const TrajectoryFrame& f, const std::string& h5_path);
   // The output topology of cell c, with its limit-surface tessellation.

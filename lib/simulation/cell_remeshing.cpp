@@ -69,8 +69,13 @@ std::optional<RemeshEvent> Simulation::maybe_remesh(double t) {
     const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
     const double aspect = worst_aspect_ratio(*m.mesh, X);
     const auto own = y.begin() + sys.first_dof(c);
-    // At a located root the worst ratio equals the threshold to IDA's root tolerance.
-    if (aspect <= threshold * (1 - 1e-6)) {
+    // At a located root the worst ratio equals the threshold to IDA's root tolerance. A cell
+    // whose remeshed net came out above the threshold (a sharp rim the target edge does not
+    // resolve) is remeshed again only once its ratio has grown by a quarter since: remeshing it
+    // at every stop would give the same net again and restart the integrator each time.
+    const auto last = remeshed_aspect_.find(id);
+    const double due = std::max(threshold * (1 - 1e-6), last == remeshed_aspect_.end() ? 0.0 : 1.25 * last->second);
+    if (aspect <= due) {
       next.insert(next.end(), own, own + m.num_dofs());
       continue;
     }
@@ -90,6 +95,7 @@ std::optional<RemeshEvent> Simulation::maybe_remesh(double t) {
   }
   if (replaced.empty()) return std::nullopt;
   for (auto& [id, fresh] : replaced) {
+    remeshed_aspect_[id] = fresh.aspect_ratio;
     built_.material[id] = std::move(fresh.material);
     sys.replace_cell(id, std::move(fresh.model));
     tessellators_.erase(id);

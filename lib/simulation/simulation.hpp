@@ -182,6 +182,7 @@ class Simulation {
   std::vector<ReparametrisationEvent> events_;
   std::vector<DivisionEvent> divisions_;
   std::vector<RemeshEvent> remeshes_;
+  std::map<CellId, double> remeshed_aspect_;  // worst aspect ratio of a cell's net after its last remesh
   std::map<CellId, CellLineage> lineage_;
   CellCycles cycles_;
   CellId next_cell_id_ = 0;

@@ -36,13 +36,20 @@ const SphereCell& Simulation::cell_template(int founder) {
   return found->second;
 }
 
+std::vector<int> flat_triangles(const std::vector<Triangle>& triangles) {
+  std::vector<int> out;
+  out.reserve(3 * triangles.size());
+  for (const Triangle& t : triangles) out.insert(out.end(), t.begin(), t.end());
+  return out;
+}
+
 TrajectoryWriter::CellTopology Simulation::topology(int c, const Tessellation& surface) const {
   const MechanicsSystem& sys = *built_.system;
   const CellId id = sys.cell_id(c);
   TrajectoryWriter::CellTopology t{sys.cell(c).num_vertices(), {}, static_cast<int>(surface.vertices.size()), {}, id,
                                    lineage_.at(id)};
-  for (const auto& tri : sys.cell(c).mesh->triangles()) t.triangles.insert(t.triangles.end(), tri.begin(), tri.end());
-  for (const auto& tri : surface.triangles) t.surface_triangles.insert(t.surface_triangles.end(), tri.begin(), tri.end());
+  t.triangles = flat_triangles(sys.cell(c).mesh->triangles());
+  t.surface_triangles = flat_triangles(surface.triangles);
   return t;
 }
 
@@ -147,10 +154,7 @@ void Simulation::rebuild_from_frame(const TrajectoryFrame& f, const std::string&
                                ", which the scenario does not have");
     const SphereCell& proto = cell_template(cf.lineage.founder);
     const CellSpec& spec = scenario_.cells[cf.lineage.founder];
-    std::vector<int> founder_triangles;
-    for (const auto& tri : proto.model.mesh->triangles())
-      founder_triangles.insert(founder_triangles.end(), tri.begin(), tri.end());
-    const bool founder_mesh = cf.triangles == founder_triangles;
+    const bool founder_mesh = cf.triangles == flat_triangles(proto.model.mesh->triangles());
     // A cell on its founder's mesh shares it; a remeshed one (or a daughter built by
     // remeshing) gets its own mesh from the file, checked as any control mesh is.
     CellModel model = proto.model;

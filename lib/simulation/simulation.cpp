@@ -125,12 +125,8 @@ void Simulation::restart_from(const std::string& h5_path, int frame) {
   // The scenario's cells, but some on a mesh of their own (remeshed): rebuilt from the file
   // when the scenario remeshes (otherwise a mesh that is not the scenario's is refused below).
   bool own_meshes = false;
-  for (std::size_t c = 0; founders && c < f.cells.size(); ++c) {
-    std::vector<int> triangles;
-    for (const auto& tri : sys.cell(static_cast<int>(c)).mesh->triangles())
-      triangles.insert(triangles.end(), tri.begin(), tri.end());
-    own_meshes = own_meshes || f.cells[c].triangles != triangles;
-  }
+  for (std::size_t c = 0; founders && c < f.cells.size(); ++c)
+    own_meshes = own_meshes || f.cells[c].triangles != flat_triangles(sys.cell(static_cast<int>(c)).mesh->triangles());
   if ((!founders && cycles_.dividing()) || (founders && own_meshes && remeshes_cells())) {
     rebuild_from_frame(f, h5_path);
   } else {

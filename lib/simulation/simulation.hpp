@@ -46,6 +46,9 @@ struct DivisionEvent {
   std::string describe() const;  // one line
 };
 
+// Triangles as the trajectory stores them: 3 vertex indices per triangle, one after another.
+std::vector<int> flat_triangles(const std::vector<Triangle>& triangles);
+
 // A remeshing event, as data: when, and per cell its mesh before and after.
 struct RemeshEvent {
   double time = 0;

@@ -12,6 +12,12 @@ AdhesionPotential::AdhesionPotential(double depth, double width, double r_min) :
   if (!(r_min > 0)) throw std::invalid_argument("adhesion r_min must be positive");
 }
 
+AdhesionPotential AdhesionPotential::repulsive_part() const {
+  AdhesionPotential p = *this;
+  p.repulsive_only_ = true;
+  return p;
+}
+
 AdhesionPotential::Value AdhesionPotential::operator()(double r) const {
   const double rc = cutoff();
   if (r >= rc) return {0, 0, 0};
@@ -21,6 +27,7 @@ AdhesionPotential::Value AdhesionPotential::operator()(double r) const {
   const double m = D_ * ((1 - E) * (1 - E) - 1);
   const double m1 = 2 * D_ * (1 - E) * E / l_;
   const double m2 = 2 * D_ * E * (2 * E - 1) / (l_ * l_);
+  if (repulsive_only_) return {m + D_, m1, m2};  // D (1 - E)^2, below r_min only
   if (r <= r_min_) return {m, m1, m2};
   // Smooth step w(s) = s^3 (6 s^2 - 15 s + 10) of s = (r_c - r) / (3 l) (Eq. 27).
   const double L = rc - r_min_, s = (rc - r) / L;
@@ -43,6 +50,13 @@ void AdhesionPotential::evaluate(const double* r_in, int n, double* phi, double*
     const Array m = D_ * ((1 - E).square() - 1);
     const Array m1 = (2 * D_ / l_) * (1 - E) * E;
     const Array m2 = (2 * D_ / (l_ * l_)) * E * (2 * E - 1);
+    if (repulsive_only_) {
+      const Array inside = (r < r_min_).cast<double>();
+      Eigen::Map<Array>(phi + i) = inside * (m + D_);
+      Eigen::Map<Array>(dphi + i) = inside * m1;
+      Eigen::Map<Array>(d2phi + i) = inside * m2;
+      continue;
+    }
     const Array s = ((cutoff() - r) / L).max(0.0).min(1.0);  // the step is 1 below r_min
     const Array w = s.cube() * (6 * s.square() - 15 * s + 10);
     const Array w1 = -30 / L * s.square() * (s - 1).square();

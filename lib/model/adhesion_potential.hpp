@@ -9,11 +9,16 @@ namespace activesurf {
 class AdhesionPotential {
  public:
   AdhesionPotential(double depth, double width, double r_min);
+  // The repulsive part of this potential alone, D (1 - exp((r_min - r)/l))^2 for r < r_min and
+  // zero beyond (the self-repulsion of a cell's own surface: C1 at r_min, where its curvature
+  // jumps from 2 D / l^2 to zero).
+  AdhesionPotential repulsive_part() const;
 
   double depth() const { return D_; }
   double width() const { return l_; }
   double r_min() const { return r_min_; }
-  double cutoff() const { return r_min_ + 3 * l_; }
+  bool repulsive_only() const { return repulsive_only_; }
+  double cutoff() const { return repulsive_only_ ? r_min_ : r_min_ + 3 * l_; }
 
   // phi and its first two derivatives at r > 0.
   struct Value {
@@ -26,7 +31,7 @@ class AdhesionPotential {
   static constexpr int chunk = 8;
   void evaluate(const double* r, int n, double* phi, double* dphi, double* d2phi) const;
 
-  // Effective contact tension of two parallel flat surfaces at distance d (Eq. 37):
+  // Effective contact tension (of the full potential) of two parallel flat surfaces at distance d (Eq. 37):
   // zeta(d) = int_0^inf r phi(sqrt(r^2 + d^2)) dr = int_d^r_cut rho phi(rho) d rho.
   double zeta(double d) const;
   // The d that minimises zeta (where phi(d) = 0: d = r_min - l ln 2) and
@@ -37,6 +42,7 @@ class AdhesionPotential {
 
  private:
   double D_, l_, r_min_;
+  bool repulsive_only_ = false;
 };
 
 }  // namespace activesurf

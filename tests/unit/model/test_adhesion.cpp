@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <numbers>
 
 #include "geometry/sphere_fit.hpp"
@@ -78,6 +79,37 @@ TEST(AdhesionPotential, VectorisedEvaluationEqualsTheScalarOne) {
   phi.evaluate(r.data(), static_cast<int>(r.size()), f.data(), f1.data(), f2.data());
   for (std::size_t i = 0; i < r.size(); ++i) {
     const auto v = phi(r[i]);
+    EXPECT_NEAR(f[i], v.phi, 1e-13 * (1 + std::abs(v.phi))) << r[i];
+    EXPECT_NEAR(f1[i], v.dphi, 1e-13 * (1 + std::abs(v.dphi))) << r[i];
+    EXPECT_NEAR(f2[i], v.d2phi, 1e-12 * (1 + std::abs(v.d2phi))) << r[i];
+  }
+}
+
+TEST(AdhesionPotential, RepulsivePartIsTheMorseCoreShiftedToZeroAtRminAndNothingBeyond) {
+  const double D = 0.8, l = 0.1, rmin = 0.3;
+  const AdhesionPotential full(D, l, rmin), rep = full.repulsive_part();
+  EXPECT_DOUBLE_EQ(rep.cutoff(), rmin);
+  for (double r : {0.05, 0.17, 0.25, rmin - 1e-3}) {
+    const double E = std::exp((rmin - r) / l);
+    EXPECT_NEAR(rep(r).phi, D * (1 - E) * (1 - E), 1e-13 * D * E * E) << r;
+    EXPECT_NEAR(rep(r).phi, full(r).phi + D, 1e-13 * D * E * E) << r;  // the same forces as the full one
+    EXPECT_GT(rep(r).phi, 0) << r;
+    EXPECT_LT(rep(r).dphi, 0) << r;  // repulsive
+    const double h = 1e-7;
+    EXPECT_NEAR(rep(r).dphi, (rep(r + h).phi - rep(r - h).phi) / (2 * h), 1e-6 * D / l * E * E) << r;
+    EXPECT_NEAR(rep(r).d2phi, (rep(r + h).dphi - rep(r - h).dphi) / (2 * h), 1e-5 * D / (l * l) * E * E) << r;
+  }
+  for (double r : {rmin, rmin + 1e-3, 0.5}) EXPECT_EQ(rep(r).phi, 0.0) << r;
+  // C1 at r_min: value and slope vanish from below.
+  EXPECT_NEAR(rep(rmin - 1e-9).phi, 0, 1e-15);
+  EXPECT_NEAR(rep(rmin - 1e-9).dphi, 0, 1e-7 * D / l);
+  // The vectorised evaluation takes the same branch (chunks straddling r_min).
+  std::vector<double> r;
+  for (double x = 0.05; x < 0.45; x += 0.0137) r.push_back(x);
+  std::vector<double> f(r.size()), f1(r.size()), f2(r.size());
+  rep.evaluate(r.data(), static_cast<int>(r.size()), f.data(), f1.data(), f2.data());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const auto v = rep(r[i]);
     EXPECT_NEAR(f[i], v.phi, 1e-13 * (1 + std::abs(v.phi))) << r[i];
     EXPECT_NEAR(f1[i], v.dphi, 1e-13 * (1 + std::abs(v.dphi))) << r[i];
     EXPECT_NEAR(f2[i], v.d2phi, 1e-12 * (1 + std::abs(v.d2phi))) << r[i];

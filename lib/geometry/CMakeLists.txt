@@ -6,6 +6,7 @@ add_library(activesurf_geometry
   sphere_fit.cpp
   sphere_convergence.cpp
   contact_search.cpp
+  self_contact_search.cpp
   limit_tessellation.cpp
   surface_intersections.cpp
   remesh.cpp)

@@ -1,84 +1,19 @@
 #include "geometry/contact_search.hpp"
 
 #include <algorithm>
-#include <nanoflann.hpp>
 #include <memory>
 #include <tuple>
 
-#include "geometry/surface_integrals.hpp"
+#include "geometry/element_balls.hpp"
 
 namespace activesurf {
+using namespace contact_detail;
 
 bool ElementPair::operator<(const ElementPair& o) const {
   return std::tie(cell_i, element_i, cell_j, element_j) < std::tie(o.cell_i, o.element_i, o.cell_j, o.element_j);
 }
 
 namespace {
-
-struct PointCloud {
-  std::vector<Eigen::Vector3d> x;
-  std::vector<int> element;
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
-  std::size_t kdtree_get_point_count() const { return x.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return x[i][static_cast<Eigen::Index>(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
-};
-
-PointCloud cloud_of(const CellSurface& c) {
-  PointCloud p;
-  for_each_surface_point(*c.table, c.X, [&](int e, int, const SurfacePoint& sp, double) {
-    p.x.push_back(sp.x);
-    p.element.push_back(e);
-    p.lo = p.lo.cwiseMin(sp.x);
-    p.hi = p.hi.cwiseMax(sp.x);
-  });
-  return p;
-}
-
-// Per element: the centre of its quadrature points and the radius of the ball around it
-// that holds them all; the centres are the k-d tree's points.
-struct ElementBalls {
-  std::vector<Eigen::Vector3d> x;  // centres
-  std::vector<double> radius;
-  double max_radius = 0;
-  std::vector<int> first_point;  // points of element e: first_point[e] .. first_point[e + 1]
-  std::size_t kdtree_get_point_count() const { return x.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return x[i][static_cast<Eigen::Index>(d)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
-};
-
-ElementBalls balls_of(const PointCloud& p) {
-  // for_each_surface_point visits elements in order, points of one element together.
-  ElementBalls b;
-  for (std::size_t i = 0; i < p.x.size(); ++i)
-    if (i == 0 || p.element[i] != p.element[i - 1]) b.first_point.push_back(static_cast<int>(i));
-  b.first_point.push_back(static_cast<int>(p.x.size()));
-  for (std::size_t e = 0; e + 1 < b.first_point.size(); ++e) {
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int i = b.first_point[e]; i < b.first_point[e + 1]; ++i) c += p.x[i];
-    c /= b.first_point[e + 1] - b.first_point[e];
-    double r = 0;
-    for (int i = b.first_point[e]; i < b.first_point[e + 1]; ++i) r = std::max(r, (p.x[i] - c).norm());
-    b.x.push_back(c);
-    b.radius.push_back(r);
-    b.max_radius = std::max(b.max_radius, r);
-  }
-  return b;
-}
-
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, ElementBalls>, ElementBalls, 3>;
-
-// Whether some point of element a (cloud A) and some point of element b (cloud B) are
-// within radius: the exact criterion, decided at the first such pair.
-bool elements_within(const PointCloud& A, const ElementBalls& bA, int a, const PointCloud& B, const ElementBalls& bB,
-                     int b, double radius) {
-  for (int i = bA.first_point[a]; i < bA.first_point[a + 1]; ++i)
-    for (int j = bB.first_point[b]; j < bB.first_point[b + 1]; ++j)
-      if ((A.x[i] - B.x[j]).squaredNorm() <= radius * radius) return true;
-  return false;
-}
 
 void finish(std::vector<ElementPair>& out) {
   std::sort(out.begin(), out.end());
@@ -90,7 +25,7 @@ void finish(std::vector<ElementPair>& out) {
 std::vector<ElementPair> find_contact_pairs(const std::vector<CellSurface>& cells, double radius) {
   const int n = static_cast<int>(cells.size());
   std::vector<PointCloud> clouds;
-  for (const auto& c : cells) clouds.push_back(cloud_of(c));
+  for (const auto& c : cells) clouds.push_back(cloud_of(*c.table, c.X));
   // Sort and sweep along x over the bounding boxes grown by the radius.
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i) order[i] = i;
@@ -139,7 +74,7 @@ std::vector<ElementPair> find_contact_pairs(const std::vector<CellSurface>& cell
 
 std::vector<ElementPair> find_contact_pairs_brute_force(const std::vector<CellSurface>& cells, double radius) {
   std::vector<PointCloud> clouds;
-  for (const auto& c : cells) clouds.push_back(cloud_of(c));
+  for (const auto& c : cells) clouds.push_back(cloud_of(*c.table, c.X));
   std::vector<ElementPair> out;
   for (std::size_t I = 0; I < cells.size(); ++I)
     for (std::size_t J = I + 1; J < cells.size(); ++J)

@@ -1,11 +1,13 @@
 // Neighbour search for adhesion: the k-d tree search equals brute force on random
-// configurations, and the skin margin gives a superset bounded by the larger radius.
+// configurations, and the skin margin gives a superset bounded by the larger radius. The
+// search of a cell's own surface finds only where it folds onto itself.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
 #include "geometry/contact_search.hpp"
+#include "geometry/self_contact_search.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "mesh/icosphere.hpp"
 
@@ -41,4 +43,40 @@ TEST(ContactSearch, FarApartCellsHaveNoPairs) {
   const Eigen::Matrix3Xd A = fit_sphere(ico.mesh, ico.positions, 1.0), B = fit_sphere(ico.mesh, ico.positions, 1.0, Eigen::Vector3d(2.5, 0, 0));
   EXPECT_TRUE(find_contact_pairs({{&table, A}, {&table, B}}, 0.4).empty());
   EXPECT_FALSE(find_contact_pairs({{&table, A}, {&table, B}}, 0.6).empty());
+}
+
+TEST(SelfContactSearch, ASphereDoesNotTouchItselfWithinItsCurvature) {
+  // Points of the unit sphere more than s apart along it are 2 sin(s / 2) apart in space:
+  // with the exclusion 0.6, none is within 0.5 (2 sin 0.3 = 0.59); at 0.8 some are.
+  const ControlMesh ico = make_icosphere(2);
+  const BasisTable table(ico.mesh, triangle_rule(6));
+  const Eigen::Matrix3Xd X = fit_sphere(ico.mesh, ico.positions, 1.0);
+  EXPECT_TRUE(find_self_contact_pairs(0, {&table, X}, ico.mesh, 0.5, 0.6).empty());
+  EXPECT_FALSE(find_self_contact_pairs(0, {&table, X}, ico.mesh, 0.8, 0.6).empty());
+}
+
+TEST(SelfContactSearch, AFlattenedCellTouchesItselfAcrossItsFacesOnlyAndEqualsBruteForce) {
+  // A pancake 0.16 thick: its two faces are within 0.3 of each other, its rim is not.
+  const ControlMesh ico = make_icosphere(2);
+  const BasisTable table(ico.mesh, triangle_rule(6));
+  const Eigen::Matrix3Xd X = Eigen::Vector3d(1, 1, 0.08).asDiagonal() * fit_sphere(ico.mesh, ico.positions, 1.0);
+  for (double radius : {0.2, 0.35}) {
+    const auto fast = find_self_contact_pairs(3, {&table, X}, ico.mesh, radius, 0.6);
+    EXPECT_EQ(fast, find_self_contact_pairs_brute_force(3, {&table, X}, ico.mesh, radius, 0.6)) << radius;
+    ASSERT_FALSE(fast.empty()) << radius;
+    auto height = [&](int e) {
+      double z = 0;
+      for (int v : ico.mesh.triangle(e)) z += X(2, v);
+      return z;
+    };
+    for (const auto& p : fast) {
+      EXPECT_EQ(p.cell_i, 3);
+      EXPECT_EQ(p.cell_j, 3);
+      EXPECT_LT(p.element_i, p.element_j);
+      EXPECT_LT(height(p.element_i) * height(p.element_j), 0) << p.element_i << " " << p.element_j;  // opposite faces
+    }
+  }
+  // Without the exclusion along the surface, neighbours of one face would be kept too.
+  const auto all = find_self_contact_pairs(3, {&table, X}, ico.mesh, 0.35, 0.0);
+  EXPECT_GT(all.size(), find_self_contact_pairs(3, {&table, X}, ico.mesh, 0.35, 0.6).size());
 }

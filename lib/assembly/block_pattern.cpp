@@ -44,6 +44,22 @@ CouplingBlock coupling_of_element_pairs(int cell_i, const CellPattern& I, int ce
   return b;
 }
 
+CouplingBlock self_coupling_of_element_pairs(int cell, const CellPattern& pattern, const BasisTable& table,
+                                             const std::vector<std::pair<int, int>>& element_pairs) {
+  std::vector<std::pair<int, int>> both = element_pairs;
+  for (const auto& [e, f] : element_pairs) both.push_back({f, e});
+  CouplingBlock all = coupling_of_element_pairs(cell, pattern, cell, pattern, table, both);
+  CouplingBlock b;
+  b.cell_i = b.cell_j = cell;
+  b.row_ptr.assign(all.row_ptr.size(), 0);
+  for (int a = 0; a + 1 < static_cast<int>(all.row_ptr.size()); ++a) {
+    for (int k = all.row_ptr[a]; k < all.row_ptr[a + 1]; ++k)
+      if (pattern.pattern().find(3 * a, 3 * all.cols[k]) < 0) b.cols.push_back(all.cols[k]);
+    b.row_ptr[a + 1] = static_cast<int>(b.cols.size());
+  }
+  return b;
+}
+
 BlockPattern::BlockPattern(const Layout& layout, std::vector<std::shared_ptr<const CellPattern>> cells,
                            std::vector<CouplingBlock> couplings)
     : layout_(layout), cells_(std::move(cells)), couplings_(std::move(couplings)) {
@@ -63,7 +79,7 @@ BlockPattern::BlockPattern(const Layout& layout, std::vector<std::shared_ptr<con
         for (int k = 0; k < 3; ++k)
           for (int l = 0; l < 3; ++l) {
             extra[oi + 3 * a + k].push_back(oj + 3 * b.cols[e] + l);
-            extra[oj + 3 * b.cols[e] + k].push_back(oi + 3 * a + l);
+            if (!b.is_self()) extra[oj + 3 * b.cols[e] + k].push_back(oi + 3 * a + l);
           }
   }
   global_.size = n;
@@ -92,6 +108,9 @@ BlockPattern::BlockPattern(const Layout& layout, std::vector<std::shared_ptr<con
       for (auto k = p.row_ptr[i]; k < p.row_ptr[i + 1]; ++k) {
         const sunindextype col = o + p.cols[k];
         while (xi < x.size() && x[xi] < col) global_.cols[out++] = x[xi++];
+        if (xi < x.size() && x[xi] == col)  // only a self-coupling block can reach its own cell
+          throw std::invalid_argument("BlockPattern: cell " + std::to_string(c) +
+                                      "'s self-coupling block overlaps its own block");
         pos[k] = out;
         global_.cols[out++] = col;
       }
@@ -104,12 +123,12 @@ BlockPattern::BlockPattern(const Layout& layout, std::vector<std::shared_ptr<con
     const auto& b = couplings_[q];
     const int oi = layout_.offsets[b.cell_i], oj = layout_.offsets[b.cell_j];
     forward_[q].resize(3 * b.cols.size());
-    transposed_[q].resize(3 * b.cols.size());
+    transposed_[q].resize(b.is_self() ? 0 : 3 * b.cols.size());
     for (int a = 0; a + 1 < static_cast<int>(b.row_ptr.size()); ++a)
       for (int e = b.row_ptr[a]; e < b.row_ptr[a + 1]; ++e)
         for (int k = 0; k < 3; ++k) {
           forward_[q][3 * e + k] = global_.find(oi + 3 * a + k, oj + 3 * b.cols[e]);
-          transposed_[q][3 * e + k] = global_.find(oj + 3 * b.cols[e] + k, oi + 3 * a);
+          if (!b.is_self()) transposed_[q][3 * e + k] = global_.find(oj + 3 * b.cols[e] + k, oi + 3 * a);
         }
   }
 }
@@ -129,11 +148,12 @@ void BlockPattern::scatter(const BlockValues& blocks, double* global_values) con
   }
   for (std::size_t q = 0; q < couplings_.size(); ++q) {
     const double* v = blocks.couplings[q].data();
+    const bool self = couplings_[q].is_self();
     for (std::size_t e = 0; e < couplings_[q].cols.size(); ++e)
       for (int k = 0; k < 3; ++k)
         for (int l = 0; l < 3; ++l) {
           global_values[forward_[q][3 * e + k] + l] = v[9 * e + 3 * k + l];
-          global_values[transposed_[q][3 * e + l] + k] = v[9 * e + 3 * k + l];
+          if (!self) global_values[transposed_[q][3 * e + l] + k] = v[9 * e + 3 * k + l];
         }
   }
 }

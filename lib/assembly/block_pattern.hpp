@@ -10,11 +10,14 @@ namespace activesurf {
 // The coupling of two cells I < J (adhesion): 3 x 3 vertex blocks H((a, k), (b, l)) between
 // vertices a of I and b of J, stored by rows of I (vertex CSR, columns sorted); the (J, I)
 // block is its transpose (the pair terms are energies, so their Hessian is symmetric).
+// A self-coupling block (I = J: a cell's surface repelling itself) holds vertex pairs of one
+// cell outside its own block, in both orientations, and has no separate transpose.
 struct CouplingBlock {
   int cell_i = 0, cell_j = 0;  // layout indices
   std::vector<int> row_ptr;    // per vertex of I, size n_I + 1
   std::vector<int> cols;       // vertices of J
   int num_entries() const { return static_cast<int>(cols.size()); }
+  bool is_self() const { return cell_i == cell_j; }
   // Entry index of the block (a, b), or -1 when it is not in the pattern.
   int find(int a, int b) const;
   bool operator==(const CouplingBlock&) const = default;
@@ -24,6 +27,12 @@ struct CouplingBlock {
 // every control of e couples with every control of f.
 CouplingBlock coupling_of_element_pairs(int cell_i, const CellPattern& I, int cell_j, const CellPattern& J,
                                         const BasisTable& table_j, const std::vector<std::pair<int, int>>& element_pairs);
+
+// The self-coupling block of cell c for its self-contacts (e < f): every control of e with
+// every control of f, both orientations, except the vertex pairs the cell's own block holds
+// already (controls shared by, or near to, both elements: their values go to the own block).
+CouplingBlock self_coupling_of_element_pairs(int cell, const CellPattern& pattern, const BasisTable& table,
+                                             const std::vector<std::pair<int, int>>& element_pairs);
 
 // Values of every block of the Jacobian: the sink the cell and pair operators write into.
 // cells[c] in the order of cell c's CellPattern; couplings[p] 9 per entry, row-major (k, l).

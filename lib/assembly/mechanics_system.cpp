@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "assembly/cell_operator.hpp"
+#include "geometry/self_contact_search.hpp"
 #include "geometry/surface_integrals.hpp"
 
 namespace activesurf {
@@ -122,8 +123,12 @@ void MechanicsSystem::build_pattern() {
   for (const auto& [cells, element_pairs] : groups) {
     const auto [ci, cj] = cells;
     coupling_of[cells] = static_cast<int>(couplings.size());
-    couplings.push_back(coupling_of_element_pairs(ci, *cells_[ci]->pattern, cj, *cells_[cj]->pattern,
-                                                  *cells_[cj]->interaction_table, element_pairs));
+    if (ci == cj)
+      couplings.push_back(self_coupling_of_element_pairs(ci, *cells_[ci]->pattern, *cells_[ci]->interaction_table,
+                                                         element_pairs));
+    else
+      couplings.push_back(coupling_of_element_pairs(ci, *cells_[ci]->pattern, cj, *cells_[cj]->pattern,
+                                                    *cells_[cj]->interaction_table, element_pairs));
   }
   w.pair_coupling.clear();
   for (const auto& p : pairs_) w.pair_coupling.push_back(coupling_of.at({p.cell_i, p.cell_j}));
@@ -183,6 +188,14 @@ bool MechanicsSystem::update_contacts(const double* y, bool force) {
   auto pairs = find_contact_pairs(surfaces, adhesion_->term.potential().cutoff() + adhesion_->skin);
   const int evaluated = evaluated_cells();
   std::erase_if(pairs, [&](const ElementPair& p) { return p.cell_i >= evaluated && p.cell_j >= evaluated; });
+  if (adhesion_->self_repulsion) {
+    const double radius = adhesion_->self_repulsion->potential().cutoff() + adhesion_->skin;
+    for (int c = 0; c < evaluated; ++c) {
+      const auto own = find_self_contact_pairs(c, surfaces[c], *cell(c).mesh, radius, adhesion_->self_exclusion());
+      pairs.insert(pairs.end(), own.begin(), own.end());
+    }
+    std::sort(pairs.begin(), pairs.end());
+  }
   y_at_contacts_.assign(y, y + size());
   ++contact_builds_;
   if (pairs == pairs_) return false;
@@ -221,17 +234,25 @@ void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, Blo
     const ElementPair& p = pairs_[k];
     InteractionElement& A = w.elements[p.cell_i][w.pair_slots[k].first];
     InteractionElement& B = w.elements[p.cell_j][w.pair_slots[k].second];
+    // Both terms add to the same partner sums: the element gradient and Hessian below are
+    // linear in them, so they serve adhesion and self-repulsion at once.
+    const bool self = p.cell_i == p.cell_j;
+    const AdhesionTerm& pair_term = self ? *adhesion_->self_repulsion : term;
     if (!hessian) {
-      term.add_pair(A, B, w.pair, nullptr);
+      pair_term.add_pair(A, B, w.pair, nullptr);
       continue;
     }
-    term.add_pair(A, B, w.pair, &w.H);
+    pair_term.add_pair(A, B, w.pair, &w.H);
     if (w.H.size() == 0) continue;  // beyond the cut-off (within the skin)
     const CouplingBlock& cb = blocks_->couplings()[w.pair_coupling[k]];
     double* v = blocks->couplings[w.pair_coupling[k]].data();
     const auto cI = cells_[p.cell_i]->interaction_table->controls(p.element_i);
     const auto cJ = cells_[p.cell_j]->interaction_table->controls(p.element_j);
     const int KI = static_cast<int>(cI.size()), KJ = static_cast<int>(cJ.size());
+    if (self) {
+      add_self_coupling(p.cell_i, cI, cJ, alpha, cb, v, blocks->cells[p.cell_i].data());
+      continue;
+    }
     for (int i = 0; i < KI; ++i)
       for (int j = 0; j < KJ; ++j) {
         double* o = v + 9 * cb.find(cI[i], cJ[j]);
@@ -267,6 +288,32 @@ void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, Blo
         }
     }
   }
+}
+
+void MechanicsSystem::add_self_coupling(int c, std::span<const int> cI, std::span<const int> cJ, double alpha,
+                                        const CouplingBlock& cb, double* coupling, double* own) const {
+  // The pair block H (in work_->H) at (a, b) and its transpose at (b, a): in the
+  // self-coupling block, or in the cell's own block where that holds the vertex pair.
+  const Eigen::MatrixXd& H = work_->H;
+  const SparsePattern& pat = cells_[c]->pattern->pattern();
+  const int KI = static_cast<int>(cI.size()), KJ = static_cast<int>(cJ.size());
+  auto add = [&](int a, int b, bool transposed, int i, int j) {
+    auto value = [&](int k, int l) { return alpha * (transposed ? H(l * KI + i, k * KJ + j) : H(k * KI + i, l * KJ + j)); };
+    if (const int e = cb.find(a, b); e >= 0) {
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 3; ++l) coupling[9 * e + 3 * k + l] += value(k, l);
+      return;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const sunindextype start = pat.find(3 * a + k, 3 * b);
+      for (int l = 0; l < 3; ++l) own[start + l] += value(k, l);
+    }
+  };
+  for (int i = 0; i < KI; ++i)
+    for (int j = 0; j < KJ; ++j) {
+      add(cI[i], cJ[j], false, i, j);
+      add(cJ[j], cI[i], true, i, j);
+    }
 }
 
 void MechanicsSystem::assemble(double t, const double* y, const double* ydot,
@@ -332,12 +379,27 @@ std::vector<double> MechanicsSystem::adhesion_energy_shares(const double* y) con
   prepare_interaction_elements(y, false);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const ElementPair& p = pairs_[k];
+    if (p.cell_i == p.cell_j) continue;
     const double e = adhesion_->term.pair_energy(w.elements[p.cell_i][w.pair_slots[k].first],
                                                  w.elements[p.cell_j][w.pair_slots[k].second], w.pair);
     share[p.cell_i] += 0.5 * e;
     share[p.cell_j] += 0.5 * e;
   }
   return share;
+}
+
+double MechanicsSystem::self_repulsion_energy(const double* y) const {
+  if (!adhesion_ || !adhesion_->self_repulsion) return 0;
+  Workspace& w = *work_;
+  prepare_interaction_elements(y, false);
+  double sum = 0;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const ElementPair& p = pairs_[k];
+    if (p.cell_i != p.cell_j) continue;
+    sum += adhesion_->self_repulsion->pair_energy(w.elements[p.cell_i][w.pair_slots[k].first],
+                                                  w.elements[p.cell_j][w.pair_slots[k].second], w.pair);
+  }
+  return sum;
 }
 
 double MechanicsSystem::adhesion_energy(const double* y) const {

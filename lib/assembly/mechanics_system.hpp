@@ -2,6 +2,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "assembly/block_pattern.hpp"
@@ -17,10 +18,20 @@ namespace activesurf {
 // independent of the mechanics rule) and the skin margin of the contact list: element pairs
 // within cut-off + skin are kept, so the list and the sparsity pattern need rebuilding only
 // after a point has moved more than skin / 2.
+//
+// Optionally a cell's surface also repels itself where it folds: the repulsive part of the
+// same potential (AdhesionPotential::repulsive_part) between element pairs of one cell that
+// lie more than self_exclusion() apart along the surface (find_self_contact_pairs). The
+// exclusion is 2 r_min: a surface bent to a radius of curvature rho >= r_min / 2 brings no
+// two points that far apart along it closer than r_min in space (a U-turn of radius r_min / 2
+// has its ends r_min apart after an arc of pi r_min / 2), so only folds tighter than that feel
+// it; the margin covers the element graph's approximation of surface distances.
 struct AdhesionModel {
   AdhesionTerm term;
   QuadratureRule rule;
   double skin;
+  std::optional<AdhesionTerm> self_repulsion = std::nullopt;
+  double self_exclusion() const { return 2 * term.potential().r_min(); }
 };
 
 // The discrete virtual-work equations of all cells as the residual of a DAE (DESIGN.md §2):
@@ -106,13 +117,17 @@ class MechanicsSystem {
   bool update_contacts(const double* y, bool force = false);
   double contact_margin(const double* y) const;
   // Adds the adhesion gradient to F and alpha times its Hessian to the blocks (either may be
-  // null), over the current contact list.
+  // null), over the current contact list (with the self-contacts, when the model has them).
   void add_adhesion(const double* y, double* F, double alpha, BlockValues* blocks) const;
+  // The contact list: pairs of two cells (cell_i < cell_j) and self-contacts (cell_i = cell_j).
   const std::vector<ElementPair>& contacts() const { return pairs_; }
   bool has_adhesion() const { return adhesion_.has_value(); }
   const std::optional<AdhesionModel>& adhesion_model() const { return adhesion_; }
   double adhesion_energy(const double* y) const;
-  // Each cell's share of the adhesion energy (half of every pair energy it takes part in).
+  // The self-repulsion energy of all cells over the current self-contacts (0 without).
+  double self_repulsion_energy(const double* y) const;
+  // Each cell's share of the adhesion energy between cells (half of every pair energy it
+  // takes part in).
   std::vector<double> adhesion_energy_shares(const double* y) const;
   // Energy-equivalent contact area of each cell: sum over partners J of W_IJ / (2 pi zeta_min),
   // the area a flat patch at the optimal separation d* would need to bind with the same
@@ -137,6 +152,9 @@ class MechanicsSystem {
   // the pair loop will accumulate the Hessian's curvature sums).
   void prepare_interaction_elements(const double* y, bool curvature_sums) const;
   void build_pattern();
+  // Adds the cross block of a self-contact of cell c (controls cI, cJ) and its transpose.
+  void add_self_coupling(int c, std::span<const int> cI, std::span<const int> cJ, double alpha, const CouplingBlock& cb,
+                         double* coupling, double* own) const;
   void assemble(double t, const double* y, const double* ydot, const std::vector<IncrementalDissipation>* phi,
                 double* F, double alpha, double beta, double* values) const;
 

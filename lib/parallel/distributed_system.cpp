@@ -250,7 +250,8 @@ CellGraph cell_graph(const MechanicsSystem& whole) {
   CellGraph g;
   for (int c = 0; c < whole.num_cells(); ++c) g.weights.push_back(whole.cell(c).num_vertices());
   std::set<std::pair<int, int>> pairs;
-  for (const auto& p : whole.contacts()) pairs.insert({p.cell_i, p.cell_j});
+  for (const auto& p : whole.contacts())
+    if (p.cell_i != p.cell_j) pairs.insert({p.cell_i, p.cell_j});  // self-contacts join no two cells
   g.contacts.assign(pairs.begin(), pairs.end());
   return g;
 }

@@ -168,6 +168,9 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     s.adhesion_quadrature_subdivisions = a.get<int>("quadrature_subdivisions", 0);
     if (s.adhesion_quadrature_subdivisions < 0 || s.adhesion_quadrature_subdivisions > 3)
       a.fail("quadrature_subdivisions", "must be 0, 1, 2 or 3 (4^k sub-triangles per element)");
+    s.adhesion_self_repulsion = a.get<bool>("self_repulsion", false);
+    if (s.adhesion_self_repulsion && s.adhesion_depth == 0)
+      a.fail("self_repulsion", "needs depth > 0 (the repulsion is the potential's repulsive part, of depth D)");
     a.finish();
   }
   if (cfg.has("growth")) {
@@ -287,9 +290,11 @@ std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisT
 
 std::optional<AdhesionModel> adhesion_model(const Scenario& s) {
   if (s.adhesion_depth <= 0) return std::nullopt;
-  return AdhesionModel{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)),
-                       subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions),
-                       s.adhesion_skin};
+  AdhesionModel m{AdhesionTerm(AdhesionPotential(s.adhesion_depth, s.adhesion_width, s.adhesion_r_min)),
+                  subdivided_rule(triangle_rule(s.adhesion_quadrature_points), s.adhesion_quadrature_subdivisions),
+                  s.adhesion_skin};
+  if (s.adhesion_self_repulsion) m.self_repulsion = AdhesionTerm(m.term.potential().repulsive_part());
+  return m;
 }
 
 BuiltSystem build_system(const Scenario& s) {

@@ -68,6 +68,8 @@ struct Scenario {
   double adhesion_depth = 0, adhesion_width = 0.02, adhesion_r_min = 0.06, adhesion_skin = 0.02;
   int adhesion_quadrature_points = 12;
   int adhesion_quadrature_subdivisions = 0;
+  // A cell's surface repels itself where it folds (not in the paper; AdhesionModel).
+  bool adhesion_self_repulsion = false;
   GrowthSpec growth;
   std::string output = "run.h5";
   std::string resolved;  // the configuration after overrides, as YAML text

@@ -38,6 +38,8 @@ BAD = [
     (GOOD + "adhesion: {depth: 1.0, width: 0.1, skin: 0}\n", "adhesion.skin: must be positive"),
     (GOOD + "adhesion: {depth: -1.0, width: 0.1}\n", "adhesion.depth: must be >= 0"),
     (GOOD + "adhesion: {depth: 1.0, width: 0.1, quadrature_subdivisions: 5}\n", "adhesion.quadrature_subdivisions: must be 0, 1, 2 or 3"),
+    (GOOD + "adhesion: {depth: 0, width: 0.1, self_repulsion: true}\n", "adhesion.self_repulsion: needs depth > 0"),
+    (GOOD + "adhesion: {depth: 1.0, width: 0.1, self_repulsion: 2}\n", "adhesion.self_repulsion: expected"),
     (GOOD.replace("end: 2.0", "end: .inf"), "time.end: expected a finite number, got '.inf'"),
     (GOOD.replace("viscosity: 1.0", "viscosity: inf"), "cells[0].viscosity: expected a number, got 'inf'"),
     (GOOD.replace("[1.3, 0.877, 0.877]", "[1.3, .nan, 0.877]"), "cells[0].semi_axes: expected finite numbers"),

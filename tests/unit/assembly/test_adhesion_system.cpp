@@ -1,5 +1,6 @@
 // Two adhering cells in the mechanics system: the global Jacobian with its cell-cell blocks
-// against finite differences of the residual, and cells out of range feel nothing.
+// against finite differences of the residual, and cells out of range feel nothing. A
+// flattened cell repelling itself: its self-coupling block and forces the same way.
 #include <gtest/gtest.h>
 
 #include "assembly/cell_factory.hpp"
@@ -106,5 +107,103 @@ TEST(AdhesionSystem, AdhesionForcesAreMinusTheGradientOfTheInteractionEnergyAndS
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (int c = 0; c < 2; ++c)
     for (int a = 0; a < sys.cell(c).num_vertices(); ++a) total += Eigen::Map<const Eigen::Vector3d>(&F[sys.first_dof(c) + 3 * a]);
+  EXPECT_LT(total.norm(), 1e-12 * norm * n);
+}
+
+namespace {
+
+// One cell flattened to a pancake 0.2 thick, its faces within r_min = 0.3 of each other.
+struct Pancake {
+  std::unique_ptr<MechanicsSystem> system;
+  std::vector<double> y;
+};
+
+Pancake pancake(bool self_repulsion) {
+  Pancake d;
+  CellParameters p;
+  p.kappa = 0.05;
+  p.friction = 0.2;
+  SphereCell cell = make_sphere_cell(2, 1.0, Eigen::Vector3d::Zero(), p);
+  Eigen::Matrix3Xd X = Eigen::Vector3d(1, 1, 0.1).asDiagonal() * cell.positions;
+  X += 0.01 * activesurf::testing::seeded_random(X.cols(), 211);
+  AdhesionModel adhesion{AdhesionTerm(AdhesionPotential(0.5, 0.1, 0.3)), triangle_rule(6), 0.05};
+  if (self_repulsion) adhesion.self_repulsion = AdhesionTerm(adhesion.term.potential().repulsive_part());
+  d.system = std::make_unique<MechanicsSystem>(std::vector<CellModel>{cell.model}, adhesion);
+  d.y.assign(X.data(), X.data() + X.size());
+  d.y.push_back(1.3);
+  d.system->update_contacts(d.y.data(), true);
+  return d;
+}
+
+}  // namespace
+
+TEST(SelfRepulsion, JacobianWithTheSelfCouplingBlockEqualsFiniteDifferences) {
+  Pancake d = pancake(true);
+  const MechanicsSystem& sys = *d.system;
+  ASSERT_FALSE(sys.contacts().empty());
+  for (const auto& p : sys.contacts()) ASSERT_EQ(p.cell_i, p.cell_j);
+  const int n = sys.size();
+  std::vector<double> yp(n);
+  for (int i = 0; i < n; ++i) yp[i] = 0.1 * std::cos(0.7 * i);
+  const double cj = 2.0;
+  std::vector<double> values(sys.pattern().nnz());
+  sys.matrix(0.0, d.y.data(), yp.data(), 1.0, cj, values.data());
+  const auto& p = sys.pattern();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n), fd(n, n);
+  for (int r = 0; r < n; ++r)
+    for (auto k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) J(r, p.cols[k]) = values[k];
+  std::vector<double> Fp(n), Fm(n), Gp(n), Gm(n);
+  const double h = 1e-6;
+  for (int j = 0; j < n; ++j) {
+    auto y1 = d.y, y2 = d.y, v1 = yp, v2 = yp;
+    y1[j] += h, y2[j] -= h, v1[j] += h, v2[j] -= h;
+    sys.residual(0, y1.data(), yp.data(), Fp.data());
+    sys.residual(0, y2.data(), yp.data(), Fm.data());
+    sys.residual(0, d.y.data(), v1.data(), Gp.data());
+    sys.residual(0, d.y.data(), v2.data(), Gm.data());
+    for (int i = 0; i < n; ++i) fd(i, j) = (Fp[i] - Fm[i] + cj * (Gp[i] - Gm[i])) / (2 * h);
+  }
+  EXPECT_LT((J - fd).norm(), 1e-6 * J.norm());
+  // The self-coupling block is there: the same cell without self-repulsion has a smaller
+  // pattern, and the entries it lacks carry a real part of the Jacobian.
+  Pancake plain = pancake(false);
+  ASSERT_LT(plain.system->pattern().nnz(), p.nnz());
+  const auto& q = plain.system->pattern();
+  Eigen::MatrixXd outside = J;
+  for (int r = 0; r < n; ++r)
+    for (auto k = q.row_ptr[r]; k < q.row_ptr[r + 1]; ++k) outside(r, q.cols[k]) = 0;
+  EXPECT_GT(outside.norm(), 1e-4 * J.norm());
+  EXPECT_LT((outside - (fd - fd.cwiseProduct((outside.array() == 0).cast<double>().matrix()))).norm(), 1e-6 * J.norm());
+}
+
+TEST(SelfRepulsion, ForcesAreMinusTheEnergyGradientPushTheFacesApartAndSumToZero) {
+  Pancake d = pancake(true);
+  const MechanicsSystem& sys = *d.system;
+  const int n = sys.size();
+  std::vector<double> F(n, 0.0);
+  sys.add_adhesion(d.y.data(), F.data(), 0, nullptr);
+  ASSERT_GT(sys.self_repulsion_energy(d.y.data()), 0);
+  EXPECT_EQ(sys.adhesion_energy(d.y.data()), 0);  // a cell alone has no adhesion
+  const double h = 1e-6;
+  double err = 0, norm = 0;
+  for (int i = 0; i + 1 < n; ++i) {
+    std::vector<double> yp = d.y, ym = d.y;
+    yp[i] += h;
+    ym[i] -= h;
+    const double fd = (sys.self_repulsion_energy(yp.data()) - sys.self_repulsion_energy(ym.data())) / (2 * h);
+    err = std::max(err, std::abs(fd - F[i]));
+    norm = std::max(norm, std::abs(F[i]));
+  }
+  ASSERT_GT(norm, 0);
+  EXPECT_LT(err, 1e-6 * norm);
+  // The force -F pushes the upper face up and the lower one down; in all, nothing.
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  double up = 0;
+  for (int a = 0; a < sys.cell(0).num_vertices(); ++a) {
+    const Eigen::Vector3d f = -Eigen::Map<const Eigen::Vector3d>(&F[3 * a]);
+    total += f;
+    up += d.y[3 * a + 2] > 0 ? f.z() : -f.z();
+  }
+  EXPECT_GT(up, 0.1 * norm);
   EXPECT_LT(total.norm(), 1e-12 * norm * n);
 }

@@ -5,6 +5,7 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -119,16 +120,31 @@ int run(int argc, char** argv, MpiSession& mpi) {
     if (!restart.empty()) sim.restart_from(source.path, source.frame);
     const bool tty = mpi.rank == 0 && isatty(fileno(stderr));
     const auto t0 = std::chrono::steady_clock::now();
+    // Events are printed as the run reaches them (in time order, flushed at every frame), so
+    // a long run's log shows where it is.
+    std::size_t printed[3] = {0, 0, 0};
+    auto print_new_events = [&] {
+      std::vector<std::pair<double, std::string>> lines;
+      for (; printed[0] < sim.events().size(); ++printed[0])
+        lines.push_back({sim.events()[printed[0]].time, sim.events()[printed[0]].describe()});
+      for (; printed[1] < sim.divisions().size(); ++printed[1])
+        lines.push_back({sim.divisions()[printed[1]].time, sim.divisions()[printed[1]].describe()});
+      for (; printed[2] < sim.remeshes().size(); ++printed[2])
+        lines.push_back({sim.remeshes()[printed[2]].time, sim.remeshes()[printed[2]].describe()});
+      std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (tty && !lines.empty()) std::fprintf(stderr, "\n");
+      for (const auto& l : lines) std::printf("%s\n", l.second.c_str());
+      std::fflush(stdout);
+    };
     const Simulation::Outcome outcome = sim.run([&](const Simulation::Progress& p) {
+      print_new_events();
       if (!tty) return;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double eta = p.time > 0 ? wall * (p.t_end - p.time) / p.time : 0;
       std::fprintf(stderr, "\rt = %-10.4g of %-10.4g steps %-8ld ETA %6.0f s", p.time, p.t_end, p.steps, eta);
     });
     if (tty) std::fprintf(stderr, "\n");
-    for (const auto& e : sim.events()) std::printf("%s\n", e.describe().c_str());
-    for (const auto& d : sim.divisions()) std::printf("%s\n", d.describe().c_str());
-    for (const auto& r : sim.remeshes()) std::printf("%s\n", r.describe().c_str());
+    print_new_events();
     const bool done = outcome.status == Simulation::Outcome::reached_end || outcome.status == Simulation::Outcome::equilibrium;
     if (done) std::printf("%s\n", outcome.message.c_str());
     else std::fprintf(stderr, "activesurf-run: %s\n", outcome.message.c_str());

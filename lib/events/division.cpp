@@ -5,25 +5,13 @@
 #include <stdexcept>
 
 #include "geometry/sphere_fit.hpp"
+#include "geometry/star_refit.hpp"
+#include "geometry/tessellation_queries.hpp"
 
 namespace activesurf {
 namespace {
 
 constexpr int kSmoothingSweeps = 20;
-
-// Volume centroid of a closed, outward-oriented triangulation (signed tetrahedra from a point).
-Eigen::Vector3d volume_centroid(const Tessellation& s) {
-  const Eigen::Vector3d o = s.vertices.front();
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  double volume = 0;
-  for (const auto& t : s.triangles) {
-    const Eigen::Vector3d a = s.vertices[t[0]] - o, b = s.vertices[t[1]] - o, c = s.vertices[t[2]] - o;
-    const double v = a.dot(b.cross(c)) / 6;
-    volume += v;
-    moment += v * (a + b + c) / 4;
-  }
-  return o + moment / volume;
-}
 
 // Area of the section of the closed triangulation by the plane n.(x - c) = 0: each triangle
 // the plane crosses contributes the segment of the section's boundary it holds, oriented
@@ -44,26 +32,6 @@ double section_area(const Tessellation& s, const Eigen::Vector3d& c, const Eigen
     twice += (along.dot(b - a) >= 0 ? a.cross(b) : b.cross(a)).dot(n);
   }
   return 0.5 * twice;
-}
-
-// Distance along the unit direction u from o to the first triangle it crosses (Moller-Trumbore).
-double ray_hit(const Tessellation& s, const Eigen::Vector3d& o, const Eigen::Vector3d& u) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& t : s.triangles) {
-    const Eigen::Vector3d a = s.vertices[t[0]], e1 = s.vertices[t[1]] - a, e2 = s.vertices[t[2]] - a;
-    const Eigen::Vector3d q = u.cross(e2);
-    const double det = e1.dot(q);
-    if (std::abs(det) < 1e-300) continue;
-    const Eigen::Vector3d w = o - a;
-    const double b1 = w.dot(q) / det;
-    if (b1 < 0 || b1 > 1) continue;
-    const Eigen::Vector3d r = w.cross(e1);
-    const double b2 = u.dot(r) / det;
-    if (b2 < 0 || b1 + b2 > 1) continue;
-    const double dist = e2.dot(r) / det;
-    if (dist > 0 && dist < best) best = dist;
-  }
-  return best;
 }
 
 }  // namespace
@@ -124,17 +92,7 @@ DivisionShapes divide_shape(const Tessellation& surface, const Eigen::Vector3d& 
     // even out the triangles. Measured at level 2 (I_e 6 is equilateral): a daughter cut
     // nearly parallel to her mother's contact face 46.5 -> 11.5; a sphere's halves 7.8 -> 10.5
     // (the price: the smoothing knows nothing of the subdivision limit).
-    for (int sweep = 0; sweep < kSmoothingSweeps; ++sweep) {
-      Eigen::Matrix3Xd smoothed = targets;
-      for (int a = 0; a < static_cast<int>(targets.cols()); ++a) {
-        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-        const auto ring = daughter.mesh.neighbours(a);
-        for (const int b : ring) mean += targets.col(b);
-        mean /= static_cast<double>(ring.size());
-        smoothed.col(a) = boundary((0.5 * (targets.col(a) + mean) - inside).normalized());
-      }
-      targets = smoothed;
-    }
+    targets = smooth_along_rays(daughter.mesh, std::move(targets), inside, boundary, kSmoothingSweeps);
     out.daughters[side] = fit_limit_points(daughter.mesh, targets);
   }
   return out;

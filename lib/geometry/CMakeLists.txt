@@ -8,6 +8,8 @@ add_library(activesurf_geometry
   contact_search.cpp
   self_contact_search.cpp
   limit_tessellation.cpp
+  tessellation_queries.cpp
+  star_refit.cpp
   surface_intersections.cpp
   remesh.cpp)
 target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE nanoflann::nanoflann CGAL::CGAL activesurf_warnings)

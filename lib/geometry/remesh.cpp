@@ -168,17 +168,22 @@ Remeshed remesh_limit_surface(const TriangleMesh& mesh, const Positions& X, doub
   ControlMesh refined = loop_subdivide({coarse.mesh, fit_limit_points(coarse.mesh, coarse.positions)});
   Eigen::Matrix3Xd& Y = refined.positions;
 
-  // 5. At the old volume. A scale about the centroid moves the surface too, which changes the
-  //    quadrature's volume at the round-off level (~1e-9): a second pass takes that out.
-  const double old_volume = enclosed_volume(mesh, X);
+  // 5. At the old volume.
+  const double scale = scale_to_volume(refined.mesh, Y, enclosed_volume(mesh, X));
+  return {std::move(refined), scale, flips, subdivisions};
+}
+
+double scale_to_volume(const TriangleMesh& mesh, Eigen::Matrix3Xd& Y, double volume) {
+  // A scale about the centroid moves the surface too, which changes the quadrature's volume
+  // at the round-off level (~1e-9): a second pass takes that out.
   const Eigen::Vector3d centre = Y.rowwise().mean();
   double scale = 1;
   for (int pass = 0; pass < 2; ++pass) {
-    const double s = std::cbrt(old_volume / enclosed_volume(refined.mesh, Y));
+    const double s = std::cbrt(volume / enclosed_volume(mesh, Y));
     Y = (s * (Y.colwise() - centre)).colwise() + centre;
     scale *= s;
   }
-  return {std::move(refined), scale, flips, subdivisions};
+  return scale;
 }
 
 double worst_aspect_ratio(const TriangleMesh& mesh, const Positions& X) {

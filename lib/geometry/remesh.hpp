@@ -38,6 +38,10 @@ struct Remeshed {
 
 Remeshed remesh_limit_surface(const TriangleMesh& mesh, const Positions& X, double target_edge);
 
+// Scales the control points Y about their centroid so that the limit surface encloses
+// `volume` (Loop surfaces are affine-invariant: matched to round-off); returns the scale.
+double scale_to_volume(const TriangleMesh& mesh, Eigen::Matrix3Xd& Y, double volume);
+
 // Worst control-triangle aspect ratio: longest edge / (2 sqrt(3) inradius), 1 for equilateral.
 double worst_aspect_ratio(const TriangleMesh& mesh, const Positions& X);
 

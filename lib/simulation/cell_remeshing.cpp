@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "geometry/remesh.hpp"
+#include "geometry/star_refit.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "simulation/material_points.hpp"
 #include "simulation/simulation.hpp"
@@ -29,21 +30,33 @@ std::string RemeshEvent::describe() const {
   std::string out = "remeshing at t = " + std::to_string(time) + ":";
   for (const Cell& c : cells) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, " cell %ld aspect ratio %.2f -> %.2f, %d -> %d vertices (volume %+.1e)",
+    std::snprintf(buf, sizeof buf, " cell %ld aspect ratio %.2f -> %.2f, %d -> %d vertices (%s, volume %+.1e)",
                   static_cast<long>(c.id), c.aspect_before, c.aspect_after, c.vertices_before, c.vertices_after,
-                  c.volume_change);
+                  c.on_icosphere ? "icosphere refit" : "CGAL", c.volume_change);
     out += buf;
   }
   return out;
 }
 
-Simulation::CellOnMesh Simulation::remeshed_cell(const CellModel& old, const Eigen::Matrix3Xd& X,
-                                                 const CellSpec& spec, const PressureControl& pressure,
-                                                 const Tessellation& surface, const Tessellation& material) {
-  const double area = measure_surface(*old.table, X).area;
-  const Remeshed r = remesh_limit_surface(*old.mesh, X, target_edge(area, spec.level));
-  CellOnMesh out{make_cell_on_mesh(std::make_shared<const TriangleMesh>(r.control.mesh), spec.parameters),
-                 r.control.positions, {}, 0};
+Simulation::CellOnMesh Simulation::remeshed_cell(const CellModel& old, const Eigen::Matrix3Xd& X, CellId id,
+                                                 const PressureControl& pressure, const Tessellation& surface,
+                                                 const Tessellation& material) {
+  const CellSpec& spec = built_.specs.at(id);
+  CellOnMesh out{old, {}, {}, 0, false};
+  std::optional<Remeshed> refit;
+  if (scenario_.remesh_on_icosphere) refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level));
+  if (refit) {
+    // The founder's own model: its mesh (so the cell shares patterns and tables again) and
+    // parameters, on the refitted points.
+    out.model = cell_template(lineage_.at(id).founder).model;
+    out.positions = std::move(refit->control.positions);
+    out.on_icosphere = true;
+  } else {
+    const double area = measure_surface(*old.table, X).area;
+    Remeshed r = remesh_limit_surface(*old.mesh, X, target_edge(area, spec.level));
+    out.model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(r.control.mesh), spec.parameters);
+    out.positions = std::move(r.control.positions);
+  }
   out.model.pressure = pressure;
   out.aspect_ratio = worst_aspect_ratio(*out.model.mesh, out.positions);
   if (!spec.parameters.tension_pattern.empty()) {
@@ -79,15 +92,14 @@ std::optional<RemeshEvent> Simulation::maybe_remesh(double t) {
       next.insert(next.end(), own, own + m.num_dofs());
       continue;
     }
-    const CellSpec& spec = built_.specs.at(id);
-    const bool patterned = !spec.parameters.tension_pattern.empty();
+    const bool patterned = !built_.specs.at(id).parameters.tension_pattern.empty();
     const Tessellation surface = tessellator(c).tessellate(X);
     const Tessellation material = patterned ? tessellator(c).tessellate(built_.material.at(id)) : Tessellation{};
-    CellOnMesh fresh = remeshed_cell(m, X, spec, m.pressure, surface, material);
+    CellOnMesh fresh = remeshed_cell(m, X, id, m.pressure, surface, material);
     const double before = measure_surface(*m.table, X).volume;
     const double after = measure_surface(*fresh.model.table, fresh.positions).volume;
     event.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect, fresh.aspect_ratio,
-                           after / before - 1});
+                           after / before - 1, fresh.on_icosphere});
     next.insert(next.end(), fresh.positions.data(), fresh.positions.data() + fresh.positions.size());
     // The pressure as it was: a first guess, which the consistent start re-solves.
     if (m.has_pressure_dof()) next.push_back(y[sys.pressure_dof(c)]);

@@ -148,6 +148,9 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     if (s.remesh_aspect_ratio > 0 && s.remesh_aspect_ratio < 2)
       r.fail("aspect_ratio", "a remeshed cell's worst triangle has an aspect ratio up to ~2.5 (1 = equilateral): "
                              "a threshold below 2 would remesh it again at once");
+    const std::string method = r.get<std::string>("method", "icosphere");
+    if (method != "icosphere" && method != "cgal") r.fail("method", "expected 'icosphere' or 'cgal', got '" + method + "'");
+    s.remesh_on_icosphere = method == "icosphere";
     r.finish();
   }
   if (cfg.has("adhesion")) {

@@ -57,6 +57,7 @@ struct RemeshEvent {
     int vertices_before, vertices_after;
     double aspect_before, aspect_after;  // worst control-triangle aspect ratio (1 = equilateral)
     double volume_change;                // relative, of the limit surface
+    bool on_icosphere;                   // refit on the cell's icosphere, or CGAL's remeshing
   };
   std::vector<Cell> cells;
   std::string describe() const;  // one line
@@ -135,7 +136,7 @@ class Simulation {
   std::optional<ReparametrisationEvent> maybe_reparametrise(double t);
   // Remeshes the cells whose worst triangle exceeds the scenario's aspect-ratio threshold.
   std::optional<RemeshEvent> maybe_remesh(double t);
-  // A cell of `spec` with the pressure control `pressure` on a fresh control mesh of the limit
+  // Cell `id` with the pressure control `pressure` on a fresh control mesh of the limit
   // surface of `old` at X: its model, control points and the worst aspect ratio of its net.
   // With a tension pattern, the material coordinates of the new points come from the nearest
   // point of `surface` (an old limit surface tessellated) in `material` (the old material
@@ -144,9 +145,10 @@ class Simulation {
     CellModel model;
     Eigen::Matrix3Xd positions, material;
     double aspect_ratio = 0;
+    bool on_icosphere = false;  // the founder's icosphere refitted (else CGAL's new mesh)
   };
-  CellOnMesh remeshed_cell(const CellModel& old, const Eigen::Matrix3Xd& X, const CellSpec& spec,
-                           const PressureControl& pressure, const Tessellation& surface, const Tessellation& material);
+  CellOnMesh remeshed_cell(const CellModel& old, const Eigen::Matrix3Xd& X, CellId id, const PressureControl& pressure,
+                           const Tessellation& surface, const Tessellation& material);
   // After an integrator event: refresh the contact list, reparametrise if due, remesh if due.
   void handle_events(double t);
   // "" when the limit surfaces do not intersect, else a description of the first crossings.

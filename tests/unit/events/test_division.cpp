@@ -11,6 +11,7 @@
 #include "events/division.hpp"
 #include "geometry/limit_tessellation.hpp"
 #include "geometry/remesh.hpp"
+#include "geometry/star_refit.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "geometry/surface_intersections.hpp"
@@ -129,4 +130,22 @@ TEST(Division, RemeshedDaughterKeepsTheQualityBoundsAndItsVolume) {
   EXPECT_LE(high, 7);
   const double old_volume = activesurf::testing::enclosed_volume(ico.mesh, s.daughters[0]);
   EXPECT_NEAR(activesurf::testing::enclosed_volume(r.control.mesh, r.control.positions), old_volume, 1e-12 * old_volume);
+}
+
+TEST(Division, AWedgeDaughterRefittedOnHerIcosphereKeepsTheBoundsAndHerVolume) {
+  // The daughter of a mother flattened by a contact, cut at 17 degrees to it: a wedge with a
+  // sharp edge. Refitting her own icosphere (as the remeshing event does for a star-shaped
+  // cell) keeps the bounds of issue 19. Measured: aspect 2.59 -> 2.41 (level 2), 2.35 -> 2.46
+  // (level 3): for a shape just born, the division's own fit is as good.
+  for (int level : {2, 3}) {
+    const ControlMesh ico = make_icosphere(level);
+    const Eigen::Matrix3Xd flat = Eigen::Vector3d(1.2, 1.2, 0.7).asDiagonal() * fit_sphere(ico.mesh, ico.positions, 1.0);
+    const DivisionShapes s =
+        divide_shape(LimitTessellator(ico.mesh).tessellate(flat), Eigen::Vector3d(0.3, 0, 1).normalized(), 0.23, ico);
+    const auto r = refit_star_shaped(ico.mesh, s.daughters[0], ico);
+    ASSERT_TRUE(r.has_value()) << "level " << level;
+    EXPECT_LE(worst_aspect_ratio(ico.mesh, r->control.positions), 2.5) << "level " << level;
+    const double old_volume = activesurf::testing::enclosed_volume(ico.mesh, s.daughters[0]);
+    EXPECT_NEAR(activesurf::testing::enclosed_volume(ico.mesh, r->control.positions), old_volume, 1e-12 * old_volume);
+  }
 }

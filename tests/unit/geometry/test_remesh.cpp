@@ -9,6 +9,7 @@
 #include "geometry/remesh.hpp"
 #include "geometry/sphere_convergence.hpp"
 #include "geometry/sphere_fit.hpp"
+#include "geometry/star_refit.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "mesh/loop_subdivision.hpp"
 #include "subdivision/quadrature.hpp"
@@ -92,4 +93,50 @@ TEST(Remesh, EllipsoidKeepsItsVolumeAndShape) {
   expect_well_shaped(r.control, 2.5);
   EXPECT_NEAR(volume(r.control), volume(cell), 1e-10 * volume(cell));
   EXPECT_NEAR(r.volume_scale, 1.0, 1e-3);
+}
+
+TEST(StarRefit, StretchedCellsGetTheirIcosphereBackWellShapedAtTheirVolume) {
+  // Measured (aspect ratio before -> after): level 2: 3.58 -> 2.27, 2.27 -> 1.64, 2.35 -> 1.80;
+  // level 3: 3.61 -> 2.08, 2.35 -> 1.41, 2.39 -> 1.52.
+  for (int level : {2, 3}) {
+    const ControlMesh ico = make_icosphere(level);
+    const std::vector<ControlMesh> cells = {ellipsoid(level, {2.6, 0.62, 0.62}), ellipsoid(level, {1.3, 1.3, 0.45}),
+                                            ellipsoid(level, {1.6, 1.0, 0.5})};
+    for (const ControlMesh& c : cells) {
+      const auto r = refit_star_shaped(c.mesh, c.positions, ico);
+      ASSERT_TRUE(r.has_value()) << "level " << level;
+      EXPECT_EQ(r->control.mesh.triangles(), ico.mesh.triangles());
+      EXPECT_LE(worst_aspect_ratio(r->control.mesh, r->control.positions), 2.5) << "level " << level;
+      EXPECT_NEAR(volume(r->control) / volume(c), 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(StarRefit, ConvergesToTheSurfaceAtSecondOrder) {
+  // On an ellipsoid whose Loop fit is ~1e-5 from the exact one, the refit's distance to it
+  // (its points interpolated, then scaled to the volume) falls ~4x per level: 3.2e-3 at
+  // level 2, 6.9e-4 at level 3 (1.7e-4 at level 4).
+  const Eigen::Vector3d axes(1.6, 1.0, 0.5);
+  std::vector<double> distance;
+  for (int level : {2, 3}) {
+    const ControlMesh c = ellipsoid(level, axes);
+    const auto r = refit_star_shaped(c.mesh, c.positions, make_icosphere(level));
+    ASSERT_TRUE(r.has_value());
+    double d = 0;
+    for (const auto& x : LimitTessellator(r->control.mesh).tessellate(r->control.positions).vertices)
+      d = std::max(d, std::abs(x.cwiseQuotient(axes).norm() - 1) * axes.minCoeff());
+    distance.push_back(d);
+  }
+  std::printf("refit distance to the ellipsoid: %.2e (level 2), %.2e (level 3)\n", distance[0], distance[1]);
+  EXPECT_GT(distance[0] / distance[1], 3.0);
+  EXPECT_LT(distance[1], 1e-3);
+}
+
+TEST(StarRefit, RefusesACellThatIsNotStarShapedFromItsCentroid) {
+  // A sphere whose cap is pushed through to a deep dent: rays from the centroid leave it
+  // three times there.
+  ControlMesh c = ellipsoid(2, {1, 1, 1});
+  for (int a = 0; a < c.positions.cols(); ++a)
+    if (c.positions(2, a) > 0.5) c.positions(2, a) = 1.0 - c.positions(2, a);
+  EXPECT_FALSE(refit_star_shaped(c.mesh, c.positions, make_icosphere(2)).has_value());
 }

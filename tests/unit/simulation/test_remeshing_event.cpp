@@ -1,6 +1,7 @@
 // The remeshing event in a run: a spheroid relaxing to a sphere from a mesh stretched past the
-// aspect-ratio threshold gets a new control mesh at the first output, goes on as the run on its
-// old mesh does, and a restart from a frame after the remesh continues the run exactly.
+// aspect-ratio threshold gets a new control mesh at the first output (by either method: its
+// icosphere refitted, or CGAL's new mesh), goes on as the run on its old mesh does, and a
+// restart from a frame after the remesh continues the run exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,11 +16,12 @@ namespace {
 
 // An elongated spheroid on a level-2 icosphere (its worst triangle's aspect ratio ~3.5, past
 // the threshold 2.5 when remeshing is on) relaxing towards a sphere.
-Scenario spheroid(double t_end, bool remesh, const std::string& name, int level = 2) {
+Scenario spheroid(double t_end, bool remesh, const std::string& name, int level = 2,
+                  const std::string& method = "icosphere") {
   const std::string path = ::testing::TempDir() + name + ".yaml";
   std::ofstream(path) << "time: {end: " << t_end << ", output_interval: 0.25}\n"
                       << "integrator: {method: ida, relative_tolerance: 1.0e-7, absolute_tolerance: 1.0e-9}\n"
-                      << (remesh ? "remeshing: {aspect_ratio: 2.5}\n" : "")
+                      << (remesh ? "remeshing: {aspect_ratio: 2.5, method: " + method + "}\n" : "")
                       << "cells:\n  - {semi_axes: [2.6, 0.62, 0.62], level: " << level << ", tension: 1.0, bending_modulus: 0.02,"
                       << " viscosity: 1.0, friction: 0.3}\n";
   Scenario s = read_scenario(path);
@@ -29,9 +31,13 @@ Scenario spheroid(double t_end, bool remesh, const std::string& name, int level 
 
 }  // namespace
 
-TEST(RemeshingEvent, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithoutIt) {
-  Scenario plain = spheroid(0.75, false, "spheroid_plain"), remeshed = spheroid(0.75, true, "spheroid_remeshed");
-  Scenario finer = spheroid(0.75, false, "spheroid_level3", 3);
+class RemeshingMethod : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RemeshingMethod, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithoutIt) {
+  const std::string method = GetParam();
+  Scenario plain = spheroid(0.75, false, "spheroid_plain_" + method);
+  Scenario remeshed = spheroid(0.75, true, "spheroid_remeshed_" + method, 2, method);
+  Scenario finer = spheroid(0.75, false, "spheroid_level3_" + method, 3);
   Simulation without(plain);
   without.run();
   Simulation with(remeshed);
@@ -43,22 +49,30 @@ TEST(RemeshingEvent, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithoutIt)
   std::printf("%s\n", e.describe().c_str());
   EXPECT_DOUBLE_EQ(e.time, 0.25);
   ASSERT_EQ(e.cells.size(), 1u);
+  EXPECT_EQ(e.cells[0].on_icosphere, method == "icosphere");  // the spheroid is star-shaped
   EXPECT_GT(e.cells[0].aspect_before, 2.5);
   EXPECT_LE(e.cells[0].aspect_after, 2.5);
   EXPECT_LT(std::abs(e.cells[0].volume_change), 1e-9);  // the volume row's target is unchanged
 
-  // The frame at the event holds the new mesh; the earlier ones the old.
+  // The frame at the event holds the new mesh; the earlier ones the old. A refit keeps the
+  // icosphere's triangles and moves its points; CGAL's mesh has other triangles, ~4x as many.
   const TrajectoryFrame before = read_trajectory_frame(remeshed.output, 0), at = read_trajectory_frame(remeshed.output, 1);
   EXPECT_EQ(before.cells[0].positions.size(), 3u * 162);
   EXPECT_EQ(at.cells[0].positions.size(), 3u * e.cells[0].vertices_after);
-  EXPECT_NE(at.cells[0].triangles, before.cells[0].triangles);
+  if (method == "icosphere") {
+    EXPECT_EQ(at.cells[0].triangles, before.cells[0].triangles);
+    EXPECT_EQ(e.cells[0].vertices_after, 162);
+  } else {
+    EXPECT_NE(at.cells[0].triangles, before.cells[0].triangles);
+    EXPECT_GT(e.cells[0].vertices_after, 500);
+  }
   // Volume after the pressure re-solve: the constraint's, unchanged by the remesh.
   const TrajectoryFrame plain_at = read_trajectory_frame(plain.output, 1);
   EXPECT_NEAR(at.cells[0].volume / plain_at.cells[0].volume, 1.0, 1e-6);
 
-  // The remeshed surface is the old one to the resolution of the level (the uniform target
-  // edge rounds the tips, curvature radius ~0.2 here, a little: its area, at the same volume,
-  // is 0.3 % smaller). From there the shape goes on relaxing as without the remesh: at the end
+  // The remeshed surface is the old one to the resolution of the level (both round the tips,
+  // curvature radius ~0.2 here, a little: the area at the same volume is 0.01 % (refit) or
+  // 0.3 % (CGAL's uniform target edge) smaller). From there the shape goes on relaxing as without the remesh: at the end
   // the two runs differ by no more than that step plus the discretisation difference between
   // level 2 and level 3 (the remeshed net is ~level 3), a small fraction of how far the area
   // fell meanwhile. A remesh that spoiled the flow would let the difference grow.
@@ -75,14 +89,16 @@ TEST(RemeshingEvent, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithoutIt)
   EXPECT_LT(std::abs(ar - a2), 0.1 * fell);
 }
 
-TEST(RemeshingEvent, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
-  Scenario full = spheroid(0.75, true, "remesh_full"), half = spheroid(0.5, true, "remesh_half");
+TEST_P(RemeshingMethod, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
+  const std::string method = GetParam();
+  Scenario full = spheroid(0.75, true, "remesh_full_" + method, 2, method);
+  Scenario half = spheroid(0.5, true, "remesh_half_" + method, 2, method);
   Simulation uninterrupted(full);
   uninterrupted.run();
   ASSERT_EQ(uninterrupted.remeshes().size(), 1u);
   ASSERT_LT(uninterrupted.remeshes()[0].time, 0.5);  // the restart frame is after it
   Simulation(half).run();
-  Scenario rest = spheroid(0.75, true, "remesh_rest");
+  Scenario rest = spheroid(0.75, true, "remesh_rest_" + method, 2, method);
   Simulation continued(rest);
   continued.restart_from(half.output, -1);
   continued.run();
@@ -100,6 +116,9 @@ TEST(RemeshingEvent, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
   EXPECT_GT(moved, 1e-2);
   EXPECT_LT(diff, 1e-6);
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, RemeshingMethod, ::testing::Values("icosphere", "cgal"),
+                         [](const auto& info) { return info.param; });
 
 TEST(RemeshingEvent, ThresholdIsLocatedByRootFinding) {
   // A tension gradient drags the material towards one pole and shears the triangles there;

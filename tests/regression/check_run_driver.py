@@ -52,6 +52,7 @@ BAD = [
     (GOOD + "remeshing: {aspect_ratio: 1.5}\n", "remeshing.aspect_ratio: a remeshed cell's worst triangle"),
     (GOOD + "remeshing: {aspect_ratio: 3, daughters: true}\n", "remeshing.daughters: unknown key"),
     (GOOD + "remeshing: {aspect_ratio: yes}\n", "remeshing.aspect_ratio: expected"),
+    (GOOD + "remeshing: {aspect_ratio: 3, method: remesh}\n", "remeshing.method: expected 'icosphere' or 'cgal', got 'remesh'"),
     (GOOD + "growth: {cycle_time: -1}\n", "growth.cycle_time: must be positive, got -1"),
     (GOOD + "growth: {cycle_time: 5, cycle_time_spread: 1}\n", "growth.cycle_time_spread: must be in [0, 1)"),
     (GOOD.replace("friction: 0.3", "friction: 0.3, pressure: 2") + "growth: {cycle_time: 5}\n",

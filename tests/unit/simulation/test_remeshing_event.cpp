@@ -118,7 +118,7 @@ TEST_P(RemeshingMethod, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, RemeshingMethod, ::testing::Values("icosphere", "cgal"),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& param_info) { return param_info.param; });
 
 TEST(RemeshingEvent, ARefitAboveTheThresholdIsComparedWithCgalsMeshAndTheBetterKept) {
   // The 2.6 x 0.62 x 0.62 level-2 spheroid at t = 0.25 against the lowest threshold, 2: her

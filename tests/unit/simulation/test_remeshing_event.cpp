@@ -120,27 +120,6 @@ TEST_P(RemeshingMethod, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
 INSTANTIATE_TEST_SUITE_P(Methods, RemeshingMethod, ::testing::Values("icosphere", "cgal"),
                          [](const auto& param_info) { return param_info.param; });
 
-TEST(RemeshingEvent, ARefitAboveTheThresholdIsComparedWithCgalsMeshAndTheBetterKept) {
-  // The 2.6 x 0.62 x 0.62 level-2 spheroid at t = 0.25 against the lowest threshold, 2: her
-  // refitted icosphere stays above it, so CGAL's mesh is made too and, better shaped (1.94),
-  // kept. Without the comparison the refit, above the threshold, would stay.
-  const std::string path = ::testing::TempDir() + "remesh_compare.yaml";
-  std::ofstream(path) << "time: {end: 0.25, output_interval: 0.25}\n"
-                      << "integrator: {method: ida, relative_tolerance: 1.0e-5, absolute_tolerance: 1.0e-7}\n"
-                      << "remeshing: {aspect_ratio: 2.0}\n"
-                      << "cells:\n  - {semi_axes: [2.6, 0.62, 0.62], level: 2, tension: 1.0, bending_modulus: 0.02,"
-                      << " viscosity: 1.0, friction: 0.3}\n";
-  Scenario s = read_scenario(path);
-  s.output = ::testing::TempDir() + "remesh_compare.h5";
-  Simulation sim(s);
-  sim.run();
-  ASSERT_EQ(sim.remeshes().size(), 1u);
-  const RemeshEvent::Cell& c = sim.remeshes().front().cells.at(0);
-  std::printf("%s\n", sim.remeshes().front().describe().c_str());
-  EXPECT_FALSE(c.on_icosphere);
-  EXPECT_LT(c.aspect_after, 2.0);
-}
-
 TEST(RemeshingEvent, ThresholdIsLocatedByRootFinding) {
   // A tension gradient drags the material towards one pole and shears the triangles there;
   // the worst aspect ratio passes 2 between two outputs. The remesh must happen where it

@@ -45,30 +45,20 @@ Simulation::CellOnMesh Simulation::remeshed_cell(const CellModel& old, const Eig
   CellOnMesh out{old, {}, {}, 0, false};
   std::optional<Remeshed> refit;
   if (scenario_.remesh_on_icosphere) refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level));
-  const double refit_aspect = refit ? worst_aspect_ratio(refit->control.mesh, refit->control.positions) : 0;
   if (refit) {
     // The founder's own model: its mesh (so the cell shares patterns and tables again) and
     // parameters, on the refitted points.
     out.model = cell_template(lineage_.at(id).founder).model;
     out.positions = std::move(refit->control.positions);
-    out.aspect_ratio = refit_aspect;
     out.on_icosphere = true;
-  }
-  // CGAL's mesh where the refit cannot be made or stays above the threshold (seen: a wedge
-  // daughter's sharp edge, 4.19 -> 3.20 refitted, which then folded; CGAL's 8.8 -> 1.9),
-  // whichever of the two is better shaped.
-  if (!refit || refit_aspect > scenario_.remesh_aspect_ratio) {
+  } else {
     const double area = measure_surface(*old.table, X).area;
     Remeshed r = remesh_limit_surface(*old.mesh, X, target_edge(area, spec.level));
-    const double aspect = worst_aspect_ratio(r.control.mesh, r.control.positions);
-    if (!refit || aspect < refit_aspect) {
-      out.model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(r.control.mesh), spec.parameters);
-      out.positions = std::move(r.control.positions);
-      out.aspect_ratio = aspect;
-      out.on_icosphere = false;
-    }
+    out.model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(r.control.mesh), spec.parameters);
+    out.positions = std::move(r.control.positions);
   }
   out.model.pressure = pressure;
+  out.aspect_ratio = worst_aspect_ratio(*out.model.mesh, out.positions);
   if (!spec.parameters.tension_pattern.empty()) {
     out.material = nearest_material(surface, material, out.positions);
     out.model.tension = TensionTerm(*out.model.table, pattern_tension_at_points(spec, *out.model.table, out.material));

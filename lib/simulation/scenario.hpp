@@ -64,9 +64,8 @@ struct Scenario {
   // reparametrisation (an event function, and checked at every output and event stop; 0:
   // never). Daughters are born on the founder's icosphere and remeshed like any cell.
   double remesh_aspect_ratio = 0;
-  // How: a refit of the cell's own icosphere (refit_star_shaped; CGAL's mesh where the cell is
-  // not star-shaped from its centroid or the refit stays above the threshold, if better), or
-  // always CGAL's remeshing (remesh_limit_surface).
+  // How: a refit of the cell's own icosphere (refit_star_shaped; CGAL where the cell is not
+  // star-shaped from its centroid), or always CGAL's remeshing (remesh_limit_surface).
   bool remesh_on_icosphere = true;
   // Cell-cell adhesion (paper Eqs. 16, 25-27); depth 0 disables it.
   double adhesion_depth = 0, adhesion_width = 0.02, adhesion_r_min = 0.06, adhesion_skin = 0.02;

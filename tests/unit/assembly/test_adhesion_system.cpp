@@ -38,6 +38,36 @@ Doublet doublet(double gap, bool with_adhesion) {
   return d;
 }
 
+// The global Jacobian alpha = 1, beta = cj at (y, a fixed y') as a dense matrix, and the same
+// by central differences of the residual.
+struct JacobianPair {
+  Eigen::MatrixXd exact, fd;
+};
+JacobianPair jacobian_and_finite_differences(const MechanicsSystem& sys, const std::vector<double>& y) {
+  const int n = sys.size();
+  std::vector<double> yp(n);
+  for (int i = 0; i < n; ++i) yp[i] = 0.1 * std::cos(0.7 * i);
+  const double cj = 2.0;
+  std::vector<double> values(sys.pattern().nnz());
+  sys.matrix(0.0, y.data(), yp.data(), 1.0, cj, values.data());
+  JacobianPair out{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd(n, n)};
+  const auto& p = sys.pattern();
+  for (int r = 0; r < n; ++r)
+    for (auto k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) out.exact(r, p.cols[k]) = values[k];
+  std::vector<double> Fp(n), Fm(n), Gp(n), Gm(n);
+  const double h = 1e-6;
+  for (int j = 0; j < n; ++j) {
+    auto y1 = y, y2 = y, v1 = yp, v2 = yp;
+    y1[j] += h, y2[j] -= h, v1[j] += h, v2[j] -= h;
+    sys.residual(0, y1.data(), yp.data(), Fp.data());
+    sys.residual(0, y2.data(), yp.data(), Fm.data());
+    sys.residual(0, y.data(), v1.data(), Gp.data());
+    sys.residual(0, y.data(), v2.data(), Gm.data());
+    for (int i = 0; i < n; ++i) out.fd(i, j) = (Fp[i] - Fm[i] + cj * (Gp[i] - Gm[i])) / (2 * h);
+  }
+  return out;
+}
+
 }  // namespace
 
 TEST(AdhesionSystem, JacobianWithCellCellBlocksEqualsFiniteDifferences) {
@@ -45,26 +75,7 @@ TEST(AdhesionSystem, JacobianWithCellCellBlocksEqualsFiniteDifferences) {
   const MechanicsSystem& sys = *d.system;
   ASSERT_FALSE(sys.contacts().empty());
   const int n = sys.size();
-  std::vector<double> yp(n);
-  for (int i = 0; i < n; ++i) yp[i] = 0.1 * std::cos(0.7 * i);
-  const double cj = 2.0;
-  std::vector<double> values(sys.pattern().nnz());
-  sys.matrix(0.0, d.y.data(), yp.data(), 1.0, cj, values.data());
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n), fd(n, n);
-  const auto& p = sys.pattern();
-  for (int r = 0; r < n; ++r)
-    for (auto k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) J(r, p.cols[k]) = values[k];
-  std::vector<double> Fp(n), Fm(n), Gp(n), Gm(n);
-  const double h = 1e-6;
-  for (int j = 0; j < n; ++j) {
-    auto y1 = d.y, y2 = d.y, v1 = yp, v2 = yp;
-    y1[j] += h, y2[j] -= h, v1[j] += h, v2[j] -= h;
-    sys.residual(0, y1.data(), yp.data(), Fp.data());
-    sys.residual(0, y2.data(), yp.data(), Fm.data());
-    sys.residual(0, d.y.data(), v1.data(), Gp.data());
-    sys.residual(0, d.y.data(), v2.data(), Gm.data());
-    for (int i = 0; i < n; ++i) fd(i, j) = (Fp[i] - Fm[i] + cj * (Gp[i] - Gm[i])) / (2 * h);
-  }
+  const auto [J, fd] = jacobian_and_finite_differences(sys, d.y);
   EXPECT_LT((J - fd).norm(), 1e-6 * J.norm());
   // The off-diagonal cell-cell block is really there.
   const int n0 = 3 * sys.cell(0).num_vertices() + 1;
@@ -143,31 +154,12 @@ TEST(SelfRepulsion, JacobianWithTheSelfCouplingBlockEqualsFiniteDifferences) {
   ASSERT_FALSE(sys.contacts().empty());
   for (const auto& p : sys.contacts()) ASSERT_EQ(p.cell_i, p.cell_j);
   const int n = sys.size();
-  std::vector<double> yp(n);
-  for (int i = 0; i < n; ++i) yp[i] = 0.1 * std::cos(0.7 * i);
-  const double cj = 2.0;
-  std::vector<double> values(sys.pattern().nnz());
-  sys.matrix(0.0, d.y.data(), yp.data(), 1.0, cj, values.data());
-  const auto& p = sys.pattern();
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n), fd(n, n);
-  for (int r = 0; r < n; ++r)
-    for (auto k = p.row_ptr[r]; k < p.row_ptr[r + 1]; ++k) J(r, p.cols[k]) = values[k];
-  std::vector<double> Fp(n), Fm(n), Gp(n), Gm(n);
-  const double h = 1e-6;
-  for (int j = 0; j < n; ++j) {
-    auto y1 = d.y, y2 = d.y, v1 = yp, v2 = yp;
-    y1[j] += h, y2[j] -= h, v1[j] += h, v2[j] -= h;
-    sys.residual(0, y1.data(), yp.data(), Fp.data());
-    sys.residual(0, y2.data(), yp.data(), Fm.data());
-    sys.residual(0, d.y.data(), v1.data(), Gp.data());
-    sys.residual(0, d.y.data(), v2.data(), Gm.data());
-    for (int i = 0; i < n; ++i) fd(i, j) = (Fp[i] - Fm[i] + cj * (Gp[i] - Gm[i])) / (2 * h);
-  }
+  const auto [J, fd] = jacobian_and_finite_differences(sys, d.y);
   EXPECT_LT((J - fd).norm(), 1e-6 * J.norm());
   // The self-coupling block is there: the same cell without self-repulsion has a smaller
   // pattern, and the entries it lacks carry a real part of the Jacobian.
   Pancake plain = pancake(false);
-  ASSERT_LT(plain.system->pattern().nnz(), p.nnz());
+  ASSERT_LT(plain.system->pattern().nnz(), sys.pattern().nnz());
   const auto& q = plain.system->pattern();
   Eigen::MatrixXd outside = J;
   for (int r = 0; r < n; ++r)

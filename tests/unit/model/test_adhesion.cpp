@@ -70,11 +70,10 @@ TEST(AdhesionPotential, FlatPlatesInteractWithTwoPiZetaPerUnitArea) {
   }
 }
 
-TEST(AdhesionPotential, VectorisedEvaluationEqualsTheScalarOne) {
-  const AdhesionPotential phi(0.8, 0.1, 0.3);
-  std::vector<double> r;
-  for (double x = 0.05; x < phi.cutoff(); x += 0.0137) r.push_back(x);  // core, well, step, all chunks
-  ASSERT_GT(r.size() % AdhesionPotential::chunk, 0u);                  // and a ragged tail
+namespace {
+
+// AdhesionPotential::evaluate against the scalar operator() at every r.
+void expect_vectorised_equals_scalar(const AdhesionPotential& phi, const std::vector<double>& r) {
   std::vector<double> f(r.size()), f1(r.size()), f2(r.size());
   phi.evaluate(r.data(), static_cast<int>(r.size()), f.data(), f1.data(), f2.data());
   for (std::size_t i = 0; i < r.size(); ++i) {
@@ -83,6 +82,16 @@ TEST(AdhesionPotential, VectorisedEvaluationEqualsTheScalarOne) {
     EXPECT_NEAR(f1[i], v.dphi, 1e-13 * (1 + std::abs(v.dphi))) << r[i];
     EXPECT_NEAR(f2[i], v.d2phi, 1e-12 * (1 + std::abs(v.d2phi))) << r[i];
   }
+}
+
+}  // namespace
+
+TEST(AdhesionPotential, VectorisedEvaluationEqualsTheScalarOne) {
+  const AdhesionPotential phi(0.8, 0.1, 0.3);
+  std::vector<double> r;
+  for (double x = 0.05; x < phi.cutoff(); x += 0.0137) r.push_back(x);  // core, well, step, all chunks
+  ASSERT_GT(r.size() % AdhesionPotential::chunk, 0u);                  // and a ragged tail
+  expect_vectorised_equals_scalar(phi, r);
 }
 
 TEST(AdhesionPotential, RepulsivePartIsTheMorseCoreShiftedToZeroAtRminAndNothingBeyond) {
@@ -106,14 +115,7 @@ TEST(AdhesionPotential, RepulsivePartIsTheMorseCoreShiftedToZeroAtRminAndNothing
   // The vectorised evaluation takes the same branch (chunks straddling r_min).
   std::vector<double> r;
   for (double x = 0.05; x < 0.45; x += 0.0137) r.push_back(x);
-  std::vector<double> f(r.size()), f1(r.size()), f2(r.size());
-  rep.evaluate(r.data(), static_cast<int>(r.size()), f.data(), f1.data(), f2.data());
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    const auto v = rep(r[i]);
-    EXPECT_NEAR(f[i], v.phi, 1e-13 * (1 + std::abs(v.phi))) << r[i];
-    EXPECT_NEAR(f1[i], v.dphi, 1e-13 * (1 + std::abs(v.dphi))) << r[i];
-    EXPECT_NEAR(f2[i], v.d2phi, 1e-12 * (1 + std::abs(v.d2phi))) << r[i];
-  }
+  expect_vectorised_equals_scalar(rep, r);
 }
 
 namespace {

@@ -45,7 +45,7 @@ TEST_P(RemeshingMethod, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithout
   Simulation(finer).run();
   EXPECT_TRUE(without.remeshes().empty());
   ASSERT_EQ(with.remeshes().size(), 1u);
-  const RemeshEvent& e = with.remeshes().front();
+  const RemeshRecord& e = with.remeshes().front();
   std::printf("%s\n", e.describe().c_str());
   EXPECT_DOUBLE_EQ(e.time, 0.25);
   ASSERT_EQ(e.cells.size(), 1u);
@@ -72,7 +72,9 @@ TEST_P(RemeshingMethod, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithout
 
   // The remeshed surface is the old one to the resolution of the level (both round the tips,
   // curvature radius ~0.2 here, a little: the area at the same volume is 0.01 % (refit) or
-  // 0.3 % (CGAL's uniform target edge) smaller). From there the shape goes on relaxing as without the remesh: at the end
+  // 0.3-0.6 % (CGAL's uniform target edge) smaller; CGAL's net depends on the round-off of its
+  // input: states 2e-15 apart, from two builds, gave 706 or 750 vertices and 0.3 or 0.6 %).
+  // From there the shape goes on relaxing as without the remesh: at the end
   // the two runs differ by no more than that step plus the discretisation difference between
   // level 2 and level 3 (the remeshed net is ~level 3), a small fraction of how far the area
   // fell meanwhile. A remesh that spoiled the flow would let the difference grow.
@@ -83,7 +85,7 @@ TEST_P(RemeshingMethod, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithout
   const double fell = plain_at.cells[0].area - a2;
   std::printf("area at t = 0.25: %+.4f by the remesh; at t = 0.75: %.6f level 2, %.6f level 3, %.6f remeshed (fell by "
               "%.4f since t = 0.25)\n", step, a2, a3, ar, fell);
-  EXPECT_LT(std::abs(step), 0.005 * plain_at.cells[0].area);
+  EXPECT_LT(std::abs(step), (method == "icosphere" ? 1e-3 : 1e-2) * plain_at.cells[0].area);
   EXPECT_GT(fell, 0.5);
   EXPECT_LT(std::abs(ar - a2), std::abs(step) + std::abs(a2 - a3));
   EXPECT_LT(std::abs(ar - a2), 0.1 * fell);
@@ -135,7 +137,7 @@ TEST(RemeshingEvent, ThresholdIsLocatedByRootFinding) {
   Simulation sim(s);
   sim.run();
   ASSERT_EQ(sim.remeshes().size(), 1u);
-  const RemeshEvent& e = sim.remeshes().front();
+  const RemeshRecord& e = sim.remeshes().front();
   std::printf("%s\n", e.describe().c_str());
   EXPECT_GT(e.time, 0.0);
   EXPECT_GT(std::abs(e.time / 2.0 - std::round(e.time / 2.0)), 1e-3);  // not an output time

@@ -122,18 +122,11 @@ int run(int argc, char** argv, MpiSession& mpi) {
     const auto t0 = std::chrono::steady_clock::now();
     // Events are printed as the run reaches them (in time order, flushed at every frame), so
     // a long run's log shows where it is.
-    std::size_t printed[3] = {0, 0, 0};
+    std::size_t printed = 0;
     auto print_new_events = [&] {
-      std::vector<std::pair<double, std::string>> lines;
-      for (; printed[0] < sim.events().size(); ++printed[0])
-        lines.push_back({sim.events()[printed[0]].time, sim.events()[printed[0]].describe()});
-      for (; printed[1] < sim.divisions().size(); ++printed[1])
-        lines.push_back({sim.divisions()[printed[1]].time, sim.divisions()[printed[1]].describe()});
-      for (; printed[2] < sim.remeshes().size(); ++printed[2])
-        lines.push_back({sim.remeshes()[printed[2]].time, sim.remeshes()[printed[2]].describe()});
-      std::stable_sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      if (tty && !lines.empty()) std::fprintf(stderr, "\n");
-      for (const auto& l : lines) std::printf("%s\n", l.second.c_str());
+      const auto& log = sim.event_log();
+      if (tty && printed < log.size()) std::fprintf(stderr, "\n");
+      for (; printed < log.size(); ++printed) std::printf("%s\n", log[printed].description.c_str());
       std::fflush(stdout);
     };
     const Simulation::Outcome outcome = sim.run([&](const Simulation::Progress& p) {

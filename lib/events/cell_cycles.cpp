@@ -1,9 +1,9 @@
-#include "simulation/cell_cycles.hpp"
+#include "events/cell_cycles.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "simulation/scenario.hpp"
+#include "events/cell_spec.hpp"
 
 namespace activesurf {
 

@@ -4,7 +4,7 @@
 #include <map>
 #include <vector>
 
-#include "simulation/scenario.hpp"
+#include "events/cell_spec.hpp"
 
 namespace activesurf {
 

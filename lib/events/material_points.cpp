@@ -1,4 +1,4 @@
-#include "simulation/material_points.hpp"
+#include "events/material_points.hpp"
 
 #include <limits>
 

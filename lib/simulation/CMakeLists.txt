@@ -1,9 +1,6 @@
 # The top layer: scenarios, the run loop and its output.
 add_library(activesurf_simulation
-  cell_cycles.cpp
-  cell_division.cpp
-  cell_remeshing.cpp
-  material_points.cpp
+  restart_cells.cpp
   scenario.cpp
   simulation.cpp
   xdmf_writer.cpp

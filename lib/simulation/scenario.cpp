@@ -4,8 +4,7 @@
 
 #include "geometry/surface_integrals.hpp"
 #include "io/text_parse.hpp"
-#include "simulation/cell_cycles.hpp"
-#include "simulation/counter_random.hpp"
+#include "events/cell_cycles.hpp"
 
 namespace activesurf {
 namespace {
@@ -264,16 +263,6 @@ Scenario read_scenario(const std::string& file, const std::vector<std::string>& 
   }
 }
 
-double GrowthSpec::cycle_time_of(std::uint64_t cell) const {
-  const double u = 2 * counter_uniform(seed, cell, RandomStream::cycle_time) - 1;
-  return cycle_time * (1 + spread * u);
-}
-
-void set_target_volume(PressureControl& p, double birth_volume, double birth_time, double cycle_time) {
-  p.volume_rate = cycle_time > 0 ? birth_volume / cycle_time : 0.0;
-  p.target_volume = birth_volume - p.volume_rate * birth_time;
-}
-
 long scenario_unknowns(const Scenario& s) {
   long n = 0;
   for (const CellSpec& c : s.cells) {
@@ -284,12 +273,6 @@ long scenario_unknowns(const Scenario& s) {
 }
 
 double estimated_memory_gb(const Scenario& s) { return 45e3 * double(scenario_unknowns(s)) / 1e9; }
-
-std::vector<double> pattern_tension_at_points(const CellSpec& spec, const BasisTable& table,
-                                              const Eigen::Matrix3Xd& material) {
-  // The pattern lives on the unit sphere of material coordinates (centre 0, radius 1).
-  return sample_tension(spec.parameters, table, material, Eigen::Vector3d::Zero(), 1.0);
-}
 
 std::optional<AdhesionModel> adhesion_model(const Scenario& s) {
   if (s.adhesion_depth <= 0) return std::nullopt;

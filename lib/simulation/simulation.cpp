@@ -4,14 +4,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <set>
+#include <limits>
 
-#include "geometry/limit_positions.hpp"
-#include "geometry/remesh.hpp"
+#include "events/contact_list_event.hpp"
 #include "geometry/shape_speed.hpp"
 #include "geometry/surface_integrals.hpp"
-#include "geometry/surface_intersections.hpp"
-#include "mesh/mesh_quality.hpp"
 #include "parallel/distributed_euler.hpp"
 #include "parallel/distributed_ida.hpp"
 #include "parallel/replicated_state_integrator.hpp"
@@ -20,16 +17,35 @@
 
 namespace activesurf {
 
-Simulation::Simulation(Scenario scenario)
-    : scenario_(std::move(scenario)), built_(build_system(scenario_)), cycles_(scenario_.growth) {
+namespace {
+
+CellPopulation population_of(const Scenario& scenario) {
+  BuiltSystem built = build_system(scenario);
+  return CellPopulation(scenario.cells, std::move(built.system), std::move(built.y0), std::move(built.specs),
+                        std::move(built.material));
+}
+
+}  // namespace
+
+Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), cells_(population_of(scenario_)) {
+  auto reparametrisation = std::make_unique<ReparametrisationEvent>(
+      scenario_.reparametrisation_threshold, scenario_.reparametrisation_period, scenario_.reparametrisation);
+  auto division = std::make_unique<DivisionEvent>(scenario_.growth);
+  auto remeshing = std::make_unique<RemeshingEvent>(scenario_.remesh_aspect_ratio, scenario_.remesh_on_icosphere);
+  reparametrisation_ = reparametrisation.get();
+  division_ = division.get();
+  remeshing_ = remeshing.get();
+  // Division first (daughters are born on fresh meshes), then the mesh events on every cell.
+  events_.push_back(std::make_unique<ContactListEvent>());
+  events_.push_back(std::move(division));
+  events_.push_back(std::move(reparametrisation));
+  events_.push_back(std::move(remeshing));
   make_integrator();
-  const MechanicsSystem& sys = *built_.system;
+  const MechanicsSystem& sys = *cells_.system;
   // The scenario's cells are the founders, born at 0.
   for (int c = 0; c < sys.num_cells(); ++c) {
     const CellId id = sys.cell_id(c);
-    lineage_[id] = CellLineage{-1, 0.0, 0, static_cast<int>(id), sys.cell(c).pressure.V0(0)};
-    cycles_.add(id, 0.0);
-    next_cell_id_ = std::max(next_cell_id_, id + 1);
+    cells_.lineage[id] = CellLineage{-1, 0.0, 0, static_cast<int>(id), sys.cell(c).pressure.V0(0)};
   }
   // The interaction double sum resolves the potential only if its points lie closer than l
   // (docs/user-guide.md): estimate their spacing as sqrt(area / points).
@@ -38,7 +54,7 @@ Simulation::Simulation(Scenario scenario)
       const double points = static_cast<double>(sys.cell(c).table->num_elements()) *
                             triangle_rule(scenario_.adhesion_quadrature_points).size() *
                             std::pow(4.0, scenario_.adhesion_quadrature_subdivisions);
-      const double spacing = std::sqrt(sys.area(c, built_.y0.data()) / points);
+      const double spacing = std::sqrt(sys.area(c, cells_.y.data()) / points);
       if (spacing > scenario_.adhesion_width) {
         char buf[400];
         std::snprintf(buf, sizeof buf,
@@ -50,6 +66,11 @@ Simulation::Simulation(Scenario scenario)
     }
 }
 
+void Simulation::add_event(std::unique_ptr<Event> event) {
+  events_.push_back(std::move(event));
+  set_event_functions();
+}
+
 void Simulation::make_integrator() {
   if (comm_ != MPI_COMM_NULL) {
     ReplicatedStateIntegrator::Factory make;
@@ -57,11 +78,11 @@ void Simulation::make_integrator() {
       make = [o = scenario_.ida](DistributedSystem& d) { return std::make_unique<DistributedIdaIntegrator>(d, o); };
     else
       make = [o = scenario_.euler](DistributedSystem& d) { return std::make_unique<DistributedEuler>(d, o); };
-    integrator_ = std::make_unique<ReplicatedStateIntegrator>(comm_, *built_.system, std::move(make));
+    integrator_ = std::make_unique<ReplicatedStateIntegrator>(comm_, *cells_.system, std::move(make));
   } else if (scenario_.method == "ida")
-    integrator_ = std::make_unique<IdaIntegrator>(*built_.system, scenario_.ida);
+    integrator_ = std::make_unique<IdaIntegrator>(*cells_.system, scenario_.ida);
   else
-    integrator_ = std::make_unique<SemiImplicitEuler>(*built_.system, scenario_.euler);
+    integrator_ = std::make_unique<SemiImplicitEuler>(*cells_.system, scenario_.euler);
   set_event_functions();
 }
 
@@ -83,43 +104,44 @@ bool Simulation::failed_anywhere(bool ok) const {
   return failed != 0;
 }
 
-double Simulation::worst_mesh_quality(const double* y) const {
-  const MechanicsSystem& s = *built_.system;
-  double worst = 0;
-  for (int c = 0; c < s.num_cells(); ++c) {
-    const Eigen::Map<const Eigen::Matrix3Xd> X(y + s.first_dof(c), 3, s.cell(c).num_vertices());
-    worst = std::max(worst, mesh_quality(*s.cell(c).mesh, X).max_I);
-  }
-  return worst;
-}
-
-double Simulation::worst_aspect_ratio_of_cells(const double* y) const {
-  const MechanicsSystem& s = *built_.system;
-  double worst = 0;
-  for (int c = 0; c < s.num_cells(); ++c)
-    worst = std::max(worst, worst_aspect_ratio(*s.cell(c).mesh, Eigen::Map<const Eigen::Matrix3Xd>(
-                                                                    y + s.first_dof(c), 3, s.cell(c).num_vertices())));
-  return worst;
-}
-
-// Event functions, falling through zero: threshold - the worst I_e over all cells (a triangle
-// became too distorted), the same for the worst aspect ratio (remeshing), and the contact-list
-// margin; IDA root finding locates the times. All read the current cells of the system,
-// whatever they are.
+// The events' root functions read the current cells of the system, whatever they are.
 void Simulation::set_event_functions() {
   std::vector<Integrator::EventFunction> g;
-  if (scenario_.reparametrisation_threshold > 0)
-    g.push_back([this](const double* y) { return scenario_.reparametrisation_threshold - worst_mesh_quality(y); });
-  if (scenario_.remesh_aspect_ratio > 0)
-    g.push_back([this](const double* y) { return scenario_.remesh_aspect_ratio - worst_aspect_ratio_of_cells(y); });
-  if (scenario_.adhesion_depth > 0)
-    g.push_back([this](const double* y) { return built_.system->contact_margin(y); });
+  for (const auto& e : events_)
+    for (auto& f : e->root_functions(cells_)) g.push_back(std::move(f));
   integrator_->set_event_functions(std::move(g));
+}
+
+double Simulation::next_event_stop() const {
+  double next = std::numeric_limits<double>::infinity();
+  for (const auto& e : events_) next = std::min(next, e->next_stop(cells_));
+  return next;
+}
+
+std::optional<Simulation::Outcome> Simulation::handle_events(double t, const std::vector<double>& times) {
+  cells_.y = integrator_->state();
+  bool changed = false;
+  for (const auto& e : events_) {
+    std::optional<EventOutcome> did = e->apply(t, cells_);
+    if (!did) continue;
+    changed = true;
+    log_.push_back({t, did->description});
+    if (!did->stop.empty())
+      return Outcome{Outcome::surfaces_intersect, "stopped: " + did->stop + "; the last state before it is frame " +
+                                                      std::to_string(times.size() - 1) + " (t = " +
+                                                      std::to_string(times.back()) + ") in " + scenario_.output};
+  }
+  if (!changed) return std::nullopt;
+  // The state (perhaps the cells) changed: a new contact list for it, and the integrator
+  // restarts there (IDAReInit + IDACalcIC; the pressures re-solved).
+  cells_.system->update_contacts(cells_.y.data(), true);
+  integrator_->initialize(t, cells_.y);
+  return std::nullopt;
 }
 
 void Simulation::restart_from(const std::string& h5_path, int frame) {
   const TrajectoryFrame f = read_trajectory_frame(h5_path, frame);
-  const MechanicsSystem& sys = *built_.system;
+  const MechanicsSystem& sys = *cells_.system;
   bool founders = static_cast<int>(f.cells.size()) == sys.num_cells();
   for (std::size_t c = 0; founders && c < f.cells.size(); ++c) founders = f.cells[c].id == sys.cell_id(static_cast<int>(c));
   // The scenario's cells, but some on a mesh of their own (remeshed): rebuilt from the file
@@ -127,7 +149,7 @@ void Simulation::restart_from(const std::string& h5_path, int frame) {
   bool own_meshes = false;
   for (std::size_t c = 0; founders && c < f.cells.size(); ++c)
     own_meshes = own_meshes || f.cells[c].triangles != flat_triangles(sys.cell(static_cast<int>(c)).mesh->triangles());
-  if ((!founders && cycles_.dividing()) || (founders && own_meshes && remeshes_cells())) {
+  if ((!founders && scenario_.growth.divides()) || (founders && own_meshes && remeshes_cells())) {
     rebuild_from_frame(f, h5_path);
   } else {
     if (static_cast<int>(f.cells.size()) != sys.num_cells())
@@ -139,8 +161,8 @@ void Simulation::restart_from(const std::string& h5_path, int frame) {
         throw std::runtime_error(h5_path + ": cell " + std::to_string(c) + " has " +
                                  std::to_string(f.cells[c].positions.size() / 3) + " vertices in the restart file, " +
                                  std::to_string(n) + " in the scenario");
-      std::copy(f.cells[c].positions.begin(), f.cells[c].positions.end(), built_.y0.begin() + sys.first_dof(c));
-      if (sys.pressure_dof(c) >= 0) built_.y0[sys.pressure_dof(c)] = f.cells[c].pressure;
+      std::copy(f.cells[c].positions.begin(), f.cells[c].positions.end(), cells_.y.begin() + sys.first_dof(c));
+      if (sys.pressure_dof(c) >= 0) cells_.y[sys.pressure_dof(c)] = f.cells[c].pressure;
     }
   }
   t0_ = f.time;
@@ -155,11 +177,11 @@ void Simulation::restart_from(const std::string& h5_path, int frame) {
 }
 
 double Simulation::shape_speed(const std::vector<double>& y, const std::vector<double>& yp) {
-  const MechanicsSystem& sys = *built_.system;
+  const MechanicsSystem& sys = *cells_.system;
   double fastest = 0;
   for (int c = 0; c < sys.num_cells(); ++c) {
     const TriangleMesh& mesh = *sys.cell(c).mesh;
-    const auto& limit = limit_matrices_.try_emplace(sys.cell_id(c), limit_position_matrix(mesh)).first->second;
+    const auto& limit = cells_.limit_matrix(c);
     const int n = sys.cell(c).num_vertices(), off = sys.first_dof(c);
     fastest = std::max(fastest, activesurf::shape_speed(mesh, limit, Eigen::Map<const Eigen::Matrix3Xd>(y.data() + off, 3, n),
                                                         Eigen::Map<const Eigen::Matrix3Xd>(yp.data() + off, 3, n)));
@@ -167,23 +189,9 @@ double Simulation::shape_speed(const std::vector<double>& y, const std::vector<d
   return fastest;
 }
 
-const LimitTessellator& Simulation::tessellator(int c) {
-  const MechanicsSystem& sys = *built_.system;
-  return tessellators_.try_emplace(sys.cell_id(c), *sys.cell(c).mesh).first->second;
-}
-
-std::vector<Tessellation> Simulation::limit_surfaces(const std::vector<double>& y) {
-  const MechanicsSystem& sys = *built_.system;
-  std::vector<Tessellation> surfaces;
-  for (int c = 0; c < sys.num_cells(); ++c)
-    surfaces.push_back(tessellator(c).tessellate(
-        Eigen::Map<const Eigen::Matrix3Xd>(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices())));
-  return surfaces;
-}
-
 TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,
                                      const std::vector<Tessellation>& surfaces) {
-  const MechanicsSystem& sys = *built_.system;
+  const MechanicsSystem& sys = *cells_.system;
   TrajectoryFrame f;
   f.time = t;
   const std::vector<double> shares = sys.adhesion_energy_shares(y.data()), contact = sys.contact_areas(y.data());
@@ -201,7 +209,7 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
     cf.contact_area = contact[c];
     // The tessellation is linear in the control points: applied to the velocities it gives
     // the velocities of the same limit points.
-    const Tessellation rate = tessellator(c).tessellate(Eigen::Map<const Eigen::Matrix3Xd>(yp.data() + off, 3, n));
+    const Tessellation rate = cells_.tessellator(c).tessellate(Eigen::Map<const Eigen::Matrix3Xd>(yp.data() + off, 3, n));
     for (const auto& p : surfaces[c].vertices) cf.surface_positions.insert(cf.surface_positions.end(), p.data(), p.data() + 3);
     for (const auto& v : rate.vertices) cf.surface_velocities.insert(cf.surface_velocities.end(), v.data(), v.data() + 3);
     f.cells.push_back(std::move(cf));
@@ -209,90 +217,19 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
   return f;
 }
 
-std::string ReparametrisationEvent::describe() const {
-  std::string out = "reparametrisation at t = " + std::to_string(time) + ":";
-  for (const Cell& c : cells) {
-    char buf[320];
-    std::snprintf(buf, sizeof buf, " cell %ld max I %.2f -> %.2f in %d steps (volume %+.1e, area %+.1e)%s",
-                  static_cast<long>(c.id), c.max_I_before, c.max_I_after, c.iterations, c.volume_change,
-                  c.area_change, c.accepted ? "" : " REJECTED: shape changed by more than 1e-3, mesh kept");
-    out += buf;
-  }
-  return out;
-}
-
-std::optional<ReparametrisationEvent> Simulation::maybe_reparametrise(double t) {
-  const double threshold = scenario_.reparametrisation_threshold, period = scenario_.reparametrisation_period;
-  if (threshold <= 0 && period <= 0) return std::nullopt;
-  MechanicsSystem& sys = *built_.system;
-  std::vector<double> y = integrator_->state();
-  // At a located event the worst I_e equals the threshold to IDA's root tolerance.
-  const bool due = (period > 0 && t - last_reparametrisation_ >= period - 1e-12) ||
-                   (threshold > 0 && worst_mesh_quality(y.data()) > threshold * (1 - 1e-6));
-  if (!due) return std::nullopt;
-  ReparametrisationEvent event{t, {}};
-  for (int c = 0; c < sys.num_cells(); ++c) {
-    const CellModel& m = sys.cell(c);
-    const CellId id = sys.cell_id(c);
-    Eigen::Map<Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
-    Eigen::Matrix3Xd moved = X, material = built_.material.at(id);
-    const auto before = measure_surface(*m.table, moved);
-    const ReparametrisationReport r = reparametrise(*m.mesh, *m.table, moved, scenario_.reparametrisation, &material);
-    const auto after = measure_surface(*m.table, moved);
-    const double dV = after.volume / before.volume - 1, dA = after.area / before.area - 1;
-    // A reparametrisation must not change the shape: refuse one that visibly does.
-    const bool accepted = std::abs(dV) <= 1e-3 && std::abs(dA) <= 1e-3 && r.energy_after < r.energy_before;
-    event.cells.push_back({id, r.max_I_before, r.max_I_after, r.iterations, dV, dA, accepted});
-    if (!accepted) continue;
-    X = moved;
-    built_.material[id] = material;
-    sys.set_tension(c, pattern_tension_at_points(built_.specs.at(id), *m.table, material));
-  }
-  // The state changed without changing size: restart IDA (IDAReInit + IDACalcIC).
-  integrator_->initialize(t, y);
-  last_reparametrisation_ = t;
-  return event;
-}
-
-void Simulation::handle_events(double t) {
-  // A new contact list changes the residual by nothing (pairs enter and leave beyond the
-  // cut-off) and the pattern perhaps: the integrators rebuild their linear solver and go on.
-  built_.system->update_contacts(integrator_->state().data());
-  if (auto event = maybe_reparametrise(t)) events_.push_back(std::move(*event));
-  // Where reparametrisation could not restore a mesh (or none is configured), a new one.
-  if (auto event = maybe_remesh(t)) remeshes_.push_back(std::move(*event));
-}
-
-std::string Simulation::intersections(const std::vector<Tessellation>& surfaces) const {
-  const MechanicsSystem& sys = *built_.system;
-  // Tessellation triangle t lies in control element t / 4; name each element pair once.
-  std::set<std::array<int, 4>> pairs;
-  for (const auto& h : find_surface_intersections(surfaces, 16))
-    pairs.insert({h.cell_a, h.triangle_a / 4, h.cell_b, h.triangle_b / 4});
-  std::string out;
-  int shown = 0;
-  for (const auto& [ca, ea, cb, eb] : pairs) {
-    if (++shown > 3) return out + ", ...";
-    out += (out.empty() ? "" : ", ") + std::string("cell ") + std::to_string(sys.cell_id(ca)) + " element " +
-           std::to_string(ea) + " with " + (ca == cb ? "itself" : "cell " + std::to_string(sys.cell_id(cb))) +
-           " element " + std::to_string(eb);
-  }
-  return out;
-}
-
 Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& progress) {
-  const MechanicsSystem& sys = *built_.system;
-  const std::vector<Tessellation> initial = limit_surfaces(built_.y0);
-  if (const std::string hit = intersections(initial); !hit.empty())
+  const MechanicsSystem& sys = *cells_.system;
+  const std::vector<Tessellation> initial = cells_.limit_surfaces(cells_.y);
+  if (const std::string hit = cells_.intersections(initial); !hit.empty())
     return {Outcome::surfaces_intersect, "the initial surfaces intersect (" + hit + "): move the cells apart"};
   // Consistent initial conditions first: a state IDA cannot start from leaves no empty file.
-  built_.system->update_contacts(built_.y0.data(), true);
+  cells_.system->update_contacts(cells_.y.data(), true);
   try {
-    integrator_->initialize(t0_, built_.y0);
+    integrator_->initialize(t0_, cells_.y);
   } catch (const SolverError& e) {
     return {Outcome::solver_failure, std::string("cannot start the integration: ") + e.what() + "; nothing was written"};
   }
-  last_reparametrisation_ = t0_;
+  for (const auto& e : events_) e->begin(t0_);
   std::vector<TrajectoryWriter::CellTopology> topo;
   for (int c = 0; c < sys.num_cells(); ++c) topo.push_back(topology(c, initial[c]));
   const std::vector<std::pair<std::string, std::string>> metadata = {
@@ -324,7 +261,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
                                double(s.error_test_failures), s.last_step};
   };
   const std::function<void(double)> output = [&](double t) {
-    last_surfaces_ = limit_surfaces(integrator_->state());
+    last_surfaces_ = cells_.limit_surfaces(integrator_->state());
     if (writer) {
       try {
         // Cells born (divisions) or remeshed since the last frame get their groups first.
@@ -363,15 +300,14 @@ Simulation::Outcome Simulation::advance(const std::vector<double>& times,
     const double t_out = std::min(t0_ + k * dt_out, scenario_.t_end);
     if (t_out <= integrator_->time() + 1e-12 * std::max(1.0, std::abs(t_out))) break;
     try {
-      // An event stops the integrator early: handle it there and go on. Divisions are stop
-      // times: integrate to the next one, divide, go on.
+      // An event stops the integrator early, at a root of its function or at a time it asks
+      // for: handle it there and go on.
       for (;;) {
-        const double t_division = cycles_.next_division();
-        const double target = std::min(t_out, t_division);
-        while (integrator_->advance_to(target)) handle_events(integrator_->time());
-        if (t_division > t_out) break;
-        if (auto failed = divide(t_division, times)) return *failed;
-        if (t_division >= t_out) break;
+        const double target = std::min(t_out, next_event_stop());
+        while (integrator_->advance_to(target))
+          if (auto stopped = handle_events(integrator_->time(), times)) return *stopped;
+        if (target >= t_out) break;
+        if (auto stopped = handle_events(target, times)) return *stopped;
       }
     } catch (const SolverError& e) {
       return {Outcome::solver_failure, std::string("solver failure: ") + e.what() + "; the last good state is frame " +
@@ -380,10 +316,10 @@ Simulation::Outcome Simulation::advance(const std::vector<double>& times,
     }
     // Events due at the output time first, so that the frame holds the state the run goes on
     // from (a restart from it then continues as the run did).
-    handle_events(t_out);
+    if (auto stopped = handle_events(t_out, times)) return *stopped;
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, statistics().steps});
-    if (const std::string hit = intersections(last_surfaces_); !hit.empty())
+    if (const std::string hit = cells_.intersections(last_surfaces_); !hit.empty())
       return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
                                                "); that state is frame " + std::to_string(times.size() - 1) + " in " +
                                                scenario_.output};

@@ -9,68 +9,29 @@
 #include <optional>
 #include <string>
 
-#include "geometry/limit_tessellation.hpp"
+#include "events/cell_population.hpp"
+#include "events/division_event.hpp"
+#include "events/event.hpp"
+#include "events/remeshing_event.hpp"
+#include "events/reparametrisation_event.hpp"
 #include "integrators/integrator.hpp"
 #include "io/trajectory_file.hpp"
-#include "simulation/cell_cycles.hpp"
 #include "simulation/scenario.hpp"
 
 namespace activesurf {
 
-// A reparametrisation event, as data: when, and per cell what it did (the driver prints
-// describe(); tests read the fields).
-struct ReparametrisationEvent {
-  double time = 0;
-  struct Cell {
-    CellId id;
-    double max_I_before, max_I_after;  // worst triangle quality (paper Eq. 29) before and after
-    int iterations;
-    double volume_change, area_change;  // relative
-    bool accepted;                      // false: the shape changed by more than 1e-3, mesh kept
-  };
-  std::vector<Cell> cells;
-  std::string describe() const;  // one line
-};
-
-// A division event, as data: when, and per mother its daughters, the plane and the volumes.
-struct DivisionEvent {
-  double time = 0;
-  struct Division {
-    CellId mother;
-    std::array<CellId, 2> daughters;  // [0] on the side of +normal
-    Eigen::Vector3d normal;
-    double mother_volume, cross_section;
-    std::array<double, 2> daughter_volumes;
-  };
-  std::vector<Division> divisions;
-  std::string describe() const;  // one line
-};
-
 // Triangles as the trajectory stores them: 3 vertex indices per triangle, one after another.
 std::vector<int> flat_triangles(const std::vector<Triangle>& triangles);
-
-// A remeshing event, as data: when, and per cell its mesh before and after.
-struct RemeshEvent {
-  double time = 0;
-  struct Cell {
-    CellId id;
-    int vertices_before, vertices_after;
-    double aspect_before, aspect_after;  // worst control-triangle aspect ratio (1 = equilateral)
-    double volume_change;                // relative, of the limit surface
-    bool on_icosphere;                   // refit on the cell's icosphere, or CGAL's remeshing
-  };
-  std::vector<Cell> cells;
-  std::string describe() const;  // one line
-};
 
 // Runs a scenario: integrates to every output time (IDA stop times or Euler steps), writes
 // a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (the
 // shape at rest: no cell's limit surface moves normal to itself, rigid motion removed,
-// faster than the scenario's tolerance). Events stop the integrator in
-// between: a distorted mesh (reparametrisation, then remeshing where that is not enough) and an
-// expiring contact list (adhesion); events due at an output time are handled before its frame;
-// with growth, the integrator also stops at every division time, where each dividing cell is
-// replaced by its two daughters (a new layout; the integrators restart from it).
+// faster than the scenario's tolerance). Events (lib/events: Event) stop the integrator in
+// between, in this order: an expiring contact list (adhesion), division (with growth, at every
+// division time each dividing cell is replaced by its two daughters: a new layout),
+// reparametrisation of a distorted mesh, then remeshing where that is not enough; events due
+// at an output time are handled before its frame. Where an event changed the state the
+// integrator restarts from it.
 // After every frame the limit surfaces are checked for intersections (with themselves or
 // another cell): a run that intersects stops there, the offending frame saved. A solver
 // failure leaves every frame written so far in the file and is reported with the time reached;
@@ -101,7 +62,7 @@ class Simulation {
   };
   Outcome run(const std::function<void(const Progress&)>& progress = {});
 
-  const MechanicsSystem& system() const { return *built_.system; }
+  const MechanicsSystem& system() const { return *cells_.system; }
   // The integrator's counters, continuing those of the restart source (when restarted).
   SolverStatistics statistics() const {
     SolverStatistics s = integrator_->statistics();
@@ -111,12 +72,20 @@ class Simulation {
   // Distributed runs: how often cells moved between ranks because the contact graph drifted
   // from the partition (ReplicatedStateIntegrator::repartitions); 0 otherwise.
   int repartitions() const;
-  // The events that changed the state (reparametrisations; divisions; remeshes), in order.
-  const std::vector<ReparametrisationEvent>& events() const { return events_; }
-  const std::vector<DivisionEvent>& divisions() const { return divisions_; }
-  const std::vector<RemeshEvent>& remeshes() const { return remeshes_; }
+  // An event of one's own, after the scenario's (call before run()).
+  void add_event(std::unique_ptr<Event> event);
+  // What the events did, in the order they did it: the time and a line each.
+  struct LoggedEvent {
+    double time;
+    std::string description;
+  };
+  const std::vector<LoggedEvent>& event_log() const { return log_; }
+  // The scenario's events' records, each in order.
+  const std::vector<ReparametrisationRecord>& reparametrisations() const { return reparametrisation_->records(); }
+  const std::vector<DivisionRecord>& divisions() const { return division_->records(); }
+  const std::vector<RemeshRecord>& remeshes() const { return remeshing_->records(); }
   // Where each cell living now or earlier in this run comes from.
-  const std::map<CellId, CellLineage>& lineage() const { return lineage_; }
+  const std::map<CellId, CellLineage>& lineage() const { return cells_.lineage; }
   // Doubtful settings found at construction (e.g. a potential narrower than the spacing of
   // the interaction points), one line each; the run goes ahead.
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -125,44 +94,19 @@ class Simulation {
   // The output loop after the first frame: integrate, write, check, stop at rest or t_end.
   Outcome advance(const std::vector<double>& times,
                   const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
-  // The limit-surface tessellation of every cell at state y (one per output: the frame and
-  // the intersection guard share it).
-  std::vector<Tessellation> limit_surfaces(const std::vector<double>& y);
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,
                            const std::vector<Tessellation>& surfaces);
-  // The limit-surface tessellator of cell c (made once per cell id).
-  const LimitTessellator& tessellator(int c);
-  // Applies the reparametrisation event if due, and says what it did.
-  std::optional<ReparametrisationEvent> maybe_reparametrise(double t);
-  // Remeshes the cells whose worst triangle exceeds the scenario's aspect-ratio threshold.
-  std::optional<RemeshEvent> maybe_remesh(double t);
-  // Cell `id` with the pressure control `pressure` on a fresh control mesh of the limit
-  // surface of `old` at X: its model, control points and the worst aspect ratio of its net.
-  // With a tension pattern, the material coordinates of the new points come from the nearest
-  // point of `surface` (an old limit surface tessellated) in `material` (the old material
-  // coordinates tessellated alike); without one, `material` is unused.
-  struct CellOnMesh {
-    CellModel model;
-    Eigen::Matrix3Xd positions, material;
-    double aspect_ratio = 0;
-    bool on_icosphere = false;  // the founder's icosphere refitted (else CGAL's new mesh)
-  };
-  CellOnMesh remeshed_cell(const CellModel& old, const Eigen::Matrix3Xd& X, CellId id, const PressureControl& pressure,
-                           const Tessellation& surface, const Tessellation& material);
-  // After an integrator event: refresh the contact list, reparametrise if due, remesh if due.
-  void handle_events(double t);
-  // "" when the limit surfaces do not intersect, else a description of the first crossings.
-  std::string intersections(const std::vector<Tessellation>& surfaces) const;
-  // The integrator's event functions for the current cells (layout independent).
+  // At a stop of the integrator at t: offers every event the chance to act, and restarts the
+  // integrator where one did; an outcome when an event stops the run (`times`: the frames
+  // written so far).
+  std::optional<Outcome> handle_events(double t, const std::vector<double>& times);
+  // The earliest stop time any event asks for.
+  double next_event_stop() const;
+  // The integrator's root functions: every event's (layout independent).
   void set_event_functions();
   void make_integrator();
-  // Replaces the cells due at t by their daughters; an outcome when that cannot be done (the
-  // daughters would intersect a cell; `times` are the frames written so far).
-  std::optional<Outcome> divide(double t, const std::vector<double>& times);
   // With a communicator: true on every rank when `ok` is false on any.
   bool failed_anywhere(bool ok) const;
-  // A fresh cell of founder `founder`'s parameters and mesh, and its unit-sphere points.
-  const SphereCell& cell_template(int founder);
   // Whether cells may get meshes other than their founder's icosphere (remeshing is on).
   bool remeshes_cells() const { return scenario_.remesh_aspect_ratio > 0; }
   // Replaces the system's cells by those of a restart frame (ids, lineage, state).
@@ -171,31 +115,21 @@ class Simulation {
   TrajectoryWriter::CellTopology topology(int c, const Tessellation& surface) const;
   // The equilibrium test: the fastest normal, non-rigid motion of any cell's limit surface.
   double shape_speed(const std::vector<double>& y, const std::vector<double>& yp);
-  // Largest I_e (paper Eq. 29) over every cell's control triangles.
-  double worst_mesh_quality(const double* y) const;
-  // Largest aspect ratio over every cell's control triangles (the remeshing criterion).
-  double worst_aspect_ratio_of_cells(const double* y) const;
 
   Scenario scenario_;
   MPI_Comm comm_ = MPI_COMM_NULL;  // distributed runs
   int rank_ = 0;
-  BuiltSystem built_;
+  CellPopulation cells_;
   std::unique_ptr<Integrator> integrator_;
   double t0_ = 0;
   SolverStatistics earlier_;  // the restart source's counters at its frame
-  double last_reparametrisation_ = 0;
-  std::vector<ReparametrisationEvent> events_;
-  std::vector<DivisionEvent> divisions_;
-  std::vector<RemeshEvent> remeshes_;
-  std::map<CellId, double> remeshed_aspect_;  // worst aspect ratio of a cell's net after its last remesh
-  std::map<CellId, CellLineage> lineage_;
-  CellCycles cycles_;
-  CellId next_cell_id_ = 0;
-  std::map<int, SphereCell> templates_;  // per founder
+  // In the order they act at a stop; the scenario's are also held by type for their records.
+  std::vector<std::unique_ptr<Event>> events_;
+  ReparametrisationEvent* reparametrisation_;
+  DivisionEvent* division_;
+  RemeshingEvent* remeshing_;
+  std::vector<LoggedEvent> log_;
   std::vector<std::string> warnings_;
-  // Per cell id, for its current mesh (dropped when the cell is remeshed).
-  std::map<CellId, LimitTessellator> tessellators_;
-  std::map<CellId, Eigen::SparseMatrix<double>> limit_matrices_;  // the same: control -> limit points
   std::vector<Tessellation> last_surfaces_;  // of the last frame written
 };
 

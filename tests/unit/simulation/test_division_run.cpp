@@ -44,7 +44,7 @@ TEST(DivisionRun, FourSynchronousDivisionsGiveEightCellsWithTheirLineage) {
   const auto outcome = sim.run();
   ASSERT_EQ(outcome.status, Simulation::Outcome::reached_end) << outcome.message;
   ASSERT_EQ(sim.divisions().size(), 1u);
-  const DivisionEvent& event = sim.divisions()[0];
+  const DivisionRecord& event = sim.divisions()[0];
   EXPECT_EQ(event.time, 1.0);
   ASSERT_EQ(event.divisions.size(), 4u);
   for (int m = 0; m < 4; ++m) {

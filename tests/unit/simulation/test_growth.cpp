@@ -8,7 +8,7 @@
 #include <set>
 
 #include "io/trajectory_file.hpp"
-#include "simulation/counter_random.hpp"
+#include "events/counter_random.hpp"
 #include "simulation/simulation.hpp"
 
 using namespace activesurf;

@@ -62,10 +62,10 @@ TEST(ReparametrisationEvent, PeriodicReparametrisationKeepsVolumeAndRestartsTheI
   s.output = ::testing::TempDir() + "reparam_event.h5";
   Simulation sim(s);
   sim.run();
-  ASSERT_EQ(sim.events().size(), 2u);
-  EXPECT_DOUBLE_EQ(sim.events()[0].time, 0.5);
-  EXPECT_DOUBLE_EQ(sim.events()[1].time, 1.0);
-  for (const auto& e : sim.events()) {
+  ASSERT_EQ(sim.reparametrisations().size(), 2u);
+  EXPECT_DOUBLE_EQ(sim.reparametrisations()[0].time, 0.5);
+  EXPECT_DOUBLE_EQ(sim.reparametrisations()[1].time, 1.0);
+  for (const auto& e : sim.reparametrisations()) {
     std::printf("%s\n", e.describe().c_str());
     ASSERT_EQ(e.cells.size(), 1u);
     EXPECT_TRUE(e.cells[0].accepted);
@@ -74,7 +74,7 @@ TEST(ReparametrisationEvent, PeriodicReparametrisationKeepsVolumeAndRestartsTheI
   const auto first = read_trajectory_frame(s.output, 0), last = read_trajectory_frame(s.output, -1);
   // The last frame holds the state after the event at t = 1 (what a restart continues from):
   // the volume the constraint kept, changed by that reparametrisation's own (reported) change.
-  EXPECT_NEAR(last.cells[0].volume / first.cells[0].volume, 1.0 + sim.events()[1].cells[0].volume_change, 1e-5);
+  EXPECT_NEAR(last.cells[0].volume / first.cells[0].volume, 1.0 + sim.reparametrisations()[1].cells[0].volume_change, 1e-5);
   EXPECT_EQ(last.time, 1.0);
 }
 
@@ -91,8 +91,8 @@ TEST(ReparametrisationEvent, MeshQualityThresholdIsLocatedByRootFinding) {
   s.output = ::testing::TempDir() + "reparam_root.h5";
   Simulation sim(s);
   sim.run();
-  ASSERT_FALSE(sim.events().empty());
-  const ReparametrisationEvent& first = sim.events().front();
+  ASSERT_FALSE(sim.reparametrisations().empty());
+  const ReparametrisationRecord& first = sim.reparametrisations().front();
   std::printf("%s\n", first.describe().c_str());
   EXPECT_GT(first.time, 0.0);
   EXPECT_GT(std::abs(std::remainder(first.time, 1.0)), 1e-3);  // not at an output time

@@ -1,0 +1,57 @@
+#pragma once
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "assembly/mechanics_system.hpp"
+#include "events/cell_spec.hpp"
+#include "geometry/limit_tessellation.hpp"
+#include "io/trajectory_file.hpp"
+
+namespace activesurf {
+
+// The living cells of a run as the events read and change them: the mechanics system, the
+// state y laid out as the system is, and per cell id what the cell was made from (its
+// founder's spec), the material coordinates carried by its control points (to re-sample a
+// tension pattern after its points moved) and its lineage (kept for every cell that ever
+// lived). Also what is derived from a cell's mesh and kept while the mesh lives (the limit
+// tessellator, the limit-position matrix): an event that gives a cell a new mesh calls
+// forget_mesh.
+struct CellPopulation {
+  CellPopulation(std::vector<CellSpec> founders, std::unique_ptr<MechanicsSystem> system, std::vector<double> y,
+                 std::map<CellId, CellSpec> specs, std::map<CellId, Eigen::Matrix3Xd> material);
+
+  std::vector<CellSpec> founders;  // the scenario's cells, in order
+  std::unique_ptr<MechanicsSystem> system;
+  std::vector<double> y;
+  std::map<CellId, CellSpec> specs;
+  std::map<CellId, Eigen::Matrix3Xd> material;
+  std::map<CellId, CellLineage> lineage;
+
+  // A fresh id, never used in this run (ids grow: a daughter's is larger than every id before).
+  CellId new_id() { return next_id_++; }
+  void note_id(CellId id) { next_id_ = std::max(next_id_, id + 1); }
+  // A fresh cell of founder `founder`'s parameters on its unit icosphere, and those points.
+  const SphereCell& founder_template(int founder);
+  // Cell c's limit-surface tessellator and control -> limit point matrix (for its current mesh).
+  const LimitTessellator& tessellator(int c);
+  const Eigen::SparseMatrix<double>& limit_matrix(int c);
+  void forget_mesh(CellId id);
+  // Every cell's limit surface at state `state` (laid out as the system).
+  std::vector<Tessellation> limit_surfaces(const std::vector<double>& state);
+  // "" when the surfaces (one per cell, limit_surfaces) do not intersect, else the first
+  // crossings: "cell 3 element 12 with itself element 40, ...".
+  std::string intersections(const std::vector<Tessellation>& surfaces) const;
+
+ private:
+  CellId next_id_ = 0;
+  std::map<int, SphereCell> templates_;  // per founder
+  std::map<CellId, LimitTessellator> tessellators_;
+  std::map<CellId, Eigen::SparseMatrix<double>> limit_matrices_;
+};
+
+}  // namespace activesurf

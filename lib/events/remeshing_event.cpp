@@ -1,0 +1,134 @@
+#include "events/remeshing_event.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "events/material_points.hpp"
+#include "geometry/remesh.hpp"
+#include "geometry/star_refit.hpp"
+#include "geometry/surface_integrals.hpp"
+#include "mesh/icosphere.hpp"
+#include "mesh/mesh_quality.hpp"
+
+namespace activesurf {
+namespace {
+
+// The target edge of a remeshed cell of level L. The surface of a remeshed mesh is that of the
+// coarse mesh CGAL makes at twice the target (remesh_limit_surface, step 4), so that coarse
+// mesh gets the resolution of the cell's level: equilateral triangles as many as the level's
+// icosphere has (20 * 4^L) covering the cell's area A. The control net is one subdivision
+// finer: ~4x the level's vertices. Measured on a spheroid 2.6 x 0.62 x 0.62 at level 2 (tips of
+// curvature radius 0.15): a coarse mesh at the level's own count (target = the level's edge)
+// gives aspect ratios of 8-12 and a volume 13 % short before its rescaling; at this target
+// 2.3 and 0.4 %.
+double target_edge(double area, int level) {
+  const double triangles = 20.0 * std::pow(4.0, level);
+  return 0.5 * std::sqrt(4.0 * area / (std::sqrt(3.0) * triangles));
+}
+
+}  // namespace
+
+std::string RemeshRecord::describe() const {
+  std::string out = "remeshing at t = " + std::to_string(time) + ":";
+  for (const Cell& c : cells) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, " cell %ld aspect ratio %.2f -> %.2f, %d -> %d vertices (%s, volume %+.1e)",
+                  static_cast<long>(c.id), c.aspect_before, c.aspect_after, c.vertices_before, c.vertices_after,
+                  c.on_icosphere ? "icosphere refit" : "CGAL", c.volume_change);
+    out += buf;
+  }
+  return out;
+}
+
+double worst_aspect_ratio_of_cells(const MechanicsSystem& s, const double* y) {
+  double worst = 0;
+  for (int c = 0; c < s.num_cells(); ++c)
+    worst = std::max(worst, worst_aspect_ratio(*s.cell(c).mesh, Eigen::Map<const Eigen::Matrix3Xd>(
+                                                                    y + s.first_dof(c), 3, s.cell(c).num_vertices())));
+  return worst;
+}
+
+std::vector<Event::RootFunction> RemeshingEvent::root_functions(const CellPopulation& cells) {
+  if (threshold_ <= 0) return {};
+  const MechanicsSystem* system = cells.system.get();
+  return {[system, threshold = threshold_](const double* y) { return threshold - worst_aspect_ratio_of_cells(*system, y); }};
+}
+
+RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X) const {
+  const CellModel& old = cells.system->cell(c);
+  const CellId id = cells.system->cell_id(c);
+  const CellSpec& spec = cells.specs.at(id);
+  CellOnMesh out{old, {}, {}, 0, false};
+  std::optional<Remeshed> refit;
+  if (on_icosphere_) refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level));
+  if (refit) {
+    // The founder's own model: its mesh (so the cell shares patterns and tables again) and
+    // parameters, on the refitted points.
+    out.model = cells.founder_template(cells.lineage.at(id).founder).model;
+    out.positions = std::move(refit->control.positions);
+    out.on_icosphere = true;
+  } else {
+    const double area = measure_surface(*old.table, X).area;
+    Remeshed r = remesh_limit_surface(*old.mesh, X, target_edge(area, spec.level));
+    out.model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(r.control.mesh), spec.parameters);
+    out.positions = std::move(r.control.positions);
+  }
+  out.model.pressure = old.pressure;
+  out.aspect_ratio = worst_aspect_ratio(*out.model.mesh, out.positions);
+  if (!spec.parameters.tension_pattern.empty()) {
+    const Tessellation surface = cells.tessellator(c).tessellate(X);
+    const Tessellation material = cells.tessellator(c).tessellate(cells.material.at(id));
+    out.material = nearest_material(surface, material, out.positions);
+    out.model.tension = TensionTerm(*out.model.table, pattern_tension_at_points(spec, *out.model.table, out.material));
+  } else {
+    out.material = out.positions;  // unused without a pattern; kept the size of the positions
+  }
+  return out;
+}
+
+std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cells) {
+  if (threshold_ <= 0) return std::nullopt;
+  MechanicsSystem& sys = *cells.system;
+  const std::vector<double>& y = cells.y;
+  RemeshRecord record{t, {}};
+  std::vector<double> next;
+  std::vector<std::pair<CellId, CellOnMesh>> replaced;
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const CellModel& m = sys.cell(c);
+    const CellId id = sys.cell_id(c);
+    const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
+    const double aspect = worst_aspect_ratio(*m.mesh, X);
+    const auto own = y.begin() + sys.first_dof(c);
+    // At a located root the worst ratio equals the threshold to IDA's root tolerance. A cell
+    // whose remeshed net came out above the threshold (a sharp rim the target edge does not
+    // resolve) is remeshed again only once its ratio has grown by a quarter since: remeshing it
+    // at every stop would give the same net again and restart the integrator each time.
+    const auto last = remeshed_aspect_.find(id);
+    const double due = std::max(threshold_ * (1 - 1e-6), last == remeshed_aspect_.end() ? 0.0 : 1.25 * last->second);
+    if (aspect <= due) {
+      next.insert(next.end(), own, own + m.num_dofs());
+      continue;
+    }
+    CellOnMesh fresh = remeshed_cell(cells, c, X);
+    const double before = measure_surface(*m.table, X).volume;
+    const double after = measure_surface(*fresh.model.table, fresh.positions).volume;
+    record.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect, fresh.aspect_ratio,
+                            after / before - 1, fresh.on_icosphere});
+    next.insert(next.end(), fresh.positions.data(), fresh.positions.data() + fresh.positions.size());
+    // The pressure as it was: a first guess, which the consistent start re-solves.
+    if (m.has_pressure_dof()) next.push_back(y[sys.pressure_dof(c)]);
+    replaced.emplace_back(id, std::move(fresh));
+  }
+  if (replaced.empty()) return std::nullopt;
+  for (auto& [id, fresh] : replaced) {
+    remeshed_aspect_[id] = fresh.aspect_ratio;
+    cells.material[id] = std::move(fresh.material);
+    sys.replace_cell(id, std::move(fresh.model));
+    cells.forget_mesh(id);
+  }
+  cells.y = std::move(next);
+  records_.push_back(record);
+  return EventOutcome{record.describe(), ""};
+}
+
+}  // namespace activesurf

@@ -1,0 +1,55 @@
+#pragma once
+#include <map>
+
+#include "events/event.hpp"
+
+namespace activesurf {
+
+// What a remeshing did: when, and per cell its mesh before and after.
+struct RemeshRecord {
+  double time = 0;
+  struct Cell {
+    CellId id;
+    int vertices_before, vertices_after;
+    double aspect_before, aspect_after;  // worst control-triangle aspect ratio (1 = equilateral)
+    double volume_change;                // relative, of the limit surface
+    bool on_icosphere;                   // refit on the cell's icosphere, or CGAL's remeshing
+  };
+  std::vector<Cell> cells;
+  std::string describe() const;  // one line
+};
+
+// Largest aspect ratio over every cell's control triangles at state y (the remeshing criterion).
+double worst_aspect_ratio_of_cells(const MechanicsSystem& system, const double* y);
+
+// Remeshing: a cell whose worst control triangle's aspect ratio exceeds `threshold` (a root
+// function; also checked at every stop) gets a new control mesh of its own limit surface,
+// the volume kept: its founder's icosphere refitted (refit_star_shaped) when `on_icosphere`
+// and the cell is star-shaped from its centroid, else CGAL's mesh (remesh_limit_surface).
+// The pressure is carried over as the consistent start's first guess; a patterned cell's
+// material coordinates come from the nearest old limit point.
+class RemeshingEvent : public Event {
+ public:
+  RemeshingEvent(double threshold, bool on_icosphere) : threshold_(threshold), on_icosphere_(on_icosphere) {}
+  std::vector<RootFunction> root_functions(const CellPopulation& cells) override;
+  std::optional<EventOutcome> apply(double t, CellPopulation& cells) override;
+  const std::vector<RemeshRecord>& records() const { return records_; }
+
+ private:
+  // Cell c (id `id`) on a fresh control mesh of its limit surface at X: its model (pressure
+  // control kept), control points, material coordinates and worst aspect ratio.
+  struct CellOnMesh {
+    CellModel model;
+    Eigen::Matrix3Xd positions, material;
+    double aspect_ratio = 0;
+    bool on_icosphere = false;  // the founder's icosphere refitted (else CGAL's new mesh)
+  };
+  CellOnMesh remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X) const;
+
+  double threshold_;
+  bool on_icosphere_;
+  std::map<CellId, double> remeshed_aspect_;  // worst aspect ratio of a cell's net after its last remesh
+  std::vector<RemeshRecord> records_;
+};
+
+}  // namespace activesurf

@@ -1,0 +1,68 @@
+#include "events/reparametrisation_event.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "geometry/surface_integrals.hpp"
+#include "mesh/mesh_quality.hpp"
+
+namespace activesurf {
+
+std::string ReparametrisationRecord::describe() const {
+  std::string out = "reparametrisation at t = " + std::to_string(time) + ":";
+  for (const Cell& c : cells) {
+    char buf[320];
+    std::snprintf(buf, sizeof buf, " cell %ld max I %.2f -> %.2f in %d steps (volume %+.1e, area %+.1e)%s",
+                  static_cast<long>(c.id), c.max_I_before, c.max_I_after, c.iterations, c.volume_change,
+                  c.area_change, c.accepted ? "" : " REJECTED: shape changed by more than 1e-3, mesh kept");
+    out += buf;
+  }
+  return out;
+}
+
+double worst_mesh_quality(const MechanicsSystem& s, const double* y) {
+  double worst = 0;
+  for (int c = 0; c < s.num_cells(); ++c) {
+    const Eigen::Map<const Eigen::Matrix3Xd> X(y + s.first_dof(c), 3, s.cell(c).num_vertices());
+    worst = std::max(worst, mesh_quality(*s.cell(c).mesh, X).max_I);
+  }
+  return worst;
+}
+
+std::vector<Event::RootFunction> ReparametrisationEvent::root_functions(const CellPopulation& cells) {
+  if (threshold_ <= 0) return {};
+  const MechanicsSystem* system = cells.system.get();
+  return {[system, threshold = threshold_](const double* y) { return threshold - worst_mesh_quality(*system, y); }};
+}
+
+std::optional<EventOutcome> ReparametrisationEvent::apply(double t, CellPopulation& cells) {
+  if (threshold_ <= 0 && period_ <= 0) return std::nullopt;
+  MechanicsSystem& sys = *cells.system;
+  // At a located event the worst I_e equals the threshold to IDA's root tolerance.
+  const bool due = (period_ > 0 && t - last_ >= period_ - 1e-12) ||
+                   (threshold_ > 0 && worst_mesh_quality(sys, cells.y.data()) > threshold_ * (1 - 1e-6));
+  if (!due) return std::nullopt;
+  ReparametrisationRecord record{t, {}};
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const CellModel& m = sys.cell(c);
+    const CellId id = sys.cell_id(c);
+    Eigen::Map<Eigen::Matrix3Xd> X(cells.y.data() + sys.first_dof(c), 3, m.num_vertices());
+    Eigen::Matrix3Xd moved = X, material = cells.material.at(id);
+    const auto before = measure_surface(*m.table, moved);
+    const ReparametrisationReport r = reparametrise(*m.mesh, *m.table, moved, options_, &material);
+    const auto after = measure_surface(*m.table, moved);
+    const double dV = after.volume / before.volume - 1, dA = after.area / before.area - 1;
+    // A reparametrisation must not change the shape: refuse one that visibly does.
+    const bool accepted = std::abs(dV) <= 1e-3 && std::abs(dA) <= 1e-3 && r.energy_after < r.energy_before;
+    record.cells.push_back({id, r.max_I_before, r.max_I_after, r.iterations, dV, dA, accepted});
+    if (!accepted) continue;
+    X = moved;
+    cells.material[id] = material;
+    sys.set_tension(c, pattern_tension_at_points(cells.specs.at(id), *m.table, material));
+  }
+  last_ = t;
+  records_.push_back(record);
+  return EventOutcome{record.describe(), ""};
+}
+
+}  // namespace activesurf

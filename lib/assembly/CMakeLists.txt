@@ -9,6 +9,7 @@ add_library(activesurf_assembly
   blas_runtime.cpp
   umfpack_linear_solver.cpp
   cell_block_factors.cpp
+  overlapping_blocks.cpp
   block_krylov_solver.cpp
   linear_solvers.cpp
   mechanics_system.cpp

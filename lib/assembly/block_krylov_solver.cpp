@@ -3,19 +3,23 @@
 #include <exception>
 
 #include "assembly/cell_block_factors.hpp"
+#include "assembly/overlapping_blocks.hpp"
 #include "assembly/umfpack_linear_solver.hpp"
 #include "assembly/linear_solvers.hpp"
 
 namespace activesurf {
 namespace {
 
-// GMRES on the global matrix, right preconditioned by the block-diagonal of the cells: each
-// cell's block (its rows and columns: positions and pressure) is read from the matrix at
-// every setup and factorised on its own. With one cell, or cells out of contact, that is the
-// exact inverse and GMRES stops after one iteration; adhesion couplings are left to GMRES.
+// GMRES on the global matrix, right preconditioned by the block-diagonal of the cells (each
+// cell's block, its rows and columns: positions and pressure, read from the matrix at every
+// setup and factorised on its own), or with overlap > 0 by restricted additive Schwarz over
+// the cells (OverlappingCellBlocks). With one cell, or cells out of contact, either is the
+// exact inverse and GMRES stops after one iteration; block Jacobi leaves the adhesion
+// couplings to GMRES, the overlap takes in the neighbours' contact faces.
 struct BlockKrylovContent {
   std::shared_ptr<const BlockPattern> blocks;
   CellBlockFactors factors;
+  std::unique_ptr<OverlappingCellBlocks> overlapping;  // overlap > 0
   SUNLinearSolver gmres = nullptr;
   SUNMatrix A = nullptr;  // the matrix of the current solve
   bool factored = false;
@@ -37,7 +41,8 @@ int matrix_times(void* data, N_Vector v, N_Vector z) {
 int block_solve_preconditioner(void* data, N_Vector r, N_Vector z, realtype, int) {
   auto* c = static_cast<BlockKrylovContent*>(data);
   try {
-    c->factors.solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+    if (c->overlapping) c->overlapping->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+    else c->factors.solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
   } catch (const std::exception& e) {
     note_linear_solver_failure(e);
     return -1;
@@ -51,7 +56,9 @@ int block_setup(SUNLinearSolver S, SUNMatrix A) {
   try {
     const BlockPattern& b = *c->blocks;
     if (SUNSparseMatrix_Rows(A) != b.global().size) return c->last_flag = SUNLS_ILL_INPUT;
-    if (!c->factors.factor(c->blocks, b.num_cells(), SUNSparseMatrix_Data(A))) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;
+    const bool ok = c->overlapping ? c->overlapping->factor(c->blocks, SUNSparseMatrix_Data(A))
+                                   : c->factors.factor(c->blocks, b.num_cells(), SUNSparseMatrix_Data(A));
+    if (!ok) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;
     c->factored = true;
     return c->last_flag = SUNLS_SUCCESS;
   } catch (const std::exception& e) {
@@ -90,9 +97,10 @@ int block_free(SUNLinearSolver S) {
 }  // namespace
 
 SUNLinearSolver make_block_krylov_solver(std::shared_ptr<const BlockPattern> blocks, N_Vector y_template,
-                                         int krylov_dimension, int restarts, SUNContext ctx) {
+                                         int krylov_dimension, int restarts, int overlap, SUNContext ctx) {
   auto c = std::make_unique<BlockKrylovContent>();
   c->blocks = std::move(blocks);
+  if (overlap > 0) c->overlapping = std::make_unique<OverlappingCellBlocks>(overlap);
   c->gmres = check_created(SUNLinSol_SPGMR(y_template, SUN_PREC_RIGHT, krylov_dimension, ctx), "SUNLinSol_SPGMR");
   check_sundials(SUNLinSol_SPGMRSetMaxRestarts(c->gmres, restarts), "SUNLinSol_SPGMRSetMaxRestarts");
   check_sundials(SUNLinSolSetATimes(c->gmres, c.get(), matrix_times), "SUNLinSolSetATimes");

@@ -40,7 +40,7 @@ SUNLinearSolver make_linear_solver(const LinearSolverOptions& options, std::shar
     case LinearSolverKind::umfpack: return make_umfpack_solver(std::move(blocks), ctx);
     case LinearSolverKind::krylov:
       return make_block_krylov_solver(std::move(blocks), y_template, options.krylov_dimension, options.krylov_restarts,
-                                      ctx);
+                                      options.krylov_overlap, ctx);
     case LinearSolverKind::automatic: break;
   }
   throw std::logic_error("make_linear_solver: unresolved kind");

@@ -27,6 +27,8 @@ struct LinearSolverOptions {
   int auto_threshold = 3000;  // unknowns: where UMFPACK overtakes KLU
   int krylov_dimension = 20;  // GMRES restart length
   int krylov_restarts = 5;
+  // krylov: layers of overlap of each cell's block (0: block Jacobi; OverlappingCellBlocks).
+  int krylov_overlap = 0;
   // Distributed runs (lib/parallel): GMRES preconditioned by each rank's whole owned block
   // (false, the default: far fewer iterations on adhering cells) or by each cell's own block.
   bool distributed_cell_blocks = false;

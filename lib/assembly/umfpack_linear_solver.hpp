@@ -14,8 +14,9 @@ DofGroups dof_groups(const BlockPattern& blocks);
 // the nested-dissection ordering, analysed on the first setup and reused after.
 SUNLinearSolver make_umfpack_solver(std::shared_ptr<const BlockPattern> blocks, SUNContext ctx);
 
-// GMRES preconditioned by every cell's own block (SUNLINEARSOLVER_MATRIX_ITERATIVE).
+// GMRES preconditioned by every cell's own block, or with overlap > 0 by restricted additive
+// Schwarz over the cells (OverlappingCellBlocks) (SUNLINEARSOLVER_MATRIX_ITERATIVE).
 SUNLinearSolver make_block_krylov_solver(std::shared_ptr<const BlockPattern> blocks, N_Vector y_template,
-                                         int krylov_dimension, int restarts, SUNContext ctx);
+                                         int krylov_dimension, int restarts, int overlap, SUNContext ctx);
 
 }  // namespace activesurf

@@ -117,6 +117,10 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
       in.fail("distributed_preconditioner", "expected 'rank' or 'cells', got '" + blocks + "'");
     ls.distributed_cell_blocks = blocks == "cells";
     if (ls.krylov_dimension < 1 || ls.krylov_dimension > 500) in.fail("krylov_dimension", "must be in [1, 500]");
+    ls.krylov_overlap = in.get<int>("krylov_overlap", 0);
+    if (ls.krylov_overlap < 0 || ls.krylov_overlap > 3) in.fail("krylov_overlap", "must be in [0, 3]");
+    if (ls.krylov_overlap > 0 && ls.kind != LinearSolverKind::krylov)
+      in.fail("krylov_overlap", "applies to linear_solver: krylov only");
     s.ida.delta_cj_lsetup = in.get<double>("jacobian_cj_change", s.ida.delta_cj_lsetup);
     if (!(s.ida.delta_cj_lsetup > 0 && s.ida.delta_cj_lsetup < 1)) in.fail("jacobian_cj_change", "must be in (0, 1)");
     s.ida.suppress_algebraic = in.get<bool>("suppress_algebraic", s.ida.suppress_algebraic);

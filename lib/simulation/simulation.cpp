@@ -87,6 +87,9 @@ void Simulation::make_integrator() {
 }
 
 void Simulation::distribute_over(MPI_Comm comm) {
+  if (scenario_.ida.linear_solver.krylov_overlap > 0)
+    throw ConfigError("integrator.krylov_overlap: the overlapping cell blocks are serial for now; distributed runs "
+                      "precondition by integrator.distributed_preconditioner");
   comm_ = comm;
   MPI_Comm_rank(comm_, &rank_);
   make_integrator();

@@ -14,9 +14,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "assembly/overlapping_blocks.hpp"
 #include "parallel/owned_preconditioner.hpp"
 #include "bench_timing.hpp"
 #include "parallel/distributed_system.hpp"
@@ -31,6 +34,7 @@ struct Newton {
   std::vector<double> dy, dydot;
   double cj;
   OwnedPreconditioner blocks;
+  std::unique_ptr<OverlappingCellBlocks> overlapping;  // one rank only: OWNED_BLOCKS=overlap1, overlap2, neighbours
 };
 
 int times(void* data, N_Vector v, N_Vector z) {
@@ -40,7 +44,9 @@ int times(void* data, N_Vector v, N_Vector z) {
 }
 
 int precondition(void* data, N_Vector r, N_Vector z, double, int) {
-  static_cast<Newton*>(data)->blocks.solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+  auto* n = static_cast<Newton*>(data);
+  if (n->overlapping) n->overlapping->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+  else n->blocks.solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
   return 0;
 }
 
@@ -77,8 +83,14 @@ int main(int argc, char** argv) {
   const std::vector<double> yp(y.size(), 0.01);
   d.update_contacts(y.data(), true);
 
-  const bool rank_blocks = std::getenv("OWNED_BLOCKS") && std::string(std::getenv("OWNED_BLOCKS")) == "rank";
-  Newton n{&d, {}, {}, 10.0, OwnedPreconditioner(rank_blocks ? OwnedBlocks::rank : OwnedBlocks::cells)};
+  const std::string blocks_kind = std::getenv("OWNED_BLOCKS") ? std::getenv("OWNED_BLOCKS") : "cells";
+  const bool rank_blocks = blocks_kind == "rank";
+  Newton n{&d, {}, {}, 10.0, OwnedPreconditioner(rank_blocks ? OwnedBlocks::rank : OwnedBlocks::cells), nullptr};
+  if (blocks_kind.rfind("overlap", 0) == 0 || blocks_kind == "neighbours") {
+    if (ranks != 1) throw std::runtime_error("OWNED_BLOCKS=" + blocks_kind + " is serial: run on one rank");
+    n.overlapping = blocks_kind == "neighbours" ? std::make_unique<OverlappingCellBlocks>(1, true)
+                                                : std::make_unique<OverlappingCellBlocks>(std::stoi(blocks_kind.substr(7)));
+  }
   const int owned_cells = static_cast<int>(d.owned_cells().size());
   std::vector<double> F(d.owned_size()), w(d.owned_size());
   const double t_res = timed(5, [&] { d.residual(0.0, y.data(), yp.data(), F.data()); });
@@ -87,10 +99,14 @@ int main(int argc, char** argv) {
     d.matrix(0.0, y.data(), yp.data(), 0.0, 1.0, n.dydot);
     std::vector<double> J(n.dy.size());
     for (std::size_t e = 0; e < J.size(); ++e) J[e] = n.dy[e] + n.cj * n.dydot[e];
-    n.blocks.factor(d, J);
+    if (n.overlapping) n.overlapping->factor(d.local().block_pattern(), J.data());
+    else n.blocks.factor(d, J);
   });
   const double t_mult = timed(10, [&] { d.multiply(n.dy, &n.dydot, n.cj, F.data(), w.data()); });
-  const double t_prec = timed(10, [&] { n.blocks.solve(F.data(), w.data()); });
+  const double t_prec = timed(10, [&] {
+    if (n.overlapping) n.overlapping->solve(F.data(), w.data());
+    else n.blocks.solve(F.data(), w.data());
+  });
 
   SUNContext ctx = nullptr;
   MPI_Comm comm = MPI_COMM_WORLD;
@@ -128,7 +144,7 @@ int main(int argc, char** argv) {
   MPI_Gather(row.data(), 4, MPI_INT, rows.data(), 4, MPI_INT, 0, MPI_COMM_WORLD);
   if (rank == 0) {
     std::printf("%s: %d cells, %ld unknowns, %d ranks\n", argv[1], s.num_cells(), d.global_size(), ranks);
-    std::printf("preconditioner: %s blocks\n", rank_blocks ? "rank" : "cell");
+    std::printf("preconditioner: %s blocks\n", blocks_kind.c_str());
     std::printf("seconds (slowest rank): residual %.4f, setup (2 assemblies + block factors) %.4f, J v %.5f, "
                 "preconditioner solve %.5f\n", t_res, t_setup, t_mult, t_prec);
     std::printf("GMRES to 1e-2 / 1e-4 / 1e-6 of the scaled residual: %.4f / %.4f / %.4f s (%d / %d / %d iterations; "

@@ -2,8 +2,11 @@
 // factorisation (a setup after the first, which also analyses the pattern) and one solve of
 // IDA's Jacobian system with each solver; (2) clusters of 2, 8 and 27 adhering cells on a
 // cubic lattice: residual, Jacobian and factorisation + solve per cell, with each solver.
-// Krylov solves use IDA's stopping test (WRMS norm with rtol 1e-6, atol 1e-8 weights,
-// 0.05 x the Newton tolerance 0.33).
+// Krylov solves (block Jacobi, and restricted additive Schwarz with 1 and 2 layers of
+// overlap: krylov+o1, +o2) use IDA's stopping test (WRMS norm with rtol 1e-6, atol 1e-8
+// weights, 0.05 x the Newton tolerance 0.33). The right-hand side is F at the benchmark's
+// state, far from any Newton iterate; BENCH_NEWTON_WRMS=w scales it to WRMS norm w (a
+// Newton residual's few), BENCH_RESIDUALS=1 prints GMRES's initial and final residuals.
 // Usage: bench_linear_solvers [max_level [max_klu_level [cluster_level cluster_width cluster_subdivisions]]]
 #include <cmath>
 #include <cstdio>
@@ -27,17 +30,24 @@ struct SolveTiming {
 };
 
 SolveTiming time_solver(const MechanicsSystem& s, const std::vector<double>& y, const std::vector<double>& yp,
-                        LinearSolverKind kind) {
+                        LinearSolverKind kind, int overlap = 0) {
   SundialsContext ctx;
   const int n = s.size();
   VectorHandle x(n, ctx), b(n, ctx), w(n, ctx);
   LinearSolverOptions o;
   o.kind = kind;
+  o.krylov_overlap = overlap;
   LinearSolverSlot slot(o, ctx);
   slot.update(s, x.v);
   s.matrix(0.0, y.data(), yp.data(), 1.0, 10.0, SUNSparseMatrix_Data(slot.matrix()));
   s.residual(0.0, y.data(), yp.data(), b.data());
   for (int i = 0; i < n; ++i) w.data()[i] = 1.0 / (1e-6 * std::abs(y[i]) + 1e-8);
+  if (const char* wrms = std::getenv("BENCH_NEWTON_WRMS")) {
+    // The right-hand side of a Newton iteration: IDA's residual there has a WRMS norm of a few
+    // (its convergence test is 0.33), not the 1e6 of F at this arbitrary state.
+    N_VProd(b.v, w.v, x.v);
+    N_VScale(std::atof(wrms) * std::sqrt(double(n)) / std::sqrt(N_VDotProd(x.v, x.v)), b.v, b.v);
+  }
   const SUNLinearSolver ls = slot.solver();
   const bool iterative = SUNLinSolGetType(ls) != SUNLINEARSOLVER_DIRECT;
   const double tol = iterative ? std::sqrt(static_cast<double>(n)) * 0.05 * 0.33 : 0.0;
@@ -52,6 +62,11 @@ SolveTiming time_solver(const MechanicsSystem& s, const std::vector<double>& y, 
     check_sundials(SUNLinSolSolve(ls, slot.matrix(), x.v, b.v, tol), "SUNLinSolSolve");
   }, 0.3);
   t.iterations = iterative ? SUNLinSolNumIters(ls) : 0;
+  if (iterative && std::getenv("BENCH_RESIDUALS")) {
+    N_VProd(b.v, w.v, x.v);
+    std::printf("  [GMRES: |W b|_2 %.3e -> final residual %.3e, tolerance %.3e]\n", std::sqrt(N_VDotProd(x.v, x.v)),
+                SUNLinSolResNorm(ls), tol);
+  }
   return t;
 }
 
@@ -88,7 +103,7 @@ int main(int argc, char** argv) {
               cluster_level, cluster_width, cluster_subdivisions);
   // Per cell, and per cell-or-contact: with adhesion the work grows with the contacts too (a
   // cell of the 27-cell cluster has 4 neighbours, one of the doublet 1).
-  std::printf("%6s %9s %8s %11s %11s %8s %11s %10s %6s %14s %14s\n", "cells", "contacts", "el.pairs", "residual",
+  std::printf("%6s %9s %8s %11s %11s %9s %11s %10s %6s %14s %14s\n", "cells", "contacts", "el.pairs", "residual",
               "jacobian", "solver", "factor", "solve", "iters", "res+jac+f+s", "per cell+cont");
   for (int n : {2, 8, 27}) {
     bench::Cluster c = bench::make_cluster(bench::cubic_lattice(n), cluster_level, cluster_width, cluster_subdivisions);
@@ -98,12 +113,17 @@ int main(int argc, char** argv) {
     std::vector<double> F(s.size()), values(s.pattern().nnz());
     const double t_res = time_per_call([&] { s.residual(0, c.y.data(), c.yp.data(), F.data()); }) / n;
     const double t_jac = time_per_call([&] { s.matrix(0, c.y.data(), c.yp.data(), 1.0, 10.0, values.data()); }) / n;
-    for (LinearSolverKind k : kinds) {
+    // Krylov with block Jacobi (overlap 0) and restricted additive Schwarz (overlap 1, 2).
+    const std::pair<LinearSolverKind, int> solvers[] = {{LinearSolverKind::klu, 0},    {LinearSolverKind::umfpack, 0},
+                                                        {LinearSolverKind::krylov, 0}, {LinearSolverKind::krylov, 1},
+                                                        {LinearSolverKind::krylov, 2}};
+    for (const auto& [k, overlap] : solvers) {
       if (k == LinearSolverKind::klu && n > 8) continue;  // minutes: KLU fills in across the contacts
-      const SolveTiming t = time_solver(s, c.y, c.yp, k);
+      const SolveTiming t = time_solver(s, c.y, c.yp, k, overlap);
       const double per_cell = t_res + t_jac + (t.factor + t.solve) / n;
-      std::printf("%6d %9d %8zu %11.5f %11.5f %8s %11.5f %10.5f %6d %14.5f %14.5f\n", n, contacts, s.contacts().size(),
-                  t_res, t_jac, linear_solver_name(k).c_str(), t.factor / n, t.solve / n, t.iterations, per_cell,
+      const std::string name = linear_solver_name(k) + (overlap > 0 ? "+o" + std::to_string(overlap) : "");
+      std::printf("%6d %9d %8zu %11.5f %11.5f %9s %11.5f %10.5f %6d %14.5f %14.5f\n", n, contacts, s.contacts().size(),
+                  t_res, t_jac, name.c_str(), t.factor / n, t.solve / n, t.iterations, per_cell,
                   per_cell * n / (n + contacts));
       std::fflush(stdout);
     }

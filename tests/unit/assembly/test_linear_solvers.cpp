@@ -1,10 +1,13 @@
 // The linear solvers behind the factory: each solves the Jacobian system of an adhering
 // doublet; the cell-block preconditioned Krylov solver is exact for isolated cells (one
-// iteration) and needs few iterations for the adhesion coupling.
+// iteration) and needs few iterations for the adhesion coupling; restricted additive Schwarz
+// over the cells (OverlappingCellBlocks) is exact where its subdomains cover the coupling and
+// takes fewer iterations than block Jacobi where they do not.
 #include <gtest/gtest.h>
 
 #include "assembly/flow_solve.hpp"
 #include "assembly/linear_solvers.hpp"
+#include "assembly/overlapping_blocks.hpp"
 #include "support/test_systems.hpp"
 
 using namespace activesurf;
@@ -18,12 +21,14 @@ struct Solve {
 };
 
 // Solves J x = b for IDA's Jacobian (alpha = 1, beta = c_j) with the given solver kind.
-Solve solve_jacobian_system(const activesurf::testing::TestSystem& t, LinearSolverKind kind, double tol) {
+Solve solve_jacobian_system(const activesurf::testing::TestSystem& t, LinearSolverKind kind, double tol,
+                            int overlap = 0) {
   const MechanicsSystem& sys = *t.system;
   SundialsContext ctx;
   VectorHandle x(sys.size(), ctx), b(sys.size(), ctx), r(sys.size(), ctx);
   LinearSolverOptions options;
   options.kind = kind;
+  options.krylov_overlap = overlap;
   LinearSolverSlot slot(options, ctx);
   slot.update(sys, x.v);
   EXPECT_EQ(slot.kind(), kind);
@@ -87,4 +92,51 @@ TEST(LinearSolvers, NamesParseAndAutoPicksBySize) {
   LinearSolverOptions o;
   EXPECT_EQ(resolve_linear_solver(o, o.auto_threshold - 1), LinearSolverKind::klu);
   EXPECT_EQ(resolve_linear_solver(o, o.auto_threshold), LinearSolverKind::umfpack);
+}
+
+// z = M^-1 r for the doublet's Jacobian by RAS; returns |A z - r| / |r|.
+double schwarz_defect(const activesurf::testing::TestSystem& t, OverlappingCellBlocks& ras) {
+  const MechanicsSystem& sys = *t.system;
+  std::vector<double> values(sys.pattern().nnz()), r(sys.size()), z(sys.size()), Az(sys.size(), 0.0);
+  sys.matrix(0.0, t.y.data(), t.yp.data(), 1.0, 4.0, values.data());
+  for (int i = 0; i < sys.size(); ++i) r[i] = std::sin(0.3 * i + 0.1);
+  EXPECT_TRUE(ras.factor(sys.block_pattern(), values.data()));
+  ras.solve(r.data(), z.data());
+  const SparsePattern& p = sys.pattern();
+  double defect = 0, norm = 0;
+  for (int i = 0; i < sys.size(); ++i) {
+    for (auto k = p.row_ptr[i]; k < p.row_ptr[i + 1]; ++k) Az[i] += values[k] * z[p.cols[k]];
+    defect += (Az[i] - r[i]) * (Az[i] - r[i]);
+    norm += r[i] * r[i];
+  }
+  return std::sqrt(defect / norm);
+}
+
+TEST(LinearSolvers, OverlappingCellBlocksAreExactWhereTheyCoverTheCoupling) {
+  // Apart, each cell's subdomain is its own block, whatever the overlap: exact.
+  const auto apart = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(4, 0, 0)}, 1, true);
+  ASSERT_TRUE(apart.system->block_pattern()->couplings().empty());
+  OverlappingCellBlocks one_layer(1);
+  EXPECT_LT(schwarz_defect(apart, one_layer), 1e-12);
+  EXPECT_EQ(one_layer.subdomain_size(0), apart.system->cell(0).num_dofs());
+  // In contact, subdomains that take in the whole neighbour are the whole doublet: exact.
+  const auto doublet = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2.25, 0, 0)}, 1, true);
+  OverlappingCellBlocks whole(1, true);
+  EXPECT_LT(schwarz_defect(doublet, whole), 1e-10);
+  EXPECT_EQ(whole.subdomain_size(0), doublet.system->size());
+  // One layer takes in the neighbour's contact face only: grown, not whole, not exact.
+  OverlappingCellBlocks layer(1);
+  EXPECT_GT(schwarz_defect(doublet, layer), 1e-6);
+  EXPECT_GT(layer.subdomain_size(0), doublet.system->cell(0).num_dofs());
+  EXPECT_LT(layer.subdomain_size(0), doublet.system->size());
+}
+
+TEST(LinearSolvers, OneLayerOfOverlapTakesFewerIterationsThanBlockJacobiOnTheDoublet) {
+  const auto t = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2.25, 0, 0)}, 1, true);
+  const double tol = 1e-10 * std::sqrt(static_cast<double>(t.system->size()));
+  const Solve jacobi = solve_jacobian_system(t, LinearSolverKind::krylov, tol, 0);
+  const Solve schwarz = solve_jacobian_system(t, LinearSolverKind::krylov, tol, 1);
+  std::printf("iterations: block Jacobi %d, one layer of overlap %d\n", jacobi.iterations, schwarz.iterations);
+  EXPECT_LT(schwarz.relative_residual, 1e-9);
+  EXPECT_LT(schwarz.iterations, jacobi.iterations);
 }

@@ -1,0 +1,94 @@
+#include "assembly/overlapping_blocks.hpp"
+
+#include <algorithm>
+
+namespace activesurf {
+
+void OverlappingCellBlocks::build(const BlockPattern& blocks) {
+  const SparsePattern& A = blocks.global();
+  const Layout& layout = blocks.layout();
+  subdomains_.clear();
+  subdomains_.resize(blocks.num_cells());
+  std::vector<int> local(A.size, -1);
+  std::vector<char> pressure(A.size, 0);
+  for (int p : layout.pressure_dofs)
+    if (p >= 0) pressure[p] = 1;
+  for (int c = 0; c < blocks.num_cells(); ++c) {
+    Subdomain& s = subdomains_[c];
+    // Grow by layers: every column the rows of the last layer reach.
+    std::vector<int> members, frontier;
+    std::vector<char> in(A.size, 0);
+    for (int i = layout.offsets[c]; i < layout.offsets[c + 1]; ++i) members.push_back(i), frontier.push_back(i), in[i] = 1;
+    for (int layer = 0; layer < overlap_; ++layer) {
+      std::vector<int> next;
+      for (int i : frontier)
+        for (sunindextype k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) {
+          const int j = static_cast<int>(A.cols[k]);
+          if (!in[j]) in[j] = 1, next.push_back(j), members.push_back(j);
+        }
+      frontier = std::move(next);
+    }
+    if (whole_cells_) {
+      // Every cell the layers reached, whole (its pressure included).
+      std::vector<char> touched(blocks.num_cells(), 0);
+      for (int i : members)
+        touched[std::upper_bound(layout.offsets.begin(), layout.offsets.end(), i) - layout.offsets.begin() - 1] = 1;
+      members.clear();
+      for (int d = 0; d < blocks.num_cells(); ++d)
+        if (touched[d])
+          for (int i = layout.offsets[d]; i < layout.offsets[d + 1]; ++i) members.push_back(i);
+    }
+    std::sort(members.begin(), members.end());
+    s.dofs = std::move(members);
+    s.own_first = static_cast<int>(std::lower_bound(s.dofs.begin(), s.dofs.end(), layout.offsets[c]) - s.dofs.begin());
+    s.own_count = layout.offsets[c + 1] - layout.offsets[c];
+    for (std::size_t l = 0; l < s.dofs.size(); ++l) local[s.dofs[l]] = static_cast<int>(l);
+    const int n = static_cast<int>(s.dofs.size());
+    s.pattern.size = n;
+    s.pattern.row_ptr.assign(1, 0);
+    DofGroups groups;
+    for (int l = 0; l < n; ++l) {
+      const int i = s.dofs[l];
+      for (sunindextype k = A.row_ptr[i]; k < A.row_ptr[i + 1]; ++k) {
+        const int j = local[A.cols[k]];
+        if (j < 0) continue;
+        s.pattern.cols.push_back(j);  // ascending: the global columns are, and the map keeps order
+        s.source.push_back(k);
+      }
+      s.pattern.row_ptr.push_back(static_cast<sunindextype>(s.pattern.cols.size()));
+      // A vertex's three unknowns enter together (their rows and columns share a pattern):
+      // one group from its first; pressures go last in the ordering.
+      const int owner = static_cast<int>(std::upper_bound(layout.offsets.begin(), layout.offsets.end(), i) -
+                                         layout.offsets.begin()) - 1;
+      if (pressure[i]) groups.last.push_back(l);
+      else if ((i - layout.offsets[owner]) % 3 == 0) groups.vertex_first_dof.push_back(l);
+    }
+    for (int i : s.dofs) local[i] = -1;
+    s.values.resize(s.source.size());
+    s.rhs.resize(n);
+    s.solution.resize(n);
+    s.lu = std::make_unique<SparseLU>(s.pattern, nested_dissection_ordering(s.pattern, groups));
+  }
+}
+
+bool OverlappingCellBlocks::factor(std::shared_ptr<const BlockPattern> blocks, const double* values) {
+  if (blocks != blocks_) {
+    blocks_ = std::move(blocks);
+    build(*blocks_);
+  }
+  for (Subdomain& s : subdomains_) {
+    for (std::size_t e = 0; e < s.source.size(); ++e) s.values[e] = values[s.source[e]];
+    if (s.lu->factor(s.values.data()) != 0) return false;
+  }
+  return true;
+}
+
+void OverlappingCellBlocks::solve(const double* r, double* z) const {
+  for (const Subdomain& s : subdomains_) {
+    for (std::size_t l = 0; l < s.dofs.size(); ++l) s.rhs[l] = r[s.dofs[l]];
+    s.lu->solve(s.rhs.data(), s.solution.data());
+    std::copy_n(s.solution.begin() + s.own_first, s.own_count, z + s.dofs[s.own_first]);
+  }
+}
+
+}  // namespace activesurf

@@ -17,7 +17,9 @@ namespace activesurf {
 //   krylov   GMRES (SUNDIALS SPGMR, right preconditioned) whose preconditioner is each cell's
 //            own diagonal block (positions and pressure, adhesion within the cell included)
 //            factorised with UMFPACK: exact for isolated cells (one iteration), the
-//            cell-cell adhesion coupling left to the iteration. Matrix-based, so IDA keeps its
+//            cell-cell adhesion coupling left to the iteration (or, with krylov_overlap, by
+//            restricted additive Schwarz over the cells, OverlappingCellBlocks, whose
+//            blocks take in the neighbours' contact faces). Matrix-based, so IDA keeps its
 //            Jacobian reuse and c_j correction exactly as with the direct solvers;
 //   auto     klu below `auto_threshold` unknowns, umfpack above (measured, docs/performance.md).
 enum class LinearSolverKind { automatic, klu, umfpack, krylov };

@@ -87,6 +87,13 @@ void Simulation::make_integrator() {
 }
 
 void Simulation::distribute_over(MPI_Comm comm) {
+  // Distributed runs solve with GMRES and the distributed preconditioner: a direct solver
+  // asked for by name cannot run there, and is refused rather than ignored.
+  const LinearSolverKind kind = scenario_.ida.linear_solver.kind;
+  if (kind == LinearSolverKind::klu || kind == LinearSolverKind::umfpack)
+    throw ConfigError("integrator.linear_solver: '" + linear_solver_name(kind) +
+                      "' cannot run distributed (mpirun or --distributed): use 'krylov' or 'auto', with "
+                      "integrator.distributed_preconditioner");
   if (scenario_.ida.linear_solver.krylov_overlap > 0)
     throw ConfigError("integrator.krylov_overlap: the overlapping cell blocks are serial for now; distributed runs "
                       "precondition by integrator.distributed_preconditioner");

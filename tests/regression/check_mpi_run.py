@@ -3,7 +3,7 @@
 on 1 (--distributed), 2 and 3 ranks give the serial direct run's trajectory to the solvers'
 tolerance, in a file with every dataset of the serial one; the Euler reference on 2 and 3
 ranks gives the serial Euler run's; a 2-rank run restarted on 1 and on 3 ranks continues like
-the uninterrupted serial run.
+the uninterrupted serial run; a linear solver that cannot run distributed is refused.
 
 Usage: check_mpi_run.py DRIVER POSTPROC_DIR MPIEXEC
 """
@@ -153,6 +153,17 @@ def main():
             print(f"2-rank run restarted at t = 0.2 on {label}: final positions differ by {rel} of the motion")
             checks[f"a 2-rank run restarts on {label} and continues like the uninterrupted run"] = (
                 rel is not None and rel < tolerance)
+        # A solver that cannot run distributed is refused, naming the key, on every rank.
+        for key, value, says in (("linear_solver", "umfpack", "integrator.linear_solver: 'umfpack' cannot run distributed"),
+                                 ("linear_solver: krylov, krylov_overlap", "1", "integrator.krylov_overlap:")):
+            y = os.path.join(d, "refused.yaml")
+            with open(y, "w") as f:
+                f.write(DOUBLET.replace("method: ida,", f"method: ida, {key}: {value},"))
+            p = subprocess.run([mpiexec, "--oversubscribe", "-np", "2", driver, y, "--output", os.path.join(d, "refused.h5"),
+                                "--force"], capture_output=True, text=True, timeout=600)
+            print(f"{key}: {value} on 2 ranks -> exit {p.returncode}: {p.stderr.strip()[-200:]}")
+            checks[f"{key}: {value} is refused on 2 ranks with a message naming the key"] = (
+                p.returncode != 0 and says in p.stderr)
     return report(checks)
 
 

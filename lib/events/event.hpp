@@ -24,7 +24,8 @@ struct EventOutcome {
 // and there offers each event, in order, the chance to act (apply). An event that acts
 // changes the population (its state y, its cells) and says what it did; the loop then
 // restarts the integrator from the changed state. An event that changes nothing returns no
-// outcome, and the integration goes on as if it had not stopped.
+// outcome, and the integration goes on as if it had not stopped (bit-identical after a
+// root; a stop time shortens the one step that would pass it).
 class Event {
  public:
   virtual ~Event() = default;

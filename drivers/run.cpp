@@ -148,7 +148,10 @@ int run(int argc, char** argv, MpiSession& mpi) {
             ? "distributed over " + std::to_string(mpi.size) + " rank(s), GMRES preconditioned by each " +
                   (scenario.ida.linear_solver.distributed_cell_blocks ? "cell's" : "rank's") + " block, cells moved " +
                   std::to_string(sim.repartitions()) + " times as the contacts changed"
-            : "linear solver: " + linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size()));
+            : "linear solver: " + linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size())) +
+                  (scenario.ida.linear_solver.krylov_overlap > 0
+                       ? ", cell blocks with " + std::to_string(scenario.ida.linear_solver.krylov_overlap) + " layer(s) of overlap"
+                       : "");
     if (sim.system().has_adhesion())
       std::printf("contact list searched %ld times, sparsity pattern built %d times (%s)\n", sim.system().contact_builds(),
                   sim.system().pattern_version(), solver.c_str());

@@ -13,11 +13,11 @@ void OverlappingCellBlocks::build(const BlockPattern& blocks) {
   std::vector<char> pressure(A.size, 0);
   for (int p : layout.pressure_dofs)
     if (p >= 0) pressure[p] = 1;
+  std::vector<char> in(A.size, 0);  // membership of the subdomain being grown (reset after each)
   for (int c = 0; c < blocks.num_cells(); ++c) {
     Subdomain& s = subdomains_[c];
     // Grow by layers: every column the rows of the last layer reach.
     std::vector<int> members, frontier;
-    std::vector<char> in(A.size, 0);
     for (int i = layout.offsets[c]; i < layout.offsets[c + 1]; ++i) members.push_back(i), frontier.push_back(i), in[i] = 1;
     for (int layer = 0; layer < overlap_; ++layer) {
       std::vector<int> next;
@@ -28,15 +28,18 @@ void OverlappingCellBlocks::build(const BlockPattern& blocks) {
         }
       frontier = std::move(next);
     }
+    for (int i : members) in[i] = 0;
     if (whole_cells_) {
       // Every cell the layers reached, whole (its pressure included).
-      std::vector<char> touched(blocks.num_cells(), 0);
+      std::vector<int> touched;
       for (int i : members)
-        touched[std::upper_bound(layout.offsets.begin(), layout.offsets.end(), i) - layout.offsets.begin() - 1] = 1;
+        touched.push_back(static_cast<int>(std::upper_bound(layout.offsets.begin(), layout.offsets.end(), i) -
+                                           layout.offsets.begin()) - 1);
+      std::sort(touched.begin(), touched.end());
+      touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
       members.clear();
-      for (int d = 0; d < blocks.num_cells(); ++d)
-        if (touched[d])
-          for (int i = layout.offsets[d]; i < layout.offsets[d + 1]; ++i) members.push_back(i);
+      for (int d : touched)
+        for (int i = layout.offsets[d]; i < layout.offsets[d + 1]; ++i) members.push_back(i);
     }
     std::sort(members.begin(), members.end());
     s.dofs = std::move(members);

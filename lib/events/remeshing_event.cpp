@@ -41,11 +41,7 @@ std::string RemeshRecord::describe() const {
 }
 
 double worst_aspect_ratio_of_cells(const MechanicsSystem& s, const double* y) {
-  double worst = 0;
-  for (int c = 0; c < s.num_cells(); ++c)
-    worst = std::max(worst, worst_aspect_ratio(*s.cell(c).mesh, Eigen::Map<const Eigen::Matrix3Xd>(
-                                                                    y + s.first_dof(c), 3, s.cell(c).num_vertices())));
-  return worst;
+  return max_over_cells(s, y, [](const TriangleMesh& mesh, const auto& X) { return worst_aspect_ratio(mesh, X); });
 }
 
 std::vector<Event::RootFunction> RemeshingEvent::root_functions(const CellPopulation& cells) {

@@ -21,12 +21,7 @@ std::string ReparametrisationRecord::describe() const {
 }
 
 double worst_mesh_quality(const MechanicsSystem& s, const double* y) {
-  double worst = 0;
-  for (int c = 0; c < s.num_cells(); ++c) {
-    const Eigen::Map<const Eigen::Matrix3Xd> X(y + s.first_dof(c), 3, s.cell(c).num_vertices());
-    worst = std::max(worst, mesh_quality(*s.cell(c).mesh, X).max_I);
-  }
-  return worst;
+  return max_over_cells(s, y, [](const TriangleMesh& mesh, const auto& X) { return mesh_quality(mesh, X).max_I; });
 }
 
 std::vector<Event::RootFunction> ReparametrisationEvent::root_functions(const CellPopulation& cells) {

@@ -1,8 +1,6 @@
 #pragma once
-#include <Eigen/SparseCore>
 #include <mpi.h>
 
-#include <array>
 #include <functional>
 #include <map>
 #include <memory>

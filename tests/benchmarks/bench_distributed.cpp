@@ -35,6 +35,14 @@ struct Newton {
   double cj;
   OwnedPreconditioner blocks;
   std::unique_ptr<OverlappingCellBlocks> overlapping;  // one rank only: OWNED_BLOCKS=overlap1, overlap2, neighbours
+  void factor(const std::vector<double>& J) {
+    if (overlapping) overlapping->factor(d->local().block_pattern(), J.data());
+    else blocks.factor(*d, J);
+  }
+  void solve(const double* r, double* z) const {
+    if (overlapping) overlapping->solve(r, z);
+    else blocks.solve(r, z);
+  }
 };
 
 int times(void* data, N_Vector v, N_Vector z) {
@@ -44,9 +52,7 @@ int times(void* data, N_Vector v, N_Vector z) {
 }
 
 int precondition(void* data, N_Vector r, N_Vector z, double, int) {
-  auto* n = static_cast<Newton*>(data);
-  if (n->overlapping) n->overlapping->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
-  else n->blocks.solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+  static_cast<Newton*>(data)->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
   return 0;
 }
 
@@ -99,14 +105,10 @@ int main(int argc, char** argv) {
     d.matrix(0.0, y.data(), yp.data(), 0.0, 1.0, n.dydot);
     std::vector<double> J(n.dy.size());
     for (std::size_t e = 0; e < J.size(); ++e) J[e] = n.dy[e] + n.cj * n.dydot[e];
-    if (n.overlapping) n.overlapping->factor(d.local().block_pattern(), J.data());
-    else n.blocks.factor(d, J);
+    n.factor(J);
   });
   const double t_mult = timed(10, [&] { d.multiply(n.dy, &n.dydot, n.cj, F.data(), w.data()); });
-  const double t_prec = timed(10, [&] {
-    if (n.overlapping) n.overlapping->solve(F.data(), w.data());
-    else n.blocks.solve(F.data(), w.data());
-  });
+  const double t_prec = timed(10, [&] { n.solve(F.data(), w.data()); });
 
   SUNContext ctx = nullptr;
   MPI_Comm comm = MPI_COMM_WORLD;

@@ -64,7 +64,8 @@ void Simulation::rebuild_from_frame(const TrajectoryFrame& f, const std::string&
         throw std::runtime_error(cell + ": its control mesh is not a closed Loop mesh (" + e.what() + ")");
       }
     }
-    set_target_volume(model.pressure, cf.lineage.birth_volume, cf.lineage.birth_time, scenario_.growth.cycle_time_of(static_cast<std::uint64_t>(cf.id)));
+    set_target_volume(model.pressure, cf.lineage.birth_volume, cf.lineage.birth_time,
+                      scenario_.growth.cycle_time_of(static_cast<std::uint64_t>(cf.id)));
     if (cf.positions.size() != 3 * std::size_t(model.num_vertices()))
       throw std::runtime_error(cell + " has " + std::to_string(cf.positions.size() / 3) + " control points for a mesh of " +
                                std::to_string(model.num_vertices()) + " vertices");

@@ -21,8 +21,10 @@ std::vector<double> sample_tension(const CellParameters& p, const BasisTable& ta
 CellModel make_cell_on_mesh(std::shared_ptr<const TriangleMesh> mesh, const CellParameters& p) {
   auto table = std::make_shared<const BasisTable>(*mesh, triangle_rule(p.quadrature_points));
   TensionTerm tension(*table, p.tension);
+  std::vector<std::shared_ptr<const PointTerm>> extra;
+  for (const ExtraTerm& term : p.extra_terms) extra.push_back(term.make(*table));
   return CellModel{std::move(mesh), std::move(table), std::move(tension), BendingTerm(p.kappa, p.spontaneous_curvature),
-                   DissipationTerm(p.viscosity, p.friction), p.pressure};
+                   DissipationTerm(p.viscosity, p.friction), p.pressure, std::move(extra)};
 }
 
 SphereCell make_sphere_cell(int level, double radius, const Eigen::Vector3d& centre, const CellParameters& p) {

@@ -1,4 +1,6 @@
 #pragma once
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "assembly/cell_model.hpp"
@@ -6,6 +8,16 @@
 #include "model/spherical_harmonics.hpp"
 
 namespace activesurf {
+
+// An energy term of a program's own (docs/extending.md), as the cell's parameters carry it:
+// its name (for messages) and how to build it for a cell's quadrature table. It is built
+// again whenever the cell gets a new control mesh (remeshing, restart), so data per
+// quadrature point must be derived from the table it is given.
+struct ExtraTerm {
+  using Maker = std::function<std::shared_ptr<const PointTerm>(const BasisTable&)>;
+  std::string name;
+  Maker make;
+};
 
 // Physical parameters of one cell (units: any consistent set; the drivers use the paper's
 // nondimensionalisation, docs/yaml-reference.md).
@@ -16,6 +28,7 @@ struct CellParameters {
   double viscosity = 1, friction = 0;
   PressureControl pressure;                         // target_volume 0 means "the initial volume"
   int quadrature_points = 6;
+  std::vector<ExtraTerm> extra_terms;
 };
 
 struct SphereCell {

@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <vector>
 
 #include "model/bending_term.hpp"
 #include "model/dissipation_terms.hpp"
@@ -13,7 +14,7 @@ struct PressureControl {
   double imposed = 0;        // used when !constrained
   double target_volume = 0;  // V0(0)
   double volume_rate = 0;    // dV0/dt (growth)
-  // Baumgarte-type relaxation time of the velocity-level constraint (DESIGN.md §2):
+  // Baumgarte-type relaxation time of the velocity-level constraint (docs/design.md §2):
   // dV/dt = dV0/dt - (V - V0) / tau_V, so a volume error decays like exp(-t / tau_V).
   double tau_volume = 1;
 
@@ -28,6 +29,9 @@ struct CellModel {
   BendingTerm bending;
   DissipationTerm dissipation;
   PressureControl pressure;
+  // Energy terms beyond tension and bending (a program's own, docs/extending.md), evaluated
+  // with them in every integrator; built for this cell's table by make_cell_on_mesh.
+  std::vector<std::shared_ptr<const PointTerm>> extra_terms = {};
 
   int num_vertices() const { return mesh->num_vertices(); }
   bool has_pressure_dof() const { return pressure.constrained; }

@@ -6,6 +6,7 @@ namespace activesurf {
 std::vector<const PointTerm*> energy_terms(const CellModel& model) {
   std::vector<const PointTerm*> terms = {&model.tension};
   if (model.bending.kappa() > 0) terms.push_back(&model.bending);
+  for (const auto& term : model.extra_terms) terms.push_back(term.get());
   return terms;
 }
 

@@ -6,7 +6,7 @@
 
 namespace activesurf {
 
-// One evaluation of one cell. The rate form is the IDA residual (DESIGN.md §2),
+// One evaluation of one cell. The rate form is the IDA residual (docs/design.md §2),
 //   F_X = dR/dXdot + dE/dX - P dV/dX,          F_P = dV/dX . Xdot - V0'(t) + (V - V0(t)) / tau_V,
 // the step form the semi-implicit Euler step (paper Eqs. 12-15), in the new positions,
 //   G_X = dPhi/dX + dE/dX - P dV/dX,           G_P = V - V0(t),
@@ -24,8 +24,8 @@ struct CellRequest {
   double alpha = 1, beta = 0;
 };
 
-// The energy terms of a cell: the one list every integrator assembles (a new term is added
-// here and nowhere else).
+// The energy terms of a cell: the one list every integrator assembles. A term of the library
+// is added here and nowhere else; a program's own terms come in through CellModel::extra_terms.
 std::vector<const PointTerm*> energy_terms(const CellModel& model);
 
 // A cell's residual and Jacobian block: one pass over its elements in which every term adds

@@ -5,6 +5,7 @@
 #include "geometry/surface_integrals.hpp"
 #include "io/text_parse.hpp"
 #include "events/cell_cycles.hpp"
+#include "simulation/term_registry.hpp"
 
 namespace activesurf {
 namespace {
@@ -22,7 +23,7 @@ double non_negative(ConfigSection& c, const std::string& key, double fallback) {
   return v;
 }
 
-CellSpec read_cell(ConfigSection& c, int default_points) {
+CellSpec read_cell(ConfigSection& c, int default_points, const std::vector<ExtraTerm>& common_terms) {
   CellSpec s;
   s.center = vec3(c, "center", Eigen::Vector3d::Zero());
   if (c.has("radius") && c.has("semi_axes")) c.fail("semi_axes", "give either radius or semi_axes, not both");
@@ -42,6 +43,8 @@ CellSpec read_cell(ConfigSection& c, int default_points) {
   p.viscosity = c.require_positive("viscosity");
   p.friction = non_negative(c, "friction", 0.0);
   p.quadrature_points = default_points;
+  p.extra_terms = common_terms;
+  for (ExtraTerm& term : read_terms(c, "terms")) p.extra_terms.push_back(std::move(term));
   if (c.has("tension_pattern")) {
     for (auto& term : c.list("tension_pattern")) {
       HarmonicCoefficient h{term.require<int>("A"), term.require<int>("a"), term.require<double>("value")};
@@ -221,7 +224,8 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
   } catch (const std::invalid_argument& e) {
     cfg.fail("quadrature_points", e.what());
   }
-  for (auto& cell : cfg.list("cells")) s.cells.push_back(read_cell(cell, points));
+  const std::vector<ExtraTerm> common_terms = read_terms(cfg, "terms");
+  for (auto& cell : cfg.list("cells")) s.cells.push_back(read_cell(cell, points, common_terms));
   if (s.cells.empty()) cfg.fail("cells", "at least one cell is required");
   // Friction with the medium is what fixes a cell's rigid motion; without it (and without an
   // adhering neighbour) the DAE is singular and IDA only shrinks its step.

@@ -1,4 +1,3 @@
-add_compile_definitions(ACTIVESURF_VERSION="${PROJECT_VERSION}")
 
 add_executable(activesurf-geometry geometry_report.cpp)
 target_link_libraries(activesurf-geometry PRIVATE activesurf_geometry activesurf_io CLI11::CLI11 activesurf_warnings)
@@ -7,7 +6,7 @@ add_executable(activesurf-flow sphere_flow.cpp)
 target_link_libraries(activesurf-flow PRIVATE activesurf_assembly activesurf_io CLI11::CLI11 activesurf_warnings)
 
 add_executable(activesurf-run run.cpp)
-target_link_libraries(activesurf-run PRIVATE activesurf_simulation CLI11::CLI11 activesurf_warnings)
+target_link_libraries(activesurf-run PRIVATE activesurf_app activesurf_warnings)
 
 add_executable(activesurf-workprecision work_precision.cpp)
 target_link_libraries(activesurf-workprecision PRIVATE activesurf_simulation CLI11::CLI11 activesurf_warnings)

@@ -4,7 +4,7 @@
 #include <exception>
 #include <string>
 
-#include "command_line.hpp"
+#include "app/command_line.hpp"
 #include "geometry/sphere_convergence.hpp"
 #include "io/config_reader.hpp"
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "assembly/sphere_flow_study.hpp"
-#include "blas_startup.hpp"
-#include "command_line.hpp"
+#include "app/blas_startup.hpp"
+#include "app/command_line.hpp"
 #include "geometry/sphere_convergence.hpp"
 #include "io/config_reader.hpp"
 #include "io/hdf5_file.hpp"
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
 
     Hdf5File out = Hdf5File::create(s.output);
     out.attribute("/", "scenario", file_text(file));
-    out.attribute("/", "code", std::string("activesurf-flow ") + ACTIVESURF_VERSION);
+    out.attribute("/", "code", std::string("activesurf-flow ") + version);
     out.attribute("/", "layout", "case_<k>/level_<L>/{positions,velocities} (N x 3), triangles (T x 3); "
                                  "case_<k>/convergence (levels x 4: level, h, error, gradient_error)");
     SundialsContext ctx;

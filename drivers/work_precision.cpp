@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "blas_startup.hpp"
-#include "command_line.hpp"
+#include "app/blas_startup.hpp"
+#include "app/command_line.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/output_file.hpp"
 #include "io/text_parse.hpp"

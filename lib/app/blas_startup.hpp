@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "assembly/blas_runtime.hpp"
+#include "version.hpp"
 
 namespace activesurf {
 
@@ -36,7 +37,7 @@ inline void configure_blas_or_exit(const std::string& program, char** argv) {
 
 inline void add_version_flag(CLI::App& app) {
   app.set_version_flag(
-      "--version", [name = app.get_name()] { return name + " " + ACTIVESURF_VERSION + "\n" + current_blas().describe(); },
+      "--version", [name = app.get_name()] { return name + " " + version + "\n" + current_blas().describe(); },
       "print the version and the BLAS in use (library, build, threads)");
 }
 

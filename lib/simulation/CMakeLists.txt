@@ -2,10 +2,10 @@
 add_library(activesurf_simulation
   restart_cells.cpp
   scenario.cpp
+  term_registry.cpp
   simulation.cpp
   xdmf_writer.cpp
   work_precision.cpp)
 target_link_libraries(activesurf_simulation
   PUBLIC activesurf_parallel activesurf_events activesurf_io
-  PRIVATE activesurf_warnings)
-target_compile_definitions(activesurf_simulation PRIVATE ACTIVESURF_VERSION="${PROJECT_VERSION}")
+  PRIVATE $<BUILD_INTERFACE:activesurf_warnings>)

@@ -14,6 +14,7 @@
 #include "parallel/replicated_state_integrator.hpp"
 #include "simulation/xdmf_writer.hpp"
 #include "subdivision/quadrature.hpp"
+#include "version.hpp"
 
 namespace activesurf {
 
@@ -244,7 +245,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   for (int c = 0; c < sys.num_cells(); ++c) topo.push_back(topology(c, initial[c]));
   const std::vector<std::pair<std::string, std::string>> metadata = {
       {"configuration", scenario_.resolved},
-      {"code", "activesurf " ACTIVESURF_VERSION},
+      {"code", std::string("activesurf ") + version},
       {"units", "lengths in l, tensions in gamma_bar, times in tau = eta / gamma_bar "
                 "(the scenario's numbers are used as given)"}};
   // Rank 0 writes; the others take part in everything else (distribute_over). A file that

@@ -9,20 +9,27 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+include(GNUInstallDirs)
+
 # Optimise for the CPU that builds (and runs) the code: the fixed-size assembly kernels and
 # Eigen's products vectorise with its full instruction set (AVX-512 here: Jacobian assembly
 # 1.9x faster, docs/performance.md). The feature set's hash goes into the command line so
 # ccache never reuses objects built for another CPU. ACTIVESURF_NATIVE=OFF for portable binaries.
+# The flag is a usage requirement (activesurf_cpu, linked by the lowest layers), not a
+# directory option: a program built against the installed package must compile our headers
+# for the same instruction set, or Eigen's fixed-size members get another alignment there.
 option(ACTIVESURF_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+add_library(activesurf_cpu INTERFACE)
 if(ACTIVESURF_NATIVE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
                   OUTPUT_VARIABLE native_flags ERROR_QUIET RESULT_VARIABLE native_status)
   if(native_status EQUAL 0)
     string(MD5 native_hash "${native_flags}")
-    add_compile_options(-march=native)
-    add_compile_definitions(ACTIVESURF_TARGET_CPU="${native_hash}")
+    target_compile_options(activesurf_cpu INTERFACE -march=native)
+    target_compile_definitions(activesurf_cpu INTERFACE ACTIVESURF_TARGET_CPU="${native_hash}")
   endif()
 endif()
+configure_file(lib/version.hpp.in ${PROJECT_BINARY_DIR}/generated/version.hpp @ONLY)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -99,6 +106,7 @@ endif()
 
 add_subdirectory(lib)
 add_subdirectory(drivers)
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

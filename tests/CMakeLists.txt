@@ -73,7 +73,8 @@ target_link_libraries(test_integrators PRIVATE activesurf_integrators)
 activesurf_test(test_simulation unit/simulation/test_restart.cpp unit/simulation/test_xdmf_writer.cpp
   unit/simulation/test_scenario_size.cpp unit/simulation/test_growth.cpp unit/simulation/test_division_run.cpp
   unit/simulation/test_remeshing_event.cpp
-  unit/simulation/test_event_interface.cpp)
+  unit/simulation/test_event_interface.cpp
+  unit/simulation/test_term_registry.cpp)
 target_link_libraries(test_simulation PRIVATE activesurf_simulation)
 activesurf_test(test_doublet verification/test_doublet.cpp COST 1000)  # ~2.5 min
 target_link_libraries(test_doublet PRIVATE activesurf_simulation)
@@ -88,6 +89,11 @@ add_test(NAME python_reader_every_column
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_python_reader.py
           ${CMAKE_CURRENT_BINARY_DIR}/reference_trajectory.h5 ${PROJECT_SOURCE_DIR}/postproc)
 set_tests_properties(python_reader_every_column PROPERTIES FIXTURES_REQUIRED reference_trajectory)
+# activesurf-plot installed with pip, drawing from the same file (the drawn data checked).
+add_test(NAME python_plot_command
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_plot_command.py
+          ${CMAKE_CURRENT_BINARY_DIR}/reference_trajectory.h5 ${PROJECT_SOURCE_DIR}/postproc)
+set_tests_properties(python_plot_command PROPERTIES FIXTURES_REQUIRED reference_trajectory)
 add_test(NAME driver_run_end_to_end
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_run_driver.py
           $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc)
@@ -121,3 +127,9 @@ add_test(NAME driver_run_mpi
 set_tests_properties(driver_run_mpi PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;PYTHONDONTWRITEBYTECODE=1"
   PROCESSORS 2 COST 500)
+
+# The installed package and a program of one's own built against it (examples/custom_term).
+add_test(NAME installed_package
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_installed_package.py
+          ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/postproc)
+set_tests_properties(installed_package PROPERTIES COST 500 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

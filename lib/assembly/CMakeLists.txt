@@ -19,4 +19,4 @@ add_library(activesurf_assembly
   sphere_flow_study.cpp)
 target_link_libraries(activesurf_assembly
   PUBLIC activesurf_model SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::sunlinsolspgmr SUNDIALS::nvecserial
-  PRIVATE ${UMFPACK_LIBRARY} ${METIS_LIBRARY} activesurf_blas ${CMAKE_DL_LIBS} activesurf_warnings)
+  PRIVATE ${UMFPACK_LIBRARY} ${METIS_LIBRARY} activesurf_blas ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:activesurf_warnings>)

@@ -12,4 +12,4 @@ add_library(activesurf_events
   remeshing_event.cpp
   reparametrisation.cpp
   reparametrisation_event.cpp)
-target_link_libraries(activesurf_events PUBLIC activesurf_assembly activesurf_io PRIVATE activesurf_warnings)
+target_link_libraries(activesurf_events PUBLIC activesurf_assembly activesurf_io PRIVATE $<BUILD_INTERFACE:activesurf_warnings>)

@@ -12,4 +12,4 @@ add_library(activesurf_geometry
   star_refit.cpp
   surface_intersections.cpp
   remesh.cpp)
-target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE nanoflann::nanoflann CGAL::CGAL activesurf_warnings)
+target_link_libraries(activesurf_geometry PUBLIC activesurf_subdivision PRIVATE nanoflann::nanoflann CGAL::CGAL $<BUILD_INTERFACE:activesurf_warnings>)

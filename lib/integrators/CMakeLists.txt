@@ -3,4 +3,4 @@ add_library(activesurf_integrators
   semi_implicit_euler.cpp)
 target_link_libraries(activesurf_integrators
   PUBLIC activesurf_assembly SUNDIALS::ida SUNDIALS::kinsol
-  PRIVATE activesurf_warnings)
+  PRIVATE $<BUILD_INTERFACE:activesurf_warnings>)

@@ -6,4 +6,4 @@ add_library(activesurf_model
   sphere_flow_solution.cpp
   adhesion_potential.cpp
   adhesion_term.cpp)
-target_link_libraries(activesurf_model PUBLIC activesurf_geometry PRIVATE activesurf_warnings)
+target_link_libraries(activesurf_model PUBLIC activesurf_geometry PRIVATE $<BUILD_INTERFACE:activesurf_warnings>)

@@ -12,7 +12,10 @@ void geometry_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, bool second
   const Eigen::Vector3d m = a.cross(b);
   g.J = m.norm();
   const Eigen::Vector3d n = m / g.J;
-  g.dJ << b.cross(n), n.cross(a);
+  // Two segment assignments, not a comma initialiser: GCC 12 flags the vectorised copy of
+  // the 3-vector temporaries into the 6-vector as out of bounds (-Warray-bounds, a false positive).
+  g.dJ.head<3>() = b.cross(n);
+  g.dJ.tail<3>() = n.cross(a);
   if (second) {
     Eigen::Matrix<double, 3, 6> M;
     M << -cross_matrix(b), cross_matrix(a);

@@ -9,7 +9,7 @@ packages=(
   g++ make cmake pkg-config ccache
   libsundials-dev libsuitesparse-dev libeigen3-dev libhdf5-dev libyaml-cpp-dev
   libopenmpi-dev openmpi-bin libgtest-dev libosd-dev libnanoflann-dev libcli11-dev libmetis-dev libopenblas0-serial libcgal-dev
-  python3 python3-h5py python3-numpy python3-matplotlib python3-pytest python3-yaml
+  python3 python3-h5py python3-numpy python3-matplotlib python3-pytest python3-yaml python3-pip
 )
 
 missing=()

@@ -68,7 +68,7 @@ def plot_convergence(cases, png, radius=1.0):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="activesurf-plot sphere-flow", description=__doc__.splitlines()[0])
     p.add_argument("file", help="HDF5 file written by activesurf-flow")
     p.add_argument("--png", default="sphere_flow_convergence.png", help="output figure")
     args = p.parse_args(argv)

@@ -51,7 +51,7 @@ def plot_work_precision(study, png, error="trajectory_error"):
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(prog="activesurf-plot work-precision", description=__doc__.splitlines()[0])
     p.add_argument("file")
     p.add_argument("--png", default="work_precision.png")
     args = p.parse_args(argv)

@@ -1,16 +1,12 @@
 """Aggregate observables on synthetic trajectories with known answers: spheres placed at
 known centres that divide, so distances, reduced volumes and counts are known exactly."""
-import sys
-from pathlib import Path
 
 import h5py
 import numpy as np
 
 from activesurf.aggregate import cell_counts, largest_distance, mean_reduced_volume, plot_snapshot, volume_centroid
+from activesurf.commands import aggregate as plot_aggregate
 from activesurf.trajectory import Trajectory
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-import plot_aggregate  # noqa: E402
 
 
 def octahedron(centre, r):

@@ -4,9 +4,9 @@
   volume      mean reduced volume <v> of the living cells vs time (Fig. 6C)
   snapshots   the limit surfaces at chosen times, cells coloured by id (or generation)
 
-Usage: /usr/bin/python3 postproc/plot_aggregate.py distance RUN.h5 [RUN.h5 ...] [--per-cycle] [--png FILE]
-       /usr/bin/python3 postproc/plot_aggregate.py volume RUN.h5 [RUN.h5 ...] [--per-cycle] [--png FILE]
-       /usr/bin/python3 postproc/plot_aggregate.py snapshots RUN.h5 --times 0 5 10 [--colour generation] [--png FILE]
+Usage: activesurf-plot aggregate distance RUN.h5 [RUN.h5 ...] [--per-cycle] [--png FILE]
+       activesurf-plot aggregate volume RUN.h5 [RUN.h5 ...] [--per-cycle] [--png FILE]
+       activesurf-plot aggregate snapshots RUN.h5 --times 0 5 10 [--colour generation] [--png FILE]
 Times are in tau = eta / gamma_bar, lengths in the founder's radius; each run is labelled by
 its file name and its cycle time t_D (from the configuration stored in the file).
 """
@@ -15,11 +15,10 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from activesurf.aggregate import (cell_counts, frame_near, largest_distance, mean_reduced_volume,  # noqa: E402
+from activesurf.aggregate import (cell_counts, frame_near, largest_distance, mean_reduced_volume,
                                   plot_snapshot)
-from activesurf.figures import save_and_report  # noqa: E402
-from activesurf.trajectory import Trajectory  # noqa: E402
+from activesurf.figures import save_and_report
+from activesurf.trajectory import Trajectory
 
 
 def cycle_time(tr):
@@ -40,7 +39,7 @@ def plot_series(kind, runs, png, per_cycle=False):
         y = largest_distance(tr) if kind == "distance" else mean_reduced_volume(tr)
         t_d = cycle_time(tr)
         if per_cycle and not t_d:
-            sys.exit(f"plot_aggregate: {path}: no growth.cycle_time in its configuration for --per-cycle")
+            sys.exit(f"activesurf-plot aggregate: {path}: no growth.cycle_time in its configuration for --per-cycle")
         ax.plot(tr.time / t_d if per_cycle else tr.time, y, label=label(path, tr))
         n = cell_counts(tr)
         print(f"{path}: {tr.frames} frames to t = {tr.time[-1]:g}, cells {n[0]} -> {n[-1]}; "
@@ -66,7 +65,7 @@ def plot_snapshots(path, tr, times, colour_by, png):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(prog="activesurf-plot aggregate", description=__doc__.splitlines()[0])
     parser.add_argument("figure", choices=["distance", "volume", "snapshots"])
     parser.add_argument("runs", nargs="+")
     parser.add_argument("--times", type=float, nargs="+", help="snapshot times [tau] (default: first, middle, last)")
@@ -80,14 +79,14 @@ def main(argv=None):
         try:
             runs.append((path, Trajectory(path)))
         except (OSError, ValueError, KeyError) as e:
-            sys.exit(f"plot_aggregate: {path}: {e}")
+            sys.exit(f"activesurf-plot aggregate: {path}: {e}")
     import matplotlib
 
     matplotlib.use("Agg")
     png = args.png or f"aggregate_{args.figure}.png"
     if args.figure == "snapshots":
         if len(runs) != 1:
-            sys.exit("plot_aggregate: snapshots takes one run")
+            sys.exit("activesurf-plot aggregate: snapshots takes one run")
         path, tr = runs[0]
         times = args.times or [tr.time[0], tr.time[tr.frames // 2], tr.time[-1]]
         plot_snapshots(path, tr, times, args.colour, png)
@@ -95,7 +94,3 @@ def main(argv=None):
         plot_series(args.figure, runs, png, args.per_cycle)
     print(f"wrote {png}")
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

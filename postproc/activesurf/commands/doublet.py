@@ -1,26 +1,25 @@
 """One doublet run against the spherical-cap theory: contact fraction and pressure over time
 (paper Fig. 4A) with the theory's equilibrium values as dashed lines.
 
-Usage: /usr/bin/python3 postproc/plot_doublet.py RUN.h5 [--png FILE]
+Usage: activesurf-plot doublet RUN.h5 [--png FILE]
 """
 import argparse
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from activesurf.doublet import Doublet  # noqa: E402
-from activesurf.doublet_theory import beta, doublet_equilibrium  # noqa: E402
+from activesurf.doublet import Doublet
+from activesurf.doublet_theory import beta, doublet_equilibrium
+from activesurf.figures import save_and_report
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="activesurf-plot doublet", description=__doc__.splitlines()[0])
     parser.add_argument("run")
     parser.add_argument("--png", default="doublet.png")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     try:
         d = Doublet(args.run)
     except (OSError, ValueError, KeyError) as e:
-        sys.exit(f"plot_doublet: {args.run}: {e}")
+        sys.exit(f"activesurf-plot doublet: {args.run}: {e}")
     # The cap theory is for two equal tensions only.
     theory = doublet_equilibrium(d.d_tilde, beta(d.r_min / d.width), d.gamma_bar) if d.alpha == 0 else None
     f = d.final()
@@ -49,9 +48,6 @@ def main():
         a.legend()
     fig.suptitle(f"doublet, D~ = {d.d_tilde:.3g}, l~ = {d.width:.3g}, alpha = {d.alpha:.3g}")
     fig.tight_layout()
-    fig.savefig(args.png, dpi=120)
+    save_and_report(fig, args.png)
     print(f"wrote {args.png}")
-
-
-if __name__ == "__main__":
-    main()
+    return 0

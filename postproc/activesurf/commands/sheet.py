@@ -6,24 +6,22 @@ of each: box plots against D~ of
              with caps, prism with caps) and, inset, their aspect ratio a / h_c (Fig. 5E)
   polarity   P_z and |P_z| of every cell (Fig. 5G)
 
-Usage: /usr/bin/python3 postproc/plot_sheet.py volume|areas|polarity RUN.h5 [RUN.h5 ...]
+Usage: activesurf-plot sheet volume|areas|polarity RUN.h5 [RUN.h5 ...]
            [--contact-distance d] [--png FILE] [--table]
 D~ = D r_min l / gamma_bar is read from each file's stored configuration (gamma_bar: the
 first cell's tension); the lateral area counts the surface within --contact-distance
 (default r_min + l) of another cell (activesurf/sheet.py). --table prints the medians.
 """
 import argparse
-import os
 import sys
 
 import numpy as np
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from activesurf import sheet  # noqa: E402
-from activesurf.doublet_theory import beta  # noqa: E402
-from activesurf.figures import save_and_report  # noqa: E402
-from activesurf.trajectory import Trajectory  # noqa: E402
+from activesurf import sheet
+from activesurf.doublet_theory import beta
+from activesurf.figures import save_and_report
+from activesurf.trajectory import Trajectory
 
 
 def run_parameters(tr):
@@ -46,7 +44,7 @@ def observables(paths, contact_distance):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(prog="activesurf-plot sheet", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("figure", choices=["volume", "areas", "polarity"])
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--contact-distance", type=float, default=None)
@@ -96,7 +94,3 @@ def main(argv=None):
     png = args.png or f"sheet_{args.figure}.png"
     save_and_report(fig, png)
     return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

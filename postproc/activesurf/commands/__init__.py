@@ -1,0 +1,1 @@
+"""The subcommands of activesurf-plot (activesurf/plot.py), one module each."""

@@ -11,7 +11,7 @@ include(CMakePackageConfigHelpers)
 add_library(activesurf INTERFACE)
 target_link_libraries(activesurf INTERFACE activesurf_app)
 
-set(activesurf_layers mesh subdivision geometry model assembly integrators parallel events io simulation app)
+set(activesurf_layers mesh subdivision geometry model assembly integrators parallel events io simulation app studies)
 set(activesurf_exported activesurf activesurf_cpu activesurf_blas)
 foreach(layer IN LISTS activesurf_layers)
   set_target_properties(activesurf_${layer} PROPERTIES EXPORT_NAME ${layer})

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "app/command_line.hpp"
-#include "geometry/sphere_convergence.hpp"
+#include "studies/sphere_convergence.hpp"
 #include "io/config_reader.hpp"
 
 using namespace activesurf;

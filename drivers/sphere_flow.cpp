@@ -7,10 +7,10 @@
 #include <sstream>
 #include <string>
 
-#include "assembly/sphere_flow_study.hpp"
+#include "studies/sphere_flow_study.hpp"
 #include "app/blas_startup.hpp"
 #include "app/command_line.hpp"
-#include "geometry/sphere_convergence.hpp"
+#include "studies/sphere_convergence.hpp"
 #include "io/config_reader.hpp"
 #include "io/hdf5_file.hpp"
 #include "io/output_file.hpp"

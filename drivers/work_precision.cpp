@@ -14,7 +14,7 @@
 #include "io/hdf5_file.hpp"
 #include "io/output_file.hpp"
 #include "io/text_parse.hpp"
-#include "simulation/work_precision.hpp"
+#include "studies/work_precision.hpp"
 
 using namespace activesurf;
 

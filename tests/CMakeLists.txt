@@ -28,6 +28,7 @@ activesurf_test(test_geometry
   unit/geometry/test_shape_speed.cpp
   unit/geometry/test_remesh.cpp
   verification/test_sphere_convergence.cpp)
+target_link_libraries(test_geometry PRIVATE activesurf_studies)
 activesurf_test(test_io unit/io/test_config_reader.cpp unit/io/test_trajectory_file.cpp)
 activesurf_test(test_model unit/model/test_energy_terms.cpp unit/model/test_dissipation_terms.cpp
   unit/model/test_spherical_harmonics.cpp unit/model/test_adhesion.cpp)
@@ -66,7 +67,7 @@ activesurf_test(test_assembly unit/assembly/test_mechanics_system.cpp unit/assem
   unit/assembly/test_linear_solvers.cpp unit/assembly/test_cell_layout.cpp)
 target_link_libraries(test_assembly PRIVATE activesurf_assembly)
 activesurf_test(test_sphere_flow verification/test_sphere_flow.cpp)
-target_link_libraries(test_sphere_flow PRIVATE activesurf_assembly)
+target_link_libraries(test_sphere_flow PRIVATE activesurf_studies)
 activesurf_test(test_integrators unit/integrators/test_ida_relaxation.cpp unit/integrators/test_euler.cpp
   unit/integrators/test_shared_terms.cpp unit/integrators/test_linear_solver_choice.cpp)
 target_link_libraries(test_integrators PRIVATE activesurf_integrators)

@@ -3,7 +3,7 @@
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "mesh/icosphere.hpp"
-#include "model/sphere_flow_solution.hpp"
+#include "model/spherical_harmonics.hpp"
 
 namespace activesurf {
 

@@ -38,7 +38,7 @@ struct SphereCell {
 
 // Tension at every quadrature point of `table` on the surface X: the pattern evaluated in
 // the direction of each point from `centre` (harmonics scaled by 1 / radius, see
-// sphere_flow_solution.hpp), or the uniform tension when there is no pattern.
+// pattern_tension, model/spherical_harmonics.hpp), or the uniform tension when there is no pattern.
 std::vector<double> sample_tension(const CellParameters& p, const BasisTable& table, const Positions& X,
                                    const Eigen::Vector3d& centre, double radius);
 

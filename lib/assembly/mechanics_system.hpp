@@ -34,7 +34,7 @@ struct AdhesionModel {
   double self_exclusion() const { return 2 * term.potential().r_min(); }
 };
 
-// The discrete virtual-work equations of all cells as the residual of a DAE (DESIGN.md §2):
+// The discrete virtual-work equations of all cells as the residual of a DAE (docs/design.md §2):
 //   F_X = M(X) Xdot + grad E(X) - P grad V(X)                        (3 rows per vertex)
 //   F_P = grad V(X) . Xdot - V0'(t) + (V(X) - V0(t)) / tau_V        (one row per constrained cell)
 // and, for the semi-implicit Euler step, the same energies with the incremental dissipation
@@ -96,7 +96,7 @@ class MechanicsSystem {
   void step_residual(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* G) const;
   void step_matrix(double t, const double* u, const std::vector<IncrementalDissipation>& phi, double* values) const;
 
-  // Ghost cells (the distributed system, DESIGN.md §4): the cells from layout position
+  // Ghost cells (the distributed system, docs/design.md §4): the cells from layout position
   // `evaluated` on are copies of other ranks' cells, present only as adhesion partners. Their
   // own terms are not evaluated, contact pairs between two ghosts are not kept, and their
   // residual rows and matrix rows are incomplete (not to be used). Default: every cell.

@@ -4,7 +4,6 @@ add_library(activesurf_geometry
   limit_positions.cpp
   shape_speed.cpp
   sphere_fit.cpp
-  sphere_convergence.cpp
   contact_search.cpp
   self_contact_search.cpp
   limit_tessellation.cpp

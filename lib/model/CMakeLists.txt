@@ -3,7 +3,6 @@ add_library(activesurf_model
   dissipation_terms.cpp
   incremental_dissipation.cpp
   spherical_harmonics.cpp
-  sphere_flow_solution.cpp
   adhesion_potential.cpp
   adhesion_term.cpp)
 target_link_libraries(activesurf_model PUBLIC activesurf_geometry PRIVATE $<BUILD_INTERFACE:activesurf_warnings>)

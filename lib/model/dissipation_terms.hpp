@@ -4,7 +4,7 @@
 
 namespace activesurf {
 
-// Dissipation potential R(V; X) = int eta v_ij v^ij dS + int xi/2 |v|^2 dS (DESIGN.md §1), with
+// Dissipation potential R(V; X) = int eta v_ij v^ij dS + int xi/2 |v|^2 dS (docs/design.md §1), with
 // v = sum V_a B_a and v_ij = (e_i . d_j v + e_j . d_i v) / 2 = (d_t g_ij) / 2. Its derivative
 // dR/dV = M(X) V is the viscous (t_d = 2 eta v^ij, paper Eq. 3-4) plus friction (f_d = -xi v,
 // Eq. 7) part of the residual. Both terms are one density; eta or xi may be zero. With

@@ -87,7 +87,7 @@ ElementDerivatives element_derivatives_impl(const Term& term, const BasisTable& 
   // the shape row of slot i. Per group pair (positions, velocities) and component pair
   // (k, l) it is the K x K product B_g^T h_kl B_g', accumulated over points, scattered once.
   // For velocity-dependent terms the (positions, positions) block is not formed: the DAE
-  // Jacobian needs only d2R/dV2 = M and d2R/dVdX (DESIGN.md §2); it stays zero.
+  // Jacobian needs only d2R/dV2 = M and d2R/dVdX (docs/design.md §2); it stays zero.
   constexpr int G = velocity_dependent<Term>() ? 2 : 1;
   constexpr auto group_slots = [] {
     std::array<std::array<int, S>, 2> idx{};

@@ -36,7 +36,7 @@ std::array<T, N> invariants_of(const PointVariables<T>& z, const std::array<Inva
   return u;
 }
 
-// How a term's derivatives enter the residual F = dR/dXdot + dE/dX - P dV/dX (DESIGN.md §2):
+// How a term's derivatives enter the residual F = dR/dXdot + dE/dX - P dV/dX (docs/design.md §2):
 //   energy:      all slots are positions; F += dF/dz, H += alpha d2F/dz2;
 //   dissipation: F += dF/dz_v (velocity slots only), H += alpha d2F/dz_v dz_x + beta d2F/dz_v dz_v.
 enum class TermRole { energy, dissipation };

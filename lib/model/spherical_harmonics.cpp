@@ -69,4 +69,8 @@ double evaluate_harmonic_series(const std::vector<HarmonicCoefficient>& series, 
   return v;
 }
 
+double pattern_tension(const std::vector<HarmonicCoefficient>& pattern, double radius, const Eigen::Vector3d& d) {
+  return evaluate_harmonic_series(pattern, d) / radius;
+}
+
 }  // namespace activesurf

@@ -29,4 +29,8 @@ struct HarmonicCoefficient {
 };
 double evaluate_harmonic_series(const std::vector<HarmonicCoefficient>& series, const Eigen::Vector3d& direction);
 
+// A tension pattern on a sphere of radius l at direction d from its centre: the coefficients
+// are of harmonics orthonormal on that sphere, Y / l, so gamma(d) = sum c_Aa Y_A^a(d / |d|) / l.
+double pattern_tension(const std::vector<HarmonicCoefficient>& pattern, double radius, const Eigen::Vector3d& d);
+
 }  // namespace activesurf

@@ -4,8 +4,7 @@ add_library(activesurf_simulation
   scenario.cpp
   term_registry.cpp
   simulation.cpp
-  xdmf_writer.cpp
-  work_precision.cpp)
+  xdmf_writer.cpp)
 target_link_libraries(activesurf_simulation
   PUBLIC activesurf_parallel activesurf_events activesurf_io
   PRIVATE $<BUILD_INTERFACE:activesurf_warnings>)

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "geometry/sphere_convergence.hpp"
+#include "studies/sphere_convergence.hpp"
 
 using namespace activesurf;
 

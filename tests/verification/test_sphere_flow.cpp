@@ -5,8 +5,8 @@
 
 #include <numbers>
 
-#include "assembly/sphere_flow_study.hpp"
-#include "geometry/sphere_convergence.hpp"
+#include "studies/sphere_flow_study.hpp"
+#include "studies/sphere_convergence.hpp"
 
 using namespace activesurf;
 

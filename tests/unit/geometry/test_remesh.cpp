@@ -7,7 +7,7 @@
 #include "geometry/limit_positions.hpp"
 #include "geometry/limit_tessellation.hpp"
 #include "geometry/remesh.hpp"
-#include "geometry/sphere_convergence.hpp"
+#include "studies/sphere_convergence.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/star_refit.hpp"
 #include "geometry/surface_integrals.hpp"

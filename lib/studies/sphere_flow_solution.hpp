@@ -30,7 +30,4 @@ class SphereFlowSolution {
   std::vector<HarmonicCoefficient> phi_, vn_;
 };
 
-// The tension field of a pattern at direction d, in the convention above.
-double pattern_tension(const std::vector<HarmonicCoefficient>& pattern, double radius, const Eigen::Vector3d& d);
-
 }  // namespace activesurf

@@ -1,4 +1,4 @@
-#include "simulation/work_precision.hpp"
+#include "studies/work_precision.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -3,7 +3,7 @@
 
 #include "assembly/cell_factory.hpp"
 #include "assembly/sundials_support.hpp"
-#include "model/sphere_flow_solution.hpp"
+#include "studies/sphere_flow_solution.hpp"
 
 namespace activesurf {
 

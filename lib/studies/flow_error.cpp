@@ -1,4 +1,4 @@
-#include "assembly/flow_error.hpp"
+#include "studies/flow_error.hpp"
 
 #include <cmath>
 

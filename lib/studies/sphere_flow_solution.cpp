@@ -1,4 +1,4 @@
-#include "model/sphere_flow_solution.hpp"
+#include "studies/sphere_flow_solution.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -32,10 +32,6 @@ Eigen::Vector3d SphereFlowSolution::velocity(const Eigen::Vector3d& d) const {
     if (c.value != 0) v += c.value / (l * l) * real_spherical_harmonic(c.A, c.a, n).surface_gradient;
   for (const auto& c : vn_) v += c.value / l * real_spherical_harmonic(c.A, c.a, n).value * n;
   return v;
-}
-
-double pattern_tension(const std::vector<HarmonicCoefficient>& pattern, double radius, const Eigen::Vector3d& d) {
-  return evaluate_harmonic_series(pattern, d) / radius;
 }
 
 }  // namespace activesurf

@@ -1,4 +1,4 @@
-#include "geometry/sphere_convergence.hpp"
+#include "studies/sphere_convergence.hpp"
 
 #include <algorithm>
 #include <cmath>

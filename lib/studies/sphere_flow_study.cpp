@@ -1,6 +1,6 @@
-#include "assembly/sphere_flow_study.hpp"
+#include "studies/sphere_flow_study.hpp"
 
-#include "assembly/flow_error.hpp"
+#include "studies/flow_error.hpp"
 #include "assembly/flow_solve.hpp"
 
 namespace activesurf {

@@ -155,7 +155,7 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
   const int n = system_.size();
   const bool new_layout = !y_nv_ || layout_epoch_ != system_.layout_epoch();
   if (new_layout) {
-    // Other cells: everything sized by the layout is made again (DESIGN.md §4).
+    // Other cells: everything sized by the layout is made again (docs/design.md §4).
     free_memory();
     layout_epoch_ = system_.layout_epoch();
     y_nv_ = std::make_unique<VectorHandle>(n, ctx_);
@@ -190,7 +190,7 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
     }
     events_changed_ = false;
   }
-  // IDA's own consistent-initial-condition step (DESIGN.md §2): algebraic y and all of ydot.
+  // IDA's own consistent-initial-condition step (docs/design.md §2): algebraic y and all of ydot.
   const double first_out = t0 + std::max(1e-6, 1e-3 * std::abs(t0));
   check(IDACalcIC(mem_, IDA_YA_YDP_INIT, first_out), "IDACalcIC", t0);
   check(IDAGetConsistentIC(mem_, y_nv_->v, yp_nv_->v), "IDAGetConsistentIC", t0);

@@ -5,7 +5,7 @@
 
 namespace activesurf {
 
-// Which rank owns each cell (whole cells per rank, DESIGN.md §4). Balanced by `weights` (the
+// Which rank owns each cell (whole cells per rank, docs/design.md §4). Balanced by `weights` (the
 // cells' control-vertex counts: the work per cell) and, where the cells are coupled, cutting
 // as few of the `contacts` (cell pairs, i < j) as METIS's recursive bisection finds, so that
 // few neighbours are ghosts on another rank. With ranks >= cells every cell has a rank of her

@@ -10,7 +10,7 @@
 
 namespace activesurf {
 
-// SUNDIALS IDA on cells distributed over MPI ranks (DESIGN.md §4): the state is a parallel
+// SUNDIALS IDA on cells distributed over MPI ranks (docs/design.md §4): the state is a parallel
 // N_Vector (NVECTOR_PARALLEL; each rank's part is its owned vector), the Newton systems are
 // solved by GMRES (SPGMR, right preconditioned) whose products are the exact assembled
 // Jacobian — owned rows times owned and ghost columns, ghost entries exchanged — and whose

@@ -9,7 +9,7 @@
 
 namespace activesurf {
 
-// The mechanics of cells distributed over the ranks of a communicator (DESIGN.md §4): every
+// The mechanics of cells distributed over the ranks of a communicator (docs/design.md §4): every
 // rank owns whole cells, and holds, as ghosts, copies of the other ranks' cells that may
 // adhere to hers. Its unknowns — the "owned vector", the local part of a parallel N_Vector —
 // are its cells' dofs (positions, then pressure) in increasing cell index. Every rank knows

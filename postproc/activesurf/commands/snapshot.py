@@ -37,10 +37,21 @@ def surface_of(cell, row):
     return cell["surface_positions"][row][cell["surface_triangles"]]
 
 
+def shaded(tris, rgba, light=(0.3, -0.5, 0.8)):
+    """The colours dimmed by the angle between each triangle's normal and a fixed light, so
+    that shapes read as shapes (matplotlib 3.6 does not shade a Poly3DCollection)."""
+    n = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+    lit = 0.45 + 0.55 * np.abs(n @ (np.asarray(light) / np.linalg.norm(light)))
+    out = np.array(rgba, dtype=float)
+    out[:, :3] *= lit[:, None]
+    return out
+
+
 def draw(ax, tr, frame, field=None):
     """Draws the cells living in `frame` on a 3D axes. Returns, per cell id, what was drawn:
     {"triangles": T x 3 x 3 corners, "value": the per-cell value or per-triangle speeds
-    (None without a field), "colour": RGBA per triangle}."""
+    (None without a field), "colour": RGBA per triangle before shading}."""
     import matplotlib.pyplot as plt
     from matplotlib import colors
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
@@ -69,7 +80,7 @@ def draw(ax, tr, frame, field=None):
             rgba = np.tile(palette(c["id"] % 10), (len(tris), 1))
         else:
             rgba = cmap(norm(np.broadcast_to(values[c["id"]], (len(tris),))))
-        ax.add_collection3d(Poly3DCollection(tris, facecolors=rgba, edgecolor="none"))
+        ax.add_collection3d(Poly3DCollection(tris, facecolors=shaded(tris, rgba), edgecolor="none"))
         drawn[c["id"]] = {"triangles": tris, "value": values.get(c["id"]), "colour": rgba}
         corners.append(tris.reshape(-1, 3))
     x = np.concatenate(corners)

@@ -64,7 +64,13 @@ with tempfile.TemporaryDirectory() as tmp:
     example_build = os.path.join(tmp, "example-build")
     env = {k: v for k, v in os.environ.items() if k not in ("CMAKE_PREFIX_PATH", "activesurf_DIR")}
     launcher = ["-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"] if run(["which", "ccache"]).returncode == 0 else []
-    must(run([cmake, "-S", example, "-B", example_build, "-DCMAKE_PREFIX_PATH=" + prefix] + launcher, env=env),
+    # The build's own compiler and linker flags (a sanitizer build's -fsanitize, say) go to the
+    # example too: its objects link against the library's.
+    cache = open(os.path.join(build_dir, "CMakeCache.txt")).read()
+    flags = [f"-D{k}={m.group(1)}" for k in ("CMAKE_CXX_FLAGS", "CMAKE_EXE_LINKER_FLAGS")
+             for m in [re.search(rf"^{k}:\w+=(.*)$", cache, re.M)] if m and m.group(1)]
+    must(run([cmake, "-S", example, "-B", example_build, "-DCMAKE_PREFIX_PATH=" + prefix] + launcher + flags,
+             env=env),
          "configuring examples/custom_term")
     must(run([cmake, "--build", example_build, "-j2"], env=env), "building examples/custom_term")
     jac = run([os.path.join(example_build, "check-external-pressure")])

@@ -9,7 +9,8 @@ namespace activesurf {
 Eigen::Vector3d volume_centroid(const Tessellation& s);
 
 // Distance along the unit direction u from o to the first triangle it crosses (infinity when
-// it crosses none).
+// it crosses none). A ray through an edge or a vertex hits it (the triangles are widened by
+// 1e-10 in barycentric coordinates against round-off).
 double ray_hit(const Tessellation& s, const Eigen::Vector3d& o, const Eigen::Vector3d& u);
 
 // Whether every triangle of the closed triangulation faces away from o (its outward normal

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 #include <numbers>
 
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_intersections.hpp"
+#include "geometry/tessellation_queries.hpp"
 #include "mesh/icosphere.hpp"
 
 using namespace activesurf;
@@ -99,4 +101,33 @@ TEST(SurfaceIntersections, FindsOverlappingCellsAndAConstructedSelfIntersectionO
   EXPECT_EQ(find_surface_intersections(pair, 1u << 30).size(), count_all_pairs(pair));
   EXPECT_EQ(find_surface_intersections({tess.tessellate(folded)}, 1u << 30).size(),
             count_all_pairs({tess.tessellate(folded)}));
+}
+
+// A ray from inside a closed surface through one of its vertices or edges leaves it there:
+// round-off in the barycentric coordinates (0 or 1 exactly at a vertex or an edge) must not
+// let it slip between the triangles that share them. The octahedron is turned at random, so
+// those coordinates carry round-off; before the triangles were widened some of these rays
+// found no triangle (a division along an axis then failed).
+TEST(RayHit, RaysThroughVerticesAndEdgesOfATurnedOctahedronHitIt) {
+  const std::vector<Eigen::Vector3d> corners = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const std::vector<Triangle> faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  std::mt19937 gen(8);
+  std::normal_distribution<double> normal;
+  int rays = 0, missed = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Quaterniond q = Eigen::Quaterniond(normal(gen), normal(gen), normal(gen), normal(gen)).normalized();
+    const Eigen::Vector3d o(0.1 * normal(gen), 0.1 * normal(gen), 0.1 * normal(gen));
+    Tessellation s;
+    for (const auto& c : corners) s.vertices.push_back(o + q * c);
+    s.triangles = faces;
+    std::vector<Eigen::Vector3d> targets = s.vertices;  // through every vertex ...
+    for (const auto& f : faces)                          // ... and every edge's midpoint
+      for (int k = 0; k < 3; ++k) targets.push_back((s.vertices[f[k]] + s.vertices[f[(k + 1) % 3]]) / 2);
+    for (const auto& p : targets) {
+      const double d = ray_hit(s, o, (p - o).normalized());
+      ++rays;
+      if (!(std::abs(d - (p - o).norm()) < 1e-9)) ++missed;
+    }
+  }
+  EXPECT_EQ(missed, 0) << "of " << rays << " rays";
 }

@@ -49,6 +49,7 @@ Scenario read_scenario(const std::string& file) {
     cfg.fail("quadrature_points", e.what());
   }
   s.output = cfg.get<std::string>("output", "sphere_flow.h5");
+  if (s.output.empty()) cfg.fail("output", "a file name must not be empty");
   for (auto& term : cfg.list("tension_pattern")) {
     HarmonicCoefficient c{term.require<int>("A"), term.require<int>("a"), term.require<double>("value")};
     if (c.A < 0 || c.A > kMaxPatternDegree)
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
   std::string file, output;
   bool force = false;
   app.add_option("scenario", file, "the study (YAML, docs/sphere-flow.md)")->required();
-  app.add_option("--output", output, "HDF5 file, replacing the scenario's 'output'");
+  app.add_option("--output", output, "HDF5 file, replacing the scenario's 'output'")->check(non_empty_path);
   app.add_flag("--force", force, "replace an existing output file (never the scenario)");
   app.footer("Exit codes: 0 done, 1 bad input, 2 bad command line.");
   add_version_flag(app);

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   app.add_option("--tolerances", tolerances, "IDA relative tolerances, comma-separated")->capture_default_str();
   app.add_option("--time-steps", steps, "Euler time steps, comma-separated")->capture_default_str();
   app.add_option("--reference", reference_text, "relative tolerance of the IDA reference run")->capture_default_str();
-  app.add_option("--output", output, "HDF5 table of the study")->capture_default_str();
+  app.add_option("--output", output, "HDF5 table of the study")->capture_default_str()->check(non_empty_path);
   app.add_flag("--force", force, "replace an existing output file (never the scenario)");
   app.footer("Exit codes: 0 done, 1 bad input, 2 bad command line.");
   add_version_flag(app);

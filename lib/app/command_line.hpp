@@ -7,6 +7,12 @@
 
 namespace activesurf {
 
+// For options naming a file: an empty name ("--output ''") would leave the user asking where
+// the file went; refused like any other malformed option.
+inline const CLI::Validator non_empty_path(
+    [](std::string& value) { return value.empty() ? std::string("a file name must not be empty") : std::string(); },
+    "PATH");
+
 // nullopt: go on; otherwise the exit code (0 after --help).
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
   try {

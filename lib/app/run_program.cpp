@@ -69,8 +69,9 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
   bool force = false, distributed = false;
   app.add_option("scenario", scenario_file, "the scenario (YAML, docs/yaml-reference.md)")->required();
   app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all()->allow_extra_args(false);
-  app.add_option("--output", output, "trajectory file, replacing the scenario's 'output'");
-  app.add_option("--restart", restart, "continue from frame N (default: the last) of an earlier run, FILE.h5[:N]");
+  app.add_option("--output", output, "trajectory file, replacing the scenario's 'output'")->check(non_empty_path);
+  app.add_option("--restart", restart, "continue from frame N (default: the last) of an earlier run, FILE.h5[:N]")
+      ->check(non_empty_path);
   app.add_flag("--force", force, "replace an existing output file (never an input file)");
   app.add_flag("--distributed", distributed,
                "integrate with the cells distributed over MPI ranks even on one rank (automatic under mpirun -np N > 1)");

@@ -2,11 +2,14 @@
 
 #include "io/text_parse.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 namespace activesurf {
 namespace {
@@ -35,9 +38,37 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 // A mapping key as text; YAML allows lists and mappings as keys ("? [a, b]"), no setting does.
 std::string key_name(const YAML::Node& key, const std::string& file, const std::string& path) {
   if (!key.IsScalar())
-    throw ConfigError(file + ": " + (path.empty() ? std::string("top level") : path) +
-                      ": a key must be a plain name, not a " + (key.IsSequence() ? "list" : "mapping"));
+    throw ConfigError(file + ": " + (path.empty() ? std::string("top level") : path) + ": a key must be a plain name, not " +
+                      (key.IsSequence() ? "a list" : key.IsMap() ? "a mapping" : "empty (null, '~')"));
   return key.Scalar();
+}
+
+// YAML requires the keys of a mapping to be unique, but yaml-cpp keeps both entries and
+// answers lookups with the first: a key given twice (the second value perhaps invalid) would
+// silently lose one. Refused, with both lines, anywhere in the document.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& file, const std::string& path) {
+  auto where = [&](const std::string& key) { return path.empty() ? key : path + "." + key; };
+  if (node.IsMap()) {
+    std::map<std::string, int> line_of;
+    for (const auto& kv : node) {
+      const std::string key = key_name(kv.first, file, path);
+      const int line = kv.first.Mark().line + 1;
+      if (const auto [it, fresh] = line_of.emplace(key, line); !fresh)
+        throw ConfigError(file + ": " + where(key) + ": given twice (lines " + std::to_string(it->second) + " and " +
+                          std::to_string(line) + "); keys must be unique");
+      refuse_duplicate_keys(kv.second, file, where(key));
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t k = 0; k < node.size(); ++k)
+      refuse_duplicate_keys(node[k], file, path + "[" + std::to_string(k) + "]");
+  }
+}
+
+// yaml-cpp's reason, except for its nesting limit, which it reports as "bad file".
+std::string parser_reason(const YAML::ParserException& e) {
+  if (const auto* deep = dynamic_cast<const YAML::DeepRecursion*>(&e))
+    return "nested " + std::to_string(deep->depth()) + " levels deep, beyond what the YAML reader accepts";
+  return e.msg;
 }
 
 }  // namespace
@@ -66,12 +97,18 @@ T ConfigSection::convert(const std::string& key, const YAML::Node& value) const 
     fail(key, std::string("expected ") + type_name<T>());
   try {
     const T out = value.as<T>();
-    // yaml-cpp reads .inf and .nan as numbers; no setting of ours means them.
+    // yaml-cpp reads .inf and .nan as numbers; no setting of ours means them. Nor does any
+    // mean a magnitude beyond kLargestSetting: such values only overflow later, in a solver
+    // that cannot say which key caused it.
+    auto check = [&](double v, const std::string& shown) {
+      if (!std::isfinite(v)) fail(key, "expected a finite number, got '" + shown + "'");
+      if (std::abs(v) > kLargestSetting)
+        fail(key, "'" + shown + "' is beyond the range of any setting (magnitudes up to 1e12; docs/yaml-reference.md)");
+    };
     if constexpr (std::is_floating_point_v<T>) {
-      if (!std::isfinite(out)) fail(key, "expected a finite number, got '" + value.Scalar() + "'");
+      check(out, value.Scalar());
     } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-      for (double v : out)
-        if (!std::isfinite(v)) fail(key, "expected finite numbers, got '" + std::to_string(v) + "'");
+      for (std::size_t k = 0; k < out.size(); ++k) check(out[k], value[k].Scalar());
     }
     return out;
   } catch (const YAML::Exception&) {
@@ -125,11 +162,11 @@ std::vector<ConfigSection> ConfigSection::list(const std::string& key) {
 
 double ConfigSection::require_positive(const std::string& key) {
   const double v = require<double>(key);
-  if (!(v > 0)) {
-    char shown[32];
-    std::snprintf(shown, sizeof shown, "%g", v);
-    fail(key, std::string("must be positive, got ") + shown);
-  }
+  char shown[32];
+  std::snprintf(shown, sizeof shown, "%g", v);
+  if (!(v > 0)) fail(key, std::string("must be positive, got ") + shown);
+  if (v < kSmallestPositiveSetting)
+    fail(key, std::string(shown) + " is below the range of positive settings (down to 1e-12; docs/yaml-reference.md)");
   return v;
 }
 
@@ -182,7 +219,7 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
       try {
         next = YAML::Load(value);
       } catch (const YAML::ParserException& e) {
-        throw ConfigError(file + ": --set " + assignment + ": malformed value: " + e.msg);
+        throw ConfigError(file + ": --set " + assignment + ": malformed value: " + parser_reason(e));
       }
     }
     node.reset(next);
@@ -207,9 +244,10 @@ ConfigSection load_config(const std::string& file, const std::vector<std::string
     root = YAML::Load(in);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file + ": malformed YAML at line " + std::to_string(e.mark.line + 1) +
-                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+                      ", column " + std::to_string(e.mark.column + 1) + ": " + parser_reason(e));
   }
   if (!root.IsMap()) throw ConfigError(file + ": expected a mapping of keys to values at the top level");
+  refuse_duplicate_keys(root, file, "");
   for (const auto& o : overrides) apply_override(root, file, o);
   return ConfigSection(root, "", file);
 }

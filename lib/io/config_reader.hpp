@@ -8,6 +8,13 @@
 
 namespace activesurf {
 
+// The range of every number a configuration may hold (docs/yaml-reference.md, Ranges): the
+// scenario's units keep cells of size ~1, where products of lengths, tensions and viscosities
+// stay far from overflow; positive physical values (require_positive) are also at least the
+// smallest, below which volumes and time scales underflow.
+inline constexpr double kLargestSetting = 1e12;
+inline constexpr double kSmallestPositiveSetting = 1e-12;
+
 // One-line, user-facing configuration error; the message names the file and the key.
 class ConfigError : public std::runtime_error {
  public:
@@ -30,7 +37,7 @@ class ConfigSection {
   // A required list of mappings; element k is addressed as key[k] in messages.
   std::vector<ConfigSection> list(const std::string& key);
 
-  // require<double> that also rejects values <= 0 (and NaN).
+  // require<double> that also rejects values <= 0 (and NaN) and below kSmallestPositiveSetting.
   double require_positive(const std::string& key);
   void finish() const;
 

@@ -1,6 +1,8 @@
 #include "simulation/scenario.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <limits>
 
 #include "geometry/surface_integrals.hpp"
 #include "io/text_parse.hpp"
@@ -17,9 +19,35 @@ Eigen::Vector3d vec3(ConfigSection& c, const std::string& key, const Eigen::Vect
   return {v[0], v[1], v[2]};
 }
 
+// A number as a message shows it (%g).
+std::string shown(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 double non_negative(ConfigSection& c, const std::string& key, double fallback) {
   const double v = c.get<double>(key, fallback);
   if (!(v >= 0)) c.fail(key, "must be >= 0, got " + std::to_string(v));
+  return v;
+}
+
+// The documented range of a cell's physical values (docs/yaml-reference.md, Ranges), in the
+// scenario's units (the paper's: cell radius, mean tension and viscosity ~1). Within them
+// every combination integrates as tested; beyond, the time scales and forces differ by so
+// many orders that IDA's steps stall on round-off (a tension of 1e12 with a viscosity of 1:
+// steps of 1e-6 at t = 1e-3, for ever) or overflow. A value outside is refused with its key.
+struct Range {
+  double low, high;  // of |value|; 0 itself is allowed where the key allows it
+};
+constexpr Range kMaterialRange{1e-3, 1e3};  // tension, viscosity, friction, bending modulus
+constexpr Range kLengthRange{1e-2, 1e2};    // radius, semi-axes
+constexpr double kAdhesionDepthHigh = 1e5;
+
+double in_range(ConfigSection& c, const std::string& key, double v, Range r) {
+  if (v != 0 && (std::abs(v) < r.low || std::abs(v) > r.high))
+    c.fail(key, shown(v) + " is outside the documented range [" + shown(r.low) + ", " + shown(r.high) +
+                    "] in the scenario's units (docs/yaml-reference.md, Ranges)");
   return v;
 }
 
@@ -29,25 +57,36 @@ CellSpec read_cell(ConfigSection& c, int default_points, const std::vector<Extra
   if (c.has("radius") && c.has("semi_axes")) c.fail("semi_axes", "give either radius or semi_axes, not both");
   if (c.has("semi_axes")) {
     s.semi_axes = vec3(c, "semi_axes", Eigen::Vector3d::Ones());
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 3; ++k) {
       if (!(s.semi_axes[k] > 0)) c.fail("semi_axes", "must be positive");
+      in_range(c, "semi_axes", s.semi_axes[k], kLengthRange);
+    }
   } else {
-    s.semi_axes = Eigen::Vector3d::Constant(c.require_positive("radius"));
+    s.semi_axes = Eigen::Vector3d::Constant(in_range(c, "radius", c.require_positive("radius"), kLengthRange));
   }
+  // Control points carry ~16 significant digits: a cell a million radii from the origin keeps
+  // only ~10 for its shape, and round-off then competes with the mesh.
+  constexpr double kMaxOffsetInRadii = 1e6;
+  if (s.center.cwiseAbs().maxCoeff() > kMaxOffsetInRadii * s.semi_axes.minCoeff())
+    c.fail("center", "more than 1e6 cell radii from the origin: round-off in the control points would "
+                     "compete with the shape (move the origin into the aggregate)");
   s.level = c.get<int>("level", 2);
   if (s.level < 1 || s.level > 6) c.fail("level", "must be in [1, 6], got " + std::to_string(s.level));
   auto& p = s.parameters;
-  p.tension = c.require_positive("tension");
-  p.kappa = non_negative(c, "bending_modulus", 0.0);
-  p.spontaneous_curvature = c.get<double>("spontaneous_curvature", 0.0);
-  p.viscosity = c.require_positive("viscosity");
-  p.friction = non_negative(c, "friction", 0.0);
+  p.tension = in_range(c, "tension", c.require_positive("tension"), kMaterialRange);
+  p.kappa = in_range(c, "bending_modulus", non_negative(c, "bending_modulus", 0.0), kMaterialRange);
+  // Curvatures are inverse lengths: up to the inverse of the smallest radius.
+  p.spontaneous_curvature = in_range(c, "spontaneous_curvature", c.get<double>("spontaneous_curvature", 0.0),
+                                     {0, 1 / kLengthRange.low});
+  p.viscosity = in_range(c, "viscosity", c.require_positive("viscosity"), kMaterialRange);
+  p.friction = in_range(c, "friction", non_negative(c, "friction", 0.0), kMaterialRange);
   p.quadrature_points = default_points;
   p.extra_terms = common_terms;
   for (ExtraTerm& term : read_terms(c, "terms")) p.extra_terms.push_back(std::move(term));
   if (c.has("tension_pattern")) {
     for (auto& term : c.list("tension_pattern")) {
-      HarmonicCoefficient h{term.require<int>("A"), term.require<int>("a"), term.require<double>("value")};
+      HarmonicCoefficient h{term.require<int>("A"), term.require<int>("a"),
+                            in_range(term, "value", term.require<double>("value"), {0, kMaterialRange.high})};
       if (h.A < 0 || h.A > kMaxPatternDegree)
         term.fail("A", "must be in [0, " + std::to_string(kMaxPatternDegree) + "], got " + std::to_string(h.A));
       if (std::abs(h.a) > h.A) term.fail("a", "need 0 <= |a| <= A");
@@ -66,6 +105,7 @@ CellSpec read_cell(ConfigSection& c, int default_points, const std::vector<Extra
     } catch (const std::exception&) {
       c.fail("pressure", "expected 'constrained' or a finite number, got '" + pressure + "'");
     }
+    in_range(c, "pressure", p.pressure.imposed, {0, kMaterialRange.high});
     p.pressure.constrained = false;
     if (c.has("volume_relaxation_time"))
       c.fail("volume_relaxation_time", "applies only to pressure: constrained");
@@ -88,6 +128,12 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     if (!(s.t_end >= 0)) t.fail("end", "must be >= 0, got " + std::to_string(s.t_end));
     s.output_interval = t.require_positive("output_interval");
     s.equilibrium_speed = non_negative(t, "equilibrium_speed", 0.0);
+    // Each frame holds every control point and limit point of every cell; beyond this many
+    // the output interval is surely a slip (and the file would be huge).
+    constexpr double kMaxFrames = 1e5;
+    if (s.t_end / s.output_interval > kMaxFrames)
+      t.fail("output_interval", "time.end / output_interval = " + shown(s.t_end / s.output_interval) +
+                                    " frames, more than " + shown(kMaxFrames) + ": raise output_interval");
     t.finish();
   }
   {
@@ -96,16 +142,27 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     if (s.method != "ida" && s.method != "euler") in.fail("method", "must be 'ida' or 'euler', got '" + s.method + "'");
     s.ida.relative_tolerance = in.get<double>("relative_tolerance", 1e-6);
     s.ida.absolute_tolerance = in.get<double>("absolute_tolerance", 1e-8);
-    if (!(s.ida.relative_tolerance > 0)) in.fail("relative_tolerance", "must be positive");
+    if (!(s.ida.relative_tolerance > 0 && s.ida.relative_tolerance < 1))
+      in.fail("relative_tolerance", "must be in (0, 1): a relative error of 100 % accepts any step");
     if (!(s.ida.absolute_tolerance > 0)) in.fail("absolute_tolerance", "must be positive");
     s.ida.max_order = in.get<int>("max_order", 5);
     if (s.ida.max_order < 1 || s.ida.max_order > 5) in.fail("max_order", "must be in [1, 5]");
     s.ida.max_step = non_negative(in, "max_step", 0.0);
     s.ida.min_step = non_negative(in, "min_step", 0.0);
+    if (s.ida.max_step > 0 && s.ida.min_step > s.ida.max_step)
+      in.fail("min_step", "min_step " + shown(s.ida.min_step) + " is above max_step " + shown(s.ida.max_step));
     s.ida.max_steps = in.get<int>("max_steps", 100000);
     if (s.ida.max_steps <= 0) in.fail("max_steps", "must be positive");
     s.euler.dt = in.get<double>("dt", 0.01);
     if (!(s.euler.dt > 0)) in.fail("dt", "must be positive");
+    // A fixed step that the run cannot take once, or so small that it could never end.
+    constexpr double kMaxEulerSteps = 1e8;
+    if (s.method == "euler" && s.t_end > 0 && s.euler.dt > s.t_end)
+      in.fail("dt", "the Euler step " + shown(s.euler.dt) + " is longer than the whole run (time.end " +
+                        shown(s.t_end) + ")");
+    if (s.method == "euler" && s.t_end / s.euler.dt > kMaxEulerSteps)
+      in.fail("dt", "time.end / dt = " + shown(s.t_end / s.euler.dt) + " Euler steps, more than " +
+                        shown(kMaxEulerSteps) + ": the run would never end");
     s.euler.newton_tolerance = in.get<double>("newton_tolerance", 1e-10);
     if (!(s.euler.newton_tolerance > 0)) in.fail("newton_tolerance", "must be positive");
     LinearSolverOptions& ls = s.ida.linear_solver;
@@ -163,6 +220,9 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     auto a = cfg.section("adhesion");
     s.adhesion_depth = a.require<double>("depth");
     if (!(s.adhesion_depth >= 0)) a.fail("depth", "must be >= 0");
+    // D in gamma_bar / l^2: the paper's strongest adhesion (D~ = D r_min l = 0.22 at
+    // l = 0.02) is D ~ 200.
+    in_range(a, "depth", s.adhesion_depth, {0, kAdhesionDepthHigh});
     s.adhesion_width = a.require_positive("width");
     s.adhesion_r_min = a.get<double>("r_min", 3 * s.adhesion_width);
     if (!(s.adhesion_r_min > 0)) a.fail("r_min", "must be positive");
@@ -227,6 +287,21 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
   const std::vector<ExtraTerm> common_terms = read_terms(cfg, "terms");
   for (auto& cell : cfg.list("cells")) s.cells.push_back(read_cell(cell, points, common_terms));
   if (s.cells.empty()) cfg.fail("cells", "at least one cell is required");
+  // The potential is short-ranged (paper Eq. 16): a cut-off r_min + 3 l (or a contact skin)
+  // beyond a cell's diameter pairs every element of two cells with every other, and the
+  // contact search and the coupled blocks then grow without bound.
+  if (s.adhesion_depth > 0) {
+    double smallest = std::numeric_limits<double>::infinity();
+    for (const CellSpec& c : s.cells) smallest = std::min(smallest, 2 * c.semi_axes.minCoeff());
+    const double reach = s.adhesion_r_min + 3 * s.adhesion_width;
+    if (reach > smallest)
+      cfg.fail("adhesion.width", "the potential reaches r_min + 3 width = " + shown(reach) +
+                                     ", more than the smallest cell's diameter " + shown(smallest) +
+                                     ": adhesion is short-ranged (lower width or r_min)");
+    if (s.adhesion_skin > smallest)
+      cfg.fail("adhesion.skin", "the contact skin " + shown(s.adhesion_skin) + " exceeds the smallest cell's diameter " +
+                                    shown(smallest));
+  }
   // Friction with the medium is what fixes a cell's rigid motion; without it (and without an
   // adhering neighbour) the DAE is singular and IDA only shrinks its step.
   const bool any_friction = std::any_of(s.cells.begin(), s.cells.end(), [](const CellSpec& c) {
@@ -256,6 +331,7 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
                                      : "must be positive for at least one cell: nothing else fixes the aggregate's "
                                        "rigid motion");
   s.output = cfg.get<std::string>("output", "run.h5");
+  if (s.output.empty()) cfg.fail("output", "a file name must not be empty");
   cfg.finish();
   return s;
 }

@@ -46,7 +46,7 @@ BAD = [
     (GOOD + "adhesion: {depth: 1.0, width: 0.1, self_repulsion: 2}\n", "adhesion.self_repulsion: expected"),
     (GOOD.replace("end: 2.0", "end: .inf"), "time.end: expected a finite number, got '.inf'"),
     (GOOD.replace("viscosity: 1.0", "viscosity: inf"), "cells[0].viscosity: expected a number, got 'inf'"),
-    (GOOD.replace("[1.3, 0.877, 0.877]", "[1.3, .nan, 0.877]"), "cells[0].semi_axes: expected finite numbers"),
+    (GOOD.replace("[1.3, 0.877, 0.877]", "[1.3, .nan, 0.877]"), "cells[0].semi_axes: expected a finite number, got '.nan'"),
     (GOOD.replace("friction: 0.3", "pressure: \"1abc\""), "cells[0].pressure: expected 'constrained' or a finite number, got '1abc'"),
     (GOOD.replace("friction: 0.3", "friction: 0"), "cells[0].friction: must be positive: without adhesion nothing else fixes"),
     (GOOD.replace("friction: 0.3", "friction: 0.3, tension_pattern: [{A: 2147483647, a: 0, value: 1}]"),
@@ -72,6 +72,35 @@ BAD = [
     (GOOD + "growth: {cycle_time: 1, separation: 0.2, division_plane: sideways}\n",
      "growth.division_plane: expected random, longest_axis or a normal [x, y, z], got 'sideways'"),
     (GOOD + "growth: {cycle_time: 1, separation: 0.2, divide: maybe}\n", "growth.divide: expected"),
+    # Duplicate keys (yaml-cpp would keep the first silently), and keys that are no names.
+    (GOOD.replace("tension: 1.0", "tension: 1.0, tension: x"), "cells[0].tension: given twice (lines 4 and 4)"),
+    (GOOD + "time: {end: 1.0, output_interval: 0.5}\n", "time: given twice (lines 1 and 5)"),
+    (GOOD.replace("method: ida}", "method: ida, method: euler}"), "integrator.method: given twice"),
+    ("~: 1\n" + GOOD, "top level: a key must be a plain name, not empty (null, '~')"),
+    (GOOD + "x: " + "[" * 3000 + "]" * 3000 + "\n", "levels deep, beyond what the YAML reader accepts"),
+    # Relations between keys.
+    (GOOD.replace("method: ida", "method: ida, min_step: 0.1, max_step: 0.01"),
+     "integrator.min_step: min_step 0.1 is above max_step 0.01"),
+    (GOOD.replace("method: ida", "method: ida, relative_tolerance: 1"), "integrator.relative_tolerance: must be in (0, 1)"),
+    (GOOD.replace("method: ida", "method: euler, dt: 5"), "integrator.dt: the Euler step 5 is longer than the whole run"),
+    (GOOD.replace("method: ida", "method: euler, dt: 1e-9"), "integrator.dt: time.end / dt = 2e+09 Euler steps"),
+    (GOOD.replace("output_interval: 0.25", "output_interval: 1e-6"),
+     "time.output_interval: time.end / output_interval = 2e+06 frames, more than 100000"),
+    # Magnitudes beyond the documented range, which used to end in a solver failure at t = 0.
+    (GOOD.replace("viscosity: 1.0", "viscosity: 1e300"), "cells[0].viscosity: '1e300' is beyond the range of any setting"),
+    (GOOD.replace("tension: 1.0", "tension: 1e300"), "cells[0].tension: '1e300' is beyond the range"),
+    (GOOD.replace("[1.3, 0.877, 0.877]", "[1e300, 0.877, 0.877]"), "cells[0].semi_axes: '1e300' is beyond the range"),
+    (GOOD.replace("level: 1,", "level: 1, center: [1e300, 0, 0],"), "cells[0].center: '1e300' is beyond the range"),
+    (GOOD.replace("level: 1,", "level: 1, center: [1e7, 0, 0],"), "cells[0].center: more than 1e6 cell radii"),
+    (GOOD.replace("viscosity: 1.0", "viscosity: 1e-300"), "cells[0].viscosity: 1e-300 is below the range"),
+    (GOOD + "adhesion: {depth: 1e300, width: 0.1}\n", "adhesion.depth: '1e300' is beyond the range"),
+    (GOOD + "adhesion: {depth: 1.0, width: 2.0}\n",
+     "adhesion.width: the potential reaches r_min + 3 width = 12, more than the smallest cell's diameter 1.754"),
+    (GOOD + "adhesion: {depth: 1.0, width: 0.1, skin: 5}\n", "adhesion.skin: the contact skin 5 exceeds"),
+    (GOOD + "output: ''\n", "output: a file name must not be empty"),
+    (GOOD.replace("tension: 1.0", "tension: 1e4"), "cells[0].tension: 10000 is outside the documented range [0.001, 1000]"),
+    (GOOD.replace("friction: 0.3", "friction: 1e-9"), "cells[0].friction: 1e-09 is outside the documented range"),
+    (GOOD.replace("[1.3, 0.877, 0.877]", "[1.3, 0.877, 1e-3]"), "cells[0].semi_axes: 0.001 is outside the documented range [0.01, 100]"),
 ]
 
 # Overrides that yaml-cpp alone would report without the file or the key.
@@ -266,13 +295,16 @@ def main():
             r.returncode == 0 and cont.statistics[0][0] == source.statistics[-1][0]
             and (cont.statistics[1:, 0] > source.statistics[-1][0]).all())
 
-        # A state IDA cannot start from: exit 3, one line, and no empty trajectory left.
-        nostart = os.path.join(tmp, "nostart.h5")
-        r = run(driver, [good, "--set", "cells.0.tension=1e300", "--output", nostart])
+        # A solver failure mid-run (here: a step budget too small for the first interval): exit 3,
+        # one line naming the time and the last good frame, which the file keeps. (A state IDA
+        # cannot start from is no longer reachable from valid input: SimulationFailures.*.)
+        starved = os.path.join(tmp, "starved.h5")
+        r = run(driver, [good, "--set", "integrator.max_steps=3", "--output", starved])
         lines = r.stderr.strip().splitlines()
-        checks["IDACalcIC failure: exit 3, one line, no file"] = (
-            r.returncode == 3 and len(lines) == 1 and "cannot start the integration: IDACalcIC failed" in lines[0]
-            and not os.path.exists(nostart))
+        kept = Trajectory(starved) if os.path.exists(starved) else None
+        checks["solver failure: exit 3, one line, the last good frame kept"] = (
+            r.returncode == 3 and len(lines) == 1 and "IDA_TOO_MUCH_WORK" in lines[0]
+            and "the last good state is frame 0" in lines[0] and kept is not None and len(kept.time) == 1)
 
         # A file-size limit reached mid-run: exit 5 naming the frames kept, all of them readable.
         limited = os.path.join(tmp, "limited.h5")

@@ -55,7 +55,7 @@ void DistributedEuler::initialize(double t0, const std::vector<double>& y0) {
     dissipation_.emplace_back(d.viscosity(), d.friction());
   }
   u_ = new_owned_vector(system_, ctx_);
-  scale_ = N_VClone(u_);
+  scale_ = check_created(N_VClone(u_), "N_VClone");
   N_VConst(1.0, scale_);
   kin_ = check_created(KINCreate(ctx_), "KINCreate");
   check(KINSetErrHandlerFn(kin_, keep_sundials_message, &sundials_message_), "KINSetErrHandlerFn", t0);

@@ -130,8 +130,8 @@ int DistributedIdaIntegrator::jacobian_times(double, N_Vector, N_Vector, N_Vecto
 
 void DistributedIdaIntegrator::create(double t0) {
   y_nv_ = new_owned_vector(system_, ctx_);
-  yp_nv_ = N_VClone(y_nv_);
-  id_nv_ = N_VClone(y_nv_);
+  yp_nv_ = check_created(N_VClone(y_nv_), "N_VClone");
+  id_nv_ = check_created(N_VClone(y_nv_), "N_VClone");
   const std::vector<double> id = system_.differential_mask();
   std::copy(id.begin(), id.end(), N_VGetArrayPointer(id_nv_));
   std::copy(y_.begin(), y_.end(), N_VGetArrayPointer(y_nv_));

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "assembly/sundials_support.hpp"  // SolverError, check_created
+#include "parallel/mpi_check.hpp"
 
 namespace activesurf {
 namespace {
@@ -43,7 +44,7 @@ N_Vector new_owned_vector(const DistributedSystem& system, SUNContext ctx) {
 
 bool failed_on_any_rank(MPI_Comm comm, bool ok) {
   int failed = ok ? 0 : 1;
-  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm);
+  check_mpi(MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm), "MPI_Allreduce (failure verdict)");
   return failed != 0;
 }
 
@@ -55,7 +56,7 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   for (int p : pressures) y[p] = 0.0;
   std::vector<double> zero(n, 0.0), A;
   N_Vector b = new_owned_vector(system, ctx);
-  N_Vector z = N_VClone(b);
+  N_Vector z = check_created(N_VClone(b), "N_VClone");
   system.residual(t, y.data(), zero.data(), N_VGetArrayPointer(b));
   N_VScale(-1.0, b, b);
   system.matrix(t, y.data(), zero.data(), 0.0, 1.0, A);
@@ -64,12 +65,15 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, krylov.krylov_dimension, ctx);
   int status = -1;
   if (ls && factored) {
-    SUNLinSol_SPGMRSetMaxRestarts(ls, krylov.krylov_restarts);
-    SUNLinSolSetATimes(ls, &data, flow_times);
-    SUNLinSolSetPreconditioner(ls, &data, nullptr, flow_preconditioner);
-    SUNLinSolInitialize(ls);
-    N_VConst(0.0, z);
-    status = SUNLinSolSolve(ls, nullptr, z, b, 1e-12 * std::sqrt(N_VDotProd(b, b)));
+    // Each set-up call's code checked; the first that fails is the one reported.
+    status = SUNLinSol_SPGMRSetMaxRestarts(ls, krylov.krylov_restarts);
+    if (status == 0) status = SUNLinSolSetATimes(ls, &data, flow_times);
+    if (status == 0) status = SUNLinSolSetPreconditioner(ls, &data, nullptr, flow_preconditioner);
+    if (status == 0) status = SUNLinSolInitialize(ls);
+    if (status == 0) {
+      N_VConst(0.0, z);
+      status = SUNLinSolSolve(ls, nullptr, z, b, 1e-12 * std::sqrt(N_VDotProd(b, b)));
+    }
   }
   const double* zz = N_VGetArrayPointer(z);
   yp.assign(zz, zz + n);
@@ -81,8 +85,9 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   N_VDestroy(z);
   N_VDestroy(b);
   if (status != 0)
-    throw SolverError("the instantaneous flow (GMRES with the cell blocks) failed with return code " +
-                      std::to_string(status) + (factored ? "" : ": a cell's velocity block is singular"));
+    throw SolverError(!ls ? std::string("the instantaneous flow: SUNLinSol_SPGMR could not be created")
+                          : "the instantaneous flow (GMRES with the cell blocks) failed with return code " +
+                                std::to_string(status) + (factored ? "" : ": a cell's velocity block is singular"));
 }
 
 }  // namespace activesurf

@@ -1,6 +1,7 @@
 #include "parallel/distributed_system.hpp"
 
 #include "parallel/cell_partition.hpp"
+#include "parallel/mpi_check.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -9,17 +10,6 @@
 #include <string>
 
 namespace activesurf {
-namespace {
-
-void check_mpi(int code, const char* call) {
-  if (code == MPI_SUCCESS) return;
-  char text[MPI_MAX_ERROR_STRING];
-  int length = 0;
-  MPI_Error_string(code, text, &length);
-  throw std::runtime_error(std::string(call) + " failed: " + std::string(text, length));
-}
-
-}  // namespace
 
 DistributedSystem::DistributedSystem(MPI_Comm comm, std::vector<CellModel> cells, std::vector<int> owners,
                                      std::optional<AdhesionModel> adhesion)

@@ -4,6 +4,7 @@
 
 #include "assembly/sundials_support.hpp"  // SolverError
 #include "parallel/cell_partition.hpp"
+#include "parallel/mpi_check.hpp"
 
 namespace activesurf {
 
@@ -16,8 +17,9 @@ ReplicatedStateIntegrator::~ReplicatedStateIntegrator() = default;
 void ReplicatedStateIntegrator::gather(const double* owned, std::vector<double>& whole) const {
   const DistributedSystem& d = *distributed_;
   std::vector<double> by_rank(system_.size());
-  MPI_Allgatherv(owned, d.owned_size(), MPI_DOUBLE, by_rank.data(), counts_.data(), displacements_.data(), MPI_DOUBLE,
-                 comm_);
+  check_mpi(MPI_Allgatherv(owned, d.owned_size(), MPI_DOUBLE, by_rank.data(), counts_.data(), displacements_.data(),
+                           MPI_DOUBLE, comm_),
+            "MPI_Allgatherv (the whole state)");
   // Rank r's part holds its cells in increasing index: put each at its place in the layout.
   whole.resize(system_.size());
   std::vector<int> at = displacements_;
@@ -38,7 +40,7 @@ void ReplicatedStateIntegrator::pull() {
 void ReplicatedStateIntegrator::initialize(double t0, const std::vector<double>& y0) {
   check_state_size(system_.layout(), y0.size(), "ReplicatedStateIntegrator::initialize: the initial state");
   int ranks = 1;
-  MPI_Comm_size(comm_, &ranks);
+  check_mpi(MPI_Comm_size(comm_, &ranks), "MPI_Comm_size");
   start(t0, y0, partition_along_contacts(system_, ranks));
 }
 

@@ -11,6 +11,8 @@
 #include "geometry/surface_integrals.hpp"
 #include "parallel/distributed_euler.hpp"
 #include "parallel/distributed_ida.hpp"
+#include "parallel/distributed_support.hpp"
+#include "parallel/mpi_check.hpp"
 #include "parallel/replicated_state_integrator.hpp"
 #include "simulation/xdmf_writer.hpp"
 #include "subdivision/quadrature.hpp"
@@ -99,7 +101,7 @@ void Simulation::distribute_over(MPI_Comm comm) {
     throw ConfigError("integrator.krylov_overlap: the overlapping cell blocks are serial for now; distributed runs "
                       "precondition by integrator.distributed_preconditioner");
   comm_ = comm;
-  MPI_Comm_rank(comm_, &rank_);
+  check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
   make_integrator();
 }
 
@@ -109,10 +111,7 @@ int Simulation::repartitions() const {
 }
 
 bool Simulation::failed_anywhere(bool ok) const {
-  if (comm_ == MPI_COMM_NULL) return !ok;
-  int failed = ok ? 0 : 1;
-  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm_);
-  return failed != 0;
+  return comm_ == MPI_COMM_NULL ? !ok : failed_on_any_rank(comm_, ok);
 }
 
 // The events' root functions read the current cells of the system, whatever they are.

@@ -34,22 +34,4 @@ class BendingTerm : public InvariantTerm<BendingTerm, TermRole::energy> {
   double kappa_, c0_;
 };
 
-// Enclosed volume V = (1/3) int X . n dS = (1/3) int X . (e_1 x e_2) ds: the constraint
-// V(X) = V0 whose multiplier is the pressure (f_e = P n, paper Eq. 6). The cell operator
-// needs its point gradient and Hessian separately (pressure row and column): point_derivatives.
-class VolumeTerm {
- public:
-  static constexpr std::array<int, 3> active_slots = {0, 1, 2};  // x, e_i
-  static constexpr std::array<Invariant, 1> invariants = {triple_of(0, 1, 2)};
-
-  template <typename T>
-  T of_invariants(const std::array<T, 1>& u, int, int) const {
-    return u[0] / 3.0;
-  }
-  template <typename T>
-  T density(const PointVariables<T>& z, int e, int q) const {
-    return of_invariants(invariants_of(z, invariants), e, q);
-  }
-};
-
 }  // namespace activesurf

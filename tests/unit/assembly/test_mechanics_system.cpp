@@ -7,6 +7,7 @@
 #include "assembly/cell_factory.hpp"
 #include "assembly/flow_solve.hpp"
 #include "assembly/mechanics_system.hpp"
+#include "geometry/surface_integrals.hpp"
 #include "support/test_meshes.hpp"
 
 using namespace activesurf;
@@ -71,6 +72,50 @@ TEST(MechanicsSystem, SparseJacobianEqualsFiniteDifferencesOfTheResidual) {
       if (std::abs(fd(i, j)) > 1e-8 * J.norm()) {
         EXPECT_GE(sys.pattern().find(i, j), 0) << i << ", " << j;
       }
+}
+
+// The volume the constraint row holds and the pressure force are the production path's own
+// (CellOperator), not a model term's: checked against the geometry layer's volume of the
+// limit surface. With Xdot = 0 the row is (V - V0) / tau_V; its change for a unit velocity
+// of dof j is dV/dX_j; and the pressure enters the position rows as -P dV/dX.
+TEST(MechanicsSystem, VolumeRowAndPressureForceAreTheEnclosedVolumeAndItsGradient) {
+  CellParameters params;
+  params.friction = 0.4;
+  params.pressure.tau_volume = 0.3;
+  SphereCell cell = make_sphere_cell(2, 1.0, Eigen::Vector3d(0.2, -0.1, 0.3), params);
+  cell.positions += 0.05 * activesurf::testing::seeded_random(cell.positions.cols(), 21);
+  const MechanicsSystem sys({cell.model});
+  const int n = sys.size(), p = sys.pressure_dof(0);
+  const double V0 = cell.model.pressure.target_volume, tau = params.pressure.tau_volume;
+  std::vector<double> y = state_of(cell, 0.7), zero(n, 0.0), F(n), G(n);
+  sys.residual(0.0, y.data(), zero.data(), F.data());
+  const double V = measure_surface(*cell.model.table, cell.positions).volume;
+  EXPECT_NEAR(V0 + tau * F[p], V, 1e-12 * V);
+  EXPECT_GT(std::abs(V - V0), 1e-4);  // the perturbation changed the volume: the row is not trivially 0
+
+  // dV/dX by central differences of the geometry layer's volume.
+  Eigen::VectorXd grad(n - 1);
+  const double h = 1e-6;
+  for (int j = 0; j < n - 1; ++j) {
+    Eigen::Matrix3Xd Xp = cell.positions, Xm = cell.positions;
+    Xp.data()[j] += h;
+    Xm.data()[j] -= h;
+    grad[j] = (measure_surface(*cell.model.table, Xp).volume - measure_surface(*cell.model.table, Xm).volume) / (2 * h);
+  }
+  Eigen::VectorXd row(n - 1), force(n - 1);
+  std::vector<double> yp(n, 0.0), y2 = y;
+  y2[p] += 1.0;
+  sys.residual(0.0, y2.data(), zero.data(), G.data());
+  for (int j = 0; j < n - 1; ++j) {
+    yp.assign(n, 0.0);
+    yp[j] = 1.0;
+    std::vector<double> H(n);
+    sys.residual(0.0, y.data(), yp.data(), H.data());
+    row[j] = H[p] - F[p];
+    force[j] = G[j] - F[j];
+  }
+  EXPECT_LT((row - grad).norm(), 1e-7 * grad.norm());
+  EXPECT_LT((force + grad).norm(), 1e-7 * grad.norm());
 }
 
 // Uniform tension, volume constrained: P = 2 gamma / R - kappa C0 (2/R - C0) / R

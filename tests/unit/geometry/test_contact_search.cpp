@@ -19,15 +19,21 @@ TEST(ContactSearch, EqualsBruteForceOnRandomClusters) {
   std::mt19937 gen(4);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 5; ++trial) {
-    // Six unit cells in a box where some touch, some overlap slightly, some are far.
+    // Six unit cells along a jittered chain, neighbours 1.9-2.2 apart (some overlap slightly,
+    // some touch, some are just out of reach), and one far away: every trial has pairs to find.
     std::vector<Eigen::Matrix3Xd> X;
-    for (int c = 0; c < 6; ++c)
-      X.push_back(fit_sphere(ico.mesh, ico.positions, 1.0, Eigen::Vector3d(3 * u(gen), 3 * u(gen), 3 * u(gen))));
+    for (int c = 0; c < 5; ++c)
+      X.push_back(fit_sphere(ico.mesh, ico.positions, 1.0,
+                             Eigen::Vector3d(c * (2.05 + 0.15 * u(gen)), 0.3 * u(gen), 0.3 * u(gen))));
+    X.push_back(fit_sphere(ico.mesh, ico.positions, 1.0, Eigen::Vector3d(0, 6 + u(gen), 0)));
     std::vector<CellSurface> cells;
     for (const auto& x : X) cells.push_back({&table, x});
     for (double radius : {0.05, 0.2}) {
       const auto fast = find_contact_pairs(cells, radius), slow = find_contact_pairs_brute_force(cells, radius);
       EXPECT_EQ(fast, slow) << "trial " << trial << " radius " << radius;
+      if (radius == 0.2) {
+        EXPECT_FALSE(slow.empty()) << "trial " << trial << ": no pairs to compare";
+      }
     }
     // With a skin: everything within the cut-off is found, nothing beyond cut-off + skin.
     const auto inner = find_contact_pairs_brute_force(cells, 0.1), outer = find_contact_pairs_brute_force(cells, 0.15);

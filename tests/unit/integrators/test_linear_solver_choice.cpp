@@ -85,8 +85,18 @@ TEST(LinearSolverChoice, IdaTrajectoriesAgreeWithEverySolver) {
 TEST(LinearSolverChoice, EulerStepsAgreeWithEverySolver) {
   auto t = doublet();
   const auto klu = euler_run(t, LinearSolverKind::klu, 0.06);
-  for (auto kind : {LinearSolverKind::umfpack, LinearSolverKind::krylov})
-    EXPECT_LT(max_difference(euler_run(t, kind, 0.06), klu), 1e-8) << linear_solver_name(kind);
+  // The doublet adheres and its control points move: agreeing states are not two copies of the
+  // initial one (the pressures, which start at 0, are left out of the measure).
+  const std::vector<double> mask = t.system->differential_mask();
+  double moved = 0;
+  for (std::size_t i = 0; i < klu.size(); ++i)
+    if (mask[i] == 1) moved = std::max(moved, std::abs(klu[i] - t.y[i]));
+  ASSERT_GT(moved, 1e-4);
+  for (auto kind : {LinearSolverKind::umfpack, LinearSolverKind::krylov}) {
+    const double d = max_difference(euler_run(t, kind, 0.06), klu);
+    std::printf("Euler, %s: max |y - y_klu| = %.2e (moved %.2e)\n", linear_solver_name(kind).c_str(), d, moved);
+    EXPECT_LT(d, 1e-6 * moved) << linear_solver_name(kind);
+  }
 }
 
 TEST(LinearSolverChoice, IntegratorsRebuildWhenCellsChangeAndRefuseStaleStates) {

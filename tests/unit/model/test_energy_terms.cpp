@@ -82,11 +82,6 @@ TEST(BendingTerm, ResidualAndJacobianAreExactDerivativesOfTheEnergy) {
   check_derivatives(term, [&](const BasisTable& t, int e, const Eigen::Matrix3Xd& X) { return element_value(term, t, e, X); }, "bending");
 }
 
-TEST(VolumeTerm, GradientAndHessianAreExactDerivativesOfTheVolume) {
-  const VolumeTerm term;
-  check_derivatives(term, [&](const BasisTable& t, int e, const Eigen::Matrix3Xd& X) { return element_value(term, t, e, X); }, "volume");
-}
-
 TEST(EnergyTerms, RigidMotionsLeaveEnergiesUnchangedAndForcesBalanced) {
   const ControlMesh ico = make_icosphere(2);
   const Eigen::Matrix3Xd X = activesurf::testing::perturbed_sphere(ico, 0.08, 5);

@@ -53,9 +53,14 @@ TEST(DivisionRun, FourSynchronousDivisionsGiveEightCellsWithTheirLineage) {
     EXPECT_EQ(d.daughters[0], 4 + 2 * m);
     EXPECT_EQ(d.daughters[1], 5 + 2 * m);
     const double lost = d.mother_volume - d.daughter_volumes[0] - d.daughter_volumes[1];
-    // Up to the daughters' discretisation error: 41 % on these level-1 meshes (27 % at level 2,
-    // 7 % at level 3: test_division.cpp).
-    EXPECT_NEAR(lost / (d.cross_section * kSeparation), 1.0, 0.5) << "division of cell " << m;
+    // At least the slab: the daughters' fitted halves round the cut's rim, which only takes
+    // volume away; more by the daughters' discretisation error, which falls with the level
+    // (41 % at level 1, 27 % at 2, 7 % at 3: test_division.cpp; measured here 35-42 % for the
+    // four random planes). The upper bound is that measured error's, a regression guard.
+    const double ratio = lost / (d.cross_section * kSeparation);
+    std::printf("division of cell %d: lost %.6g = %.4f x cross-section x separation\n", m, lost, ratio);
+    EXPECT_GT(ratio, 1.0) << "division of cell " << m;
+    EXPECT_LT(ratio, 1.5) << "division of cell " << m;
   }
   EXPECT_EQ(trajectory_frame_count(s.output), 6);
   const TrajectoryFrame before = read_trajectory_frame(s.output, 3), born = read_trajectory_frame(s.output, 4),
@@ -99,7 +104,8 @@ TEST(DivisionRun, TheSeedDecidesThePlanesAndReproducesTheRun) {
               0.9999);
   const Scenario fixed = dividing_cells("seed_fixed_plane", 1, 1.0, ", division_plane: [0, 0, 2]");
   Simulation sim(fixed);
-  sim.run();
+  const auto outcome = sim.run();
+  ASSERT_EQ(outcome.status, Simulation::Outcome::reached_end) << outcome.message;
   EXPECT_EQ(sim.divisions().at(0).divisions.at(0).normal, Eigen::Vector3d(0, 0, 1));
 }
 
@@ -107,7 +113,8 @@ TEST(DivisionRun, TheSeedDecidesThePlanesAndReproducesTheRun) {
 // lineage, meshes, target volumes) and continues as the uninterrupted run does.
 TEST(DivisionRun, RestartAfterADivisionEqualsTheUninterruptedRun) {
   const Scenario full = dividing_cells("restart_full", 1, 1.75, "");
-  Simulation(full).run();
+  const auto full_outcome = Simulation(full).run();
+  ASSERT_EQ(full_outcome.status, Simulation::Outcome::reached_end) << full_outcome.message;
   Scenario rest = dividing_cells("restart_rest", 1, 1.75, "");
   Simulation restarted(rest);
   restarted.restart_from(full.output, 5);  // t = 1.25, two daughters

@@ -34,7 +34,8 @@ class Growth : public ::testing::TestWithParam<std::string> {};
 TEST_P(Growth, AnIsolatedCellsVolumeFollowsItsTargetVolume) {
   Scenario s = read_scenario(growing_cells("growth_" + GetParam(), GetParam(), "{cycle_time: 4.0}", 1));
   s.output = ::testing::TempDir() + "growth_" + GetParam() + ".h5";
-  Simulation(s).run();
+  const auto outcome = Simulation(s).run();
+  ASSERT_EQ(outcome.status, Simulation::Outcome::reached_end) << outcome.message;
   const double v0 = read_trajectory_frame(s.output, 0).cells[0].volume;
   ASSERT_EQ(trajectory_frame_count(s.output), 5);
   for (int k = 1; k < 5; ++k) {

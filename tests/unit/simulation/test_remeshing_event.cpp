@@ -9,6 +9,7 @@
 
 #include "io/trajectory_file.hpp"
 #include "simulation/simulation.hpp"
+#include "support/run_checks.hpp"
 
 using namespace activesurf;
 
@@ -39,10 +40,10 @@ TEST_P(RemeshingMethod, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithout
   Scenario remeshed = spheroid(0.75, true, "spheroid_remeshed_" + method, 2, method);
   Scenario finer = spheroid(0.75, false, "spheroid_level3_" + method, 3);
   Simulation without(plain);
-  without.run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(without.run()));
   Simulation with(remeshed);
-  with.run();
-  Simulation(finer).run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(with.run()));
+  ASSERT_TRUE(activesurf::testing::ran_to_end(Simulation(finer).run()));
   EXPECT_TRUE(without.remeshes().empty());
   ASSERT_EQ(with.remeshes().size(), 1u);
   const RemeshRecord& e = with.remeshes().front();
@@ -76,8 +77,10 @@ TEST_P(RemeshingMethod, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithout
   // input: states 2e-15 apart, from two builds, gave 706 or 750 vertices and 0.3 or 0.6 %).
   // From there the shape goes on relaxing as without the remesh: at the end
   // the two runs differ by no more than that step plus the discretisation difference between
-  // level 2 and level 3 (the remeshed net is ~level 3), a small fraction of how far the area
-  // fell meanwhile. A remesh that spoiled the flow would let the difference grow.
+  // level 2 and level 3 (the remeshed net is ~level 3), and the area falls after the remesh
+  // by what it falls without it, to a small fraction. A remesh that spoiled the flow would let
+  // the difference grow. (The fall, not the end value, is compared with the fall: CGAL's step
+  // alone, up to 1 % of the area, can be a tenth of the fall.)
   const double step = at.cells[0].area - plain_at.cells[0].area;
   const double a2 = read_trajectory_frame(plain.output, -1).cells[0].area;
   const double a3 = read_trajectory_frame(finer.output, -1).cells[0].area;
@@ -88,7 +91,7 @@ TEST_P(RemeshingMethod, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithout
   EXPECT_LT(std::abs(step), (method == "icosphere" ? 1e-3 : 1e-2) * plain_at.cells[0].area);
   EXPECT_GT(fell, 0.5);
   EXPECT_LT(std::abs(ar - a2), std::abs(step) + std::abs(a2 - a3));
-  EXPECT_LT(std::abs(ar - a2), 0.1 * fell);
+  EXPECT_LT(std::abs((at.cells[0].area - ar) - fell), 0.1 * fell);
 }
 
 TEST_P(RemeshingMethod, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
@@ -96,14 +99,14 @@ TEST_P(RemeshingMethod, RestartFromAFrameAfterTheRemeshReproducesTheRun) {
   Scenario full = spheroid(0.75, true, "remesh_full_" + method, 2, method);
   Scenario half = spheroid(0.5, true, "remesh_half_" + method, 2, method);
   Simulation uninterrupted(full);
-  uninterrupted.run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(uninterrupted.run()));
   ASSERT_EQ(uninterrupted.remeshes().size(), 1u);
   ASSERT_LT(uninterrupted.remeshes()[0].time, 0.5);  // the restart frame is after it
-  Simulation(half).run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(Simulation(half).run()));
   Scenario rest = spheroid(0.75, true, "remesh_rest_" + method, 2, method);
   Simulation continued(rest);
   continued.restart_from(half.output, -1);
-  continued.run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(continued.run()));
   EXPECT_TRUE(continued.remeshes().empty());  // restarted on the remeshed mesh: nothing to do
   const TrajectoryFrame a = read_trajectory_frame(full.output, -1), b = read_trajectory_frame(rest.output, -1);
   ASSERT_EQ(a.cells[0].triangles, b.cells[0].triangles);
@@ -135,7 +138,7 @@ TEST(RemeshingEvent, ThresholdIsLocatedByRootFinding) {
   Scenario s = read_scenario(path);
   s.output = ::testing::TempDir() + "remesh_root.h5";
   Simulation sim(s);
-  sim.run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(sim.run()));
   ASSERT_EQ(sim.remeshes().size(), 1u);
   const RemeshRecord& e = sim.remeshes().front();
   std::printf("%s\n", e.describe().c_str());

@@ -6,6 +6,7 @@
 
 #include "io/trajectory_file.hpp"
 #include "simulation/simulation.hpp"
+#include "support/run_checks.hpp"
 
 using namespace activesurf;
 
@@ -28,15 +29,15 @@ TEST_P(Restart, ContinuingFromAFrameMatchesTheUninterruptedRun) {
   const std::string dir = ::testing::TempDir(), m = GetParam();
   Scenario full = read_scenario(scenario_file(1.0, m));
   full.output = dir + "full_" + m + ".h5";
-  Simulation(full).run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(Simulation(full).run()));
   Scenario half = read_scenario(scenario_file(0.5, m));
   half.output = dir + "half_" + m + ".h5";
-  Simulation(half).run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(Simulation(half).run()));
   Scenario rest = read_scenario(scenario_file(1.0, m));
   rest.output = dir + "rest_" + m + ".h5";
   Simulation continued(rest);
   continued.restart_from(half.output, -1);
-  continued.run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(continued.run()));
 
   EXPECT_EQ(read_trajectory_frame(rest.output, 0).time, 0.5);
   EXPECT_EQ(read_trajectory_frame(rest.output, -1).time, 1.0);
@@ -61,7 +62,7 @@ TEST(ReparametrisationEvent, PeriodicReparametrisationKeepsVolumeAndRestartsTheI
   Scenario s = read_scenario(path);
   s.output = ::testing::TempDir() + "reparam_event.h5";
   Simulation sim(s);
-  sim.run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(sim.run()));
   ASSERT_EQ(sim.reparametrisations().size(), 2u);
   EXPECT_DOUBLE_EQ(sim.reparametrisations()[0].time, 0.5);
   EXPECT_DOUBLE_EQ(sim.reparametrisations()[1].time, 1.0);
@@ -90,7 +91,7 @@ TEST(ReparametrisationEvent, MeshQualityThresholdIsLocatedByRootFinding) {
   Scenario s = read_scenario(path);
   s.output = ::testing::TempDir() + "reparam_root.h5";
   Simulation sim(s);
-  sim.run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(sim.run()));
   ASSERT_FALSE(sim.reparametrisations().empty());
   const ReparametrisationRecord& first = sim.reparametrisations().front();
   std::printf("%s\n", first.describe().c_str());
@@ -105,7 +106,7 @@ TEST(TrajectoryOutput, SurfaceDatasetsAreTheLimitTessellationOfEachFrame) {
   Scenario s = read_scenario(scenario_file(0.5, "ida"));
   s.output = ::testing::TempDir() + "surface_output.h5";
   Simulation sim(s);
-  sim.run();
+  ASSERT_TRUE(activesurf::testing::ran_to_end(sim.run()));
   const MechanicsSystem& sys = sim.system();
   const LimitTessellator tessellator(*sys.cell(0).mesh);
   for (int k : {0, -1}) {

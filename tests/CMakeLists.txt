@@ -99,6 +99,12 @@ set_tests_properties(python_plot_command PROPERTIES FIXTURES_REQUIRED reference_
 add_test(NAME driver_run_end_to_end
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_run_driver.py
           $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc)
+# kill -9 at 13 moments of a growing run watched by a polling reader: frames readable,
+# restarts exact (~2 min).
+add_test(NAME driver_run_killed_growth
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_kill_growth.py
+          $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc)
+set_tests_properties(driver_run_killed_growth PROPERTIES COST 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 add_library(never_returning_dgemm SHARED support/never_returning_dgemm.c)
 add_test(NAME driver_blas_runtime
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_blas_runtime.py

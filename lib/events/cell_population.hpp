@@ -18,7 +18,7 @@ namespace activesurf {
 // state y laid out as the system is, and per cell id what the cell was made from (its
 // founder's spec), the material coordinates carried by its control points (to re-sample a
 // tension pattern after its points moved) and its lineage (kept for every cell that ever
-// lived). Also what is derived from a cell's mesh and kept while the mesh lives (the limit
+// lived), and the remeshing event's memory. Also what is derived from a cell's mesh and kept while the mesh lives (the limit
 // tessellator, the limit-position matrix): an event that gives a cell a new mesh calls
 // forget_mesh.
 struct CellPopulation {
@@ -31,6 +31,10 @@ struct CellPopulation {
   std::map<CellId, CellSpec> specs;
   std::map<CellId, Eigen::Matrix3Xd> material;
   std::map<CellId, CellLineage> lineage;
+  // The worst aspect ratio of a cell's net right after its last remesh (cells never remeshed
+  // are absent): what decides when the remeshing event remeshes it again. Part of the state
+  // a frame stores, so a restart decides alike.
+  std::map<CellId, double> remeshed_aspect;
 
   // A fresh id, never used in this run (ids grow: a daughter's is larger than every id before).
   CellId new_id() { return next_id_++; }

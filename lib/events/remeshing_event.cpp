@@ -99,8 +99,8 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
     // whose remeshed net came out above the threshold (a sharp rim the target edge does not
     // resolve) is remeshed again only once its ratio has grown by a quarter since: remeshing it
     // at every stop would give the same net again and restart the integrator each time.
-    const auto last = remeshed_aspect_.find(id);
-    const double due = std::max(threshold_ * (1 - 1e-6), last == remeshed_aspect_.end() ? 0.0 : 1.25 * last->second);
+    const auto last = cells.remeshed_aspect.find(id);
+    const double due = std::max(threshold_ * (1 - 1e-6), last == cells.remeshed_aspect.end() ? 0.0 : 1.25 * last->second);
     if (aspect <= due) {
       next.insert(next.end(), own, own + m.num_dofs());
       continue;
@@ -117,7 +117,7 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
   }
   if (replaced.empty()) return std::nullopt;
   for (auto& [id, fresh] : replaced) {
-    remeshed_aspect_[id] = fresh.aspect_ratio;
+    cells.remeshed_aspect[id] = fresh.aspect_ratio;
     cells.material[id] = std::move(fresh.material);
     sys.replace_cell(id, std::move(fresh.model));
     cells.forget_mesh(id);

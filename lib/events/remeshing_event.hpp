@@ -48,7 +48,6 @@ class RemeshingEvent : public Event {
 
   double threshold_;
   bool on_icosphere_;
-  std::map<CellId, double> remeshed_aspect_;  // worst aspect ratio of a cell's net after its last remesh
   std::vector<RemeshRecord> records_;
 };
 

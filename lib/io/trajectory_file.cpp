@@ -28,6 +28,9 @@ const bool kHdf5ExitHandler = [] {
 }();
 
 constexpr int kStatistics = 8;
+// Scalars per cell and frame (the 7th, the remeshing event's memory, since the second
+// hardening round; files before it have 6).
+constexpr int kScalars = 7;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw std::runtime_error(path + ": " + what);
@@ -86,7 +89,8 @@ const char* const kCellDatasets[] = {"positions", "velocities", "scalars", "surf
 
 const char* const kTrajectoryLayout =
     "time (F); statistics (F x 8); cells/<c>/{triangles (T x 3), positions (F_c x N x 3), velocities (F_c x N x 3), "
-    "scalars (F_c x 6: pressure, volume, area, energy, adhesion energy share, contact area), surface_triangles "
+    "scalars (F_c x 7: pressure, volume, area, energy, adhesion energy share, contact area, remeshed aspect ratio), "
+    "surface_triangles "
     "(4T x 3), surface_positions (F_c x M x 3), surface_velocities (F_c x M x 3)}, <c> the cell id, its F_c rows the "
     "frames first_frame, first_frame + 1, ... (attributes first_frame, parent, birth_time, generation, founder, "
     "birth_volume); after the k-th remesh of a cell the same datasets (and first_frame) in cells/<c>/mesh_<k>";
@@ -106,6 +110,11 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const std::vector<Ce
 void TrajectoryWriter::open_for_swmr(bool create, const std::vector<std::pair<std::string, std::string>>& metadata) {
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);  // required by SWMR
+  // No file lock for the writer: a reader watching the run (h5py, activesurf-plot) holds a
+  // shared lock, which would make the reopen after a birth or a remesh fail and end the run
+  // (measured: a reader polling every 20 ms stopped a growing run at its second division).
+  // SWMR readers are made for a writer they do not block; it is the reader that must reopen.
+  H5Pset_file_locking(fapl, false, true);
   file_ = create ? H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl) : H5Fopen(path_.c_str(), H5F_ACC_RDWR, fapl);
   H5Pclose(fapl);
   if (file_ < 0) fail(path_, create ? "cannot create HDF5 file" : "cannot reopen to add cells");
@@ -149,7 +158,7 @@ void TrajectoryWriter::create_mesh(const CellTopology& cell, int mesh, const std
   CellDatasets d{written_.size() - 1,
                  extendible(file_, path_, g + "/positions", {n, 3}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/velocities", {n, 3}, H5T_NATIVE_DOUBLE),
-                 extendible(file_, path_, g + "/scalars", {6}, H5T_NATIVE_DOUBLE),
+                 extendible(file_, path_, g + "/scalars", {kScalars}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/surface_positions", {m, 3}, H5T_NATIVE_DOUBLE),
                  extendible(file_, path_, g + "/surface_velocities", {m, 3}, H5T_NATIVE_DOUBLE)};
   cells_[cell.id] = d;
@@ -237,7 +246,8 @@ void TrajectoryWriter::append(const TrajectoryFrame& frame, const std::vector<do
     const int row = written_[d.written].rows;
     append_row(path_, d.positions, row, frames_, cf.positions.data(), H5T_NATIVE_DOUBLE);
     append_row(path_, d.velocities, row, frames_, cf.velocities.data(), H5T_NATIVE_DOUBLE);
-    const double scalars[6] = {cf.pressure, cf.volume, cf.area, cf.energy, cf.adhesion_energy, cf.contact_area};
+    const double scalars[kScalars] = {cf.pressure, cf.volume,          cf.area,           cf.energy,
+                                      cf.adhesion_energy, cf.contact_area, cf.remeshed_aspect};
     append_row(path_, d.scalars, row, frames_, scalars, H5T_NATIVE_DOUBLE);
     append_row(path_, d.surface_positions, row, frames_, cf.surface_positions.data(), H5T_NATIVE_DOUBLE);
     append_row(path_, d.surface_velocities, row, frames_, cf.surface_velocities.data(), H5T_NATIVE_DOUBLE);
@@ -420,6 +430,7 @@ TrajectoryFrame read_trajectory_frame(const std::string& path, int frame) {
     const auto s = read_row(path, f.id, g + "/scalars", row);
     cf.pressure = s.at(0), cf.volume = s.at(1), cf.area = s.at(2), cf.energy = s.at(3);
     cf.adhesion_energy = s.at(4), cf.contact_area = s.at(5);
+    cf.remeshed_aspect = s.size() > 6 ? s[6] : 0.0;
     out.cells.push_back(std::move(cf));
   }
   if (out.cells.empty()) fail(path, "not an activesurf trajectory (no cells)");

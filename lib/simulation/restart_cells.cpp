@@ -82,6 +82,7 @@ void Simulation::rebuild_from_frame(const TrajectoryFrame& f, const std::string&
     sys.add_cell(std::move(model), cf.id);
     cells_.specs[cf.id] = spec;
     cells_.lineage[cf.id] = cf.lineage;
+    if (cf.remeshed_aspect > 0) cells_.remeshed_aspect[cf.id] = cf.remeshed_aspect;
     cells_.note_id(cf.id);
   }
   sys.update_contacts(cells_.y.data(), true);

@@ -217,6 +217,8 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
     cf.energy = sys.energy(c, y.data());
     cf.adhesion_energy = shares[c];
     cf.contact_area = contact[c];
+    if (const auto it = cells_.remeshed_aspect.find(cf.id); it != cells_.remeshed_aspect.end())
+      cf.remeshed_aspect = it->second;
     // The tessellation is linear in the control points: applied to the velocities it gives
     // the velocities of the same limit points.
     const Tessellation rate = cells_.tessellator(c).tessellate(Eigen::Map<const Eigen::Matrix3Xd>(yp.data() + off, 3, n));

@@ -3,14 +3,15 @@ import h5py
 import numpy as np
 
 
-COLUMNS = ["pressure", "volume", "area", "energy", "adhesion_energy", "contact_area"]
+COLUMNS = ["pressure", "volume", "area", "energy", "adhesion_energy", "contact_area", "remeshed_aspect"]
 MESH_DATA = ["triangles", "positions", "velocities", "surface_triangles", "surface_positions", "surface_velocities"]
 
 
 class Trajectory:
     """Frames of a run: times, and per cell (by increasing id) positions/velocities
     (F_c x N x 3) of the control points, triangles (T x 3), scalars (pressure, volume, area,
-    energy, adhesion energy share and energy-equivalent contact area; F_c each), and the limit
+    energy, adhesion energy share, energy-equivalent contact area, and remeshed_aspect, the worst
+    aspect ratio of its net after its last remesh (0 before any, and in older files); F_c each), and the limit
     surface as simulated: surface_positions/surface_velocities (F_c x M x 3), surface_triangles
     (4T x 3) — absent (None) in files written before they were added. F_c is the number of
     frames the cell lives in: the frames first_frame, first_frame + 1, ... (`frames`, indices
@@ -50,7 +51,8 @@ class Trajectory:
             else:
                 mesh[name] = np.asarray(g[name])[:n]
         for s, name in enumerate(COLUMNS):
-            mesh[name] = scalars[:, s]
+            # Files written before the 7th column (the remeshing event's memory) have 6.
+            mesh[name] = scalars[:, s] if s < scalars.shape[1] else np.zeros(len(scalars))
         return mesh
 
     def _read_cell(self, g, id):

@@ -26,11 +26,12 @@ sys.path.insert(0, postproc)
 from activesurf.trajectory import Trajectory  # noqa: E402
 
 INTERVAL = 0.1
-# One cell that divides twice (1 -> 2 -> 4 cells, random planes) on level-1 meshes that the
-# remeshing event watches; tight tolerances so that a restarted run can be compared.
-SCENARIO = f"""time: {{end: 2.4, output_interval: {INTERVAL}}}
+# One cell that divides (random plane) at t = 1 on a level-1 mesh that the remeshing event
+# watches: both daughters are refitted 0.004 later, so the kills after it restart cells with
+# the event's memory; tight tolerances so that a restarted run can be compared. ~10 s a run.
+SCENARIO = f"""time: {{end: 1.5, output_interval: {INTERVAL}}}
 integrator: {{method: ida, relative_tolerance: 1.0e-7, absolute_tolerance: 1.0e-9}}
-adhesion: {{depth: 5.0, width: 0.1, r_min: 0.3, skin: 0.1, quadrature_subdivisions: 1, self_repulsion: true}}
+adhesion: {{depth: 5.0, width: 0.1, r_min: 0.3, skin: 0.1, quadrature_subdivisions: 1}}
 remeshing: {{aspect_ratio: 2.2}}
 growth: {{cycle_time: 1.0, seed: 3, max_cells: 8}}
 cells:
@@ -91,17 +92,28 @@ with tempfile.TemporaryDirectory() as tmp:
         targets.update({k, k + 1, k + 2})
     while len(targets) < 10 or len([x for x in targets if x not in {int(round(t / INTERVAL)) for t, _ in events}]) < 4:
         targets.add(rng.randrange(2, ref.frames - 1))
-    targets = sorted(x for x in targets if 1 <= x < ref.frames)
+    targets = [("frame", x) for x in sorted(targets) if 1 <= x < ref.frames]
+    # And a few at random wall-clock moments of the run, wherever the writer is then.
+    targets += [("second", rng.uniform(0.05, 0.9) * wall) for _ in range(3)]
     per_frame = wall / ref.frames
     results = []
-    for n, target in enumerate(targets):
+    for n, (unit, target) in enumerate(targets):
         killed = os.path.join(tmp, f"killed{n}.h5")
         p = subprocess.Popen([driver, scenario, "--output", killed], stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL)
-        deadline = time.time() + 300 * SLOWDOWN
-        while time.time() < deadline and frames_in(killed) < target and p.poll() is None:
-            time.sleep(0.02)
-        time.sleep(rng.uniform(0, per_frame))
+        # The polling reader holds the file open again and again, also while the writer closes
+        # and reopens it at the division: the run must not notice it.
+        started = time.time()
+        deadline = started + 300 * SLOWDOWN
+        if unit == "frame":
+            while time.time() < deadline and frames_in(killed) < target and p.poll() is None:
+                time.sleep(0.02)
+            time.sleep(rng.uniform(0, min(per_frame, 0.3)))
+        else:
+            while time.time() < started + target and p.poll() is None:
+                frames_in(killed)
+                time.sleep(0.02)
+        ended_early = p.poll()
         p.send_signal(signal.SIGKILL)
         p.wait()
         ok, tr = readable(killed)
@@ -116,10 +128,14 @@ with tempfile.TemporaryDirectory() as tmp:
             if same:
                 gap = max(float(np.abs(a[c] - b[c]).max()) for c in a)
                 same = gap < 1e-4
-        print(f"kill {n}: at frame {tr.frames} (aimed at {target}), readable {ok}, restart exit {rr.returncode}, "
+        aim = f"frame {target}" if unit == "frame" else f"{target:.2f} s"
+        print(f"kill {n}: at frame {tr.frames} (aimed at {aim}), readable {ok}, restart exit {rr.returncode}, "
               f"end differs from the uninterrupted run by {gap:.2e}" + ("" if rr.returncode == 0 else ": " + rr.stderr.strip()))
-        results.append((ok, rr.returncode, same))
-    checks[f"{len(results)} kills: every completed frame readable"] = len(results) >= 10 and all(ok for ok, _, _ in results)
+        results.append((ok and ended_early is None, rr.returncode, same))
+        if ended_early is not None:
+            print(f"kill {n}: the run ended by itself (exit {ended_early}) while a reader polled its file")
+    checks[f"{len(results)} kills: every run alive until killed (a polling reader never stops it), "
+           "every completed frame readable"] = len(results) >= 10 and all(ok for ok, _, _ in results)
     checks[f"{len(results)} kills: every restart from the last frame exits 0"] = all(code == 0 for _, code, _ in results)
     checks[f"{len(results)} kills: every continued run ends as the uninterrupted one (same cells, 1e-4)"] = all(
         same for _, _, same in results)

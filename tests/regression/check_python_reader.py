@@ -23,7 +23,7 @@ SECOND_MESH = ([[0, 1, 2], [0, 2, 3], [0, 3, 1], [4, 2, 1], [4, 3, 2], [4, 1, 3]
                ((5 * np.arange(72)) % 14).reshape(24, 3))
 MESHES = {0: [(0, 3, 4, 9) + FIRST_MESH, (3, 2, 5, 14) + SECOND_MESH]}
 LINEAGE = ["parent", "birth_time", "generation", "founder", "birth_volume"]
-COLUMNS = ["pressure", "volume", "area", "energy", "adhesion_energy", "contact_area"]
+COLUMNS = ["pressure", "volume", "area", "energy", "adhesion_energy", "contact_area", "remeshed_aspect"]
 
 
 def check_mesh(checks, label, c, mesh, expected):

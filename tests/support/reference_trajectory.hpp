@@ -35,7 +35,8 @@ inline const char* kConfiguration = "time: {end: 1.0}";
 inline double time(int k) { return 0.5 * k; }
 inline double position(int k, int c, int i) { return 0.5 * k + c + i / 1024.0; }  // i over 3 N entries
 inline double velocity(int k, int c, int i) { return -0.5 * k - 0.25 * c - i / 512.0; }
-// Column s of the scalars: pressure, volume, area, energy, adhesion energy, contact area.
+// Column s of the scalars: pressure, volume, area, energy, adhesion energy, contact area,
+// remeshed aspect ratio.
 inline double scalar(int k, int c, int s) { return 1 + s + 0.125 * k + c / 64.0; }
 inline double surface_position(int k, int c, int i) { return 0.25 * k - c + i / 256.0; }
 inline double surface_velocity(int k, int c, int i) { return 2.0 * k + 0.5 * c - i / 128.0; }
@@ -65,6 +66,7 @@ inline TrajectoryFrame frame(int k) {
     }
     cf.pressure = scalar(k, c, 0), cf.volume = scalar(k, c, 1), cf.area = scalar(k, c, 2);
     cf.energy = scalar(k, c, 3), cf.adhesion_energy = scalar(k, c, 4), cf.contact_area = scalar(k, c, 5);
+    cf.remeshed_aspect = scalar(k, c, 6);
     f.cells.push_back(cf);
   }
   return f;

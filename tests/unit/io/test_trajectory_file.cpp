@@ -37,6 +37,7 @@ TEST(TrajectoryFile, EveryColumnRoundTripsExactly) {
       EXPECT_EQ(r.cells[c].energy, e.cells[c].energy);
       EXPECT_EQ(r.cells[c].adhesion_energy, e.cells[c].adhesion_energy);
       EXPECT_EQ(r.cells[c].contact_area, e.cells[c].contact_area);
+      EXPECT_EQ(r.cells[c].remeshed_aspect, e.cells[c].remeshed_aspect);
       EXPECT_EQ(r.cells[c].surface_positions, e.cells[c].surface_positions);
       EXPECT_EQ(r.cells[c].surface_velocities, e.cells[c].surface_velocities);
     }

@@ -1,5 +1,4 @@
 #pragma once
-#include <map>
 
 #include "events/event.hpp"
 

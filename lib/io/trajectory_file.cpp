@@ -268,13 +268,16 @@ struct ReadFile {
     // SWMR reading (a file still being written, or left by a killed run) retries a metadata
     // read whose checksum fails, 100 times by default for every object: on a damaged file
     // that is minutes per open. A closed file opens without it; otherwise few retries.
-    id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    // Without a file lock, like the writer: a reader must never block a run's writer, and
+    // HDF5 refuses to open a file twice in one process with different locking.
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_file_locking(fapl, false, true);
+    id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
     if (id < 0) {
-      const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
       H5Pset_metadata_read_attempts(fapl, 4);
       id = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl);
-      H5Pclose(fapl);
     }
+    H5Pclose(fapl);
     if (id < 0) fail(path, "cannot open as an HDF5 file");
   }
   ~ReadFile() { H5Fclose(id); }

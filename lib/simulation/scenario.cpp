@@ -40,7 +40,7 @@ double non_negative(ConfigSection& c, const std::string& key, double fallback) {
 struct Range {
   double low, high;  // of |value|; 0 itself is allowed where the key allows it
 };
-constexpr Range kMaterialRange{1e-3, 1e3};  // tension, viscosity, friction, bending modulus
+constexpr Range kMaterialRange{1e-3, 1e3};  // tension, viscosity, friction (bending: up to)
 constexpr Range kLengthRange{1e-2, 1e2};    // radius, semi-axes
 constexpr double kAdhesionDepthHigh = 1e5;
 
@@ -74,7 +74,8 @@ CellSpec read_cell(ConfigSection& c, int default_points, const std::vector<Extra
   if (s.level < 1 || s.level > 6) c.fail("level", "must be in [1, 6], got " + std::to_string(s.level));
   auto& p = s.parameters;
   p.tension = in_range(c, "tension", c.require_positive("tension"), kMaterialRange);
-  p.kappa = in_range(c, "bending_modulus", non_negative(c, "bending_modulus", 0.0), kMaterialRange);
+  // Bending adds to the tension's stiffness: small moduli (the cap theory's limit) are harmless.
+  p.kappa = in_range(c, "bending_modulus", non_negative(c, "bending_modulus", 0.0), {0, kMaterialRange.high});
   // Curvatures are inverse lengths: up to the inverse of the smallest radius.
   p.spontaneous_curvature = in_range(c, "spontaneous_curvature", c.get<double>("spontaneous_curvature", 0.0),
                                      {0, 1 / kLengthRange.low});

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -162,11 +161,9 @@ std::vector<ConfigSection> ConfigSection::list(const std::string& key) {
 
 double ConfigSection::require_positive(const std::string& key) {
   const double v = require<double>(key);
-  char shown[32];
-  std::snprintf(shown, sizeof shown, "%g", v);
-  if (!(v > 0)) fail(key, std::string("must be positive, got ") + shown);
+  if (!(v > 0)) fail(key, "must be positive, got " + format_number(v));
   if (v < kSmallestPositiveSetting)
-    fail(key, std::string(shown) + " is below the range of positive settings (down to 1e-12; docs/yaml-reference.md)");
+    fail(key, format_number(v) + " is below the range of positive settings (down to 1e-12; docs/yaml-reference.md)");
   return v;
 }
 

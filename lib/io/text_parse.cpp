@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -26,6 +27,12 @@ double parse_number(const std::string& text, const std::string& what) {
   if (text.empty() || end != begin + text.size() || !std::isfinite(v))
     throw std::runtime_error(what + ": expected a finite number, got '" + text + "'");
   return v;
+}
+
+std::string format_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
 }  // namespace activesurf

@@ -8,5 +8,7 @@ namespace activesurf {
 // a prefix and infinities). Throws std::runtime_error "<what>: expected ..., got '<text>'".
 int parse_integer(const std::string& text, const std::string& what);
 double parse_number(const std::string& text, const std::string& what);
+// A number as messages show it (printf's %g: "1e+12", "0.001", "2.5").
+std::string format_number(double v);
 
 }  // namespace activesurf

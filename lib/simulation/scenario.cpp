@@ -1,7 +1,6 @@
 #include "simulation/scenario.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <limits>
 
 #include "geometry/surface_integrals.hpp"
@@ -17,13 +16,6 @@ Eigen::Vector3d vec3(ConfigSection& c, const std::string& key, const Eigen::Vect
   const auto v = c.require<std::vector<double>>(key);
   if (v.size() != 3) c.fail(key, "expected three numbers [x, y, z]");
   return {v[0], v[1], v[2]};
-}
-
-// A number as a message shows it (%g).
-std::string shown(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
 }
 
 double non_negative(ConfigSection& c, const std::string& key, double fallback) {
@@ -46,7 +38,7 @@ constexpr double kAdhesionDepthHigh = 1e5;
 
 double in_range(ConfigSection& c, const std::string& key, double v, Range r) {
   if (v != 0 && (std::abs(v) < r.low || std::abs(v) > r.high))
-    c.fail(key, shown(v) + " is outside the documented range [" + shown(r.low) + ", " + shown(r.high) +
+    c.fail(key, format_number(v) + " is outside the documented range [" + format_number(r.low) + ", " + format_number(r.high) +
                     "] in the scenario's units (docs/yaml-reference.md, Ranges)");
   return v;
 }
@@ -133,8 +125,8 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     // the output interval is surely a slip (and the file would be huge).
     constexpr double kMaxFrames = 1e5;
     if (s.t_end / s.output_interval > kMaxFrames)
-      t.fail("output_interval", "time.end / output_interval = " + shown(s.t_end / s.output_interval) +
-                                    " frames, more than " + shown(kMaxFrames) + ": raise output_interval");
+      t.fail("output_interval", "time.end / output_interval = " + format_number(s.t_end / s.output_interval) +
+                                    " frames, more than " + format_number(kMaxFrames) + ": raise output_interval");
     t.finish();
   }
   {
@@ -151,7 +143,7 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     s.ida.max_step = non_negative(in, "max_step", 0.0);
     s.ida.min_step = non_negative(in, "min_step", 0.0);
     if (s.ida.max_step > 0 && s.ida.min_step > s.ida.max_step)
-      in.fail("min_step", "min_step " + shown(s.ida.min_step) + " is above max_step " + shown(s.ida.max_step));
+      in.fail("min_step", "min_step " + format_number(s.ida.min_step) + " is above max_step " + format_number(s.ida.max_step));
     s.ida.max_steps = in.get<int>("max_steps", 100000);
     if (s.ida.max_steps <= 0) in.fail("max_steps", "must be positive");
     s.euler.dt = in.get<double>("dt", 0.01);
@@ -159,11 +151,11 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     // A fixed step that the run cannot take once, or so small that it could never end.
     constexpr double kMaxEulerSteps = 1e8;
     if (s.method == "euler" && s.t_end > 0 && s.euler.dt > s.t_end)
-      in.fail("dt", "the Euler step " + shown(s.euler.dt) + " is longer than the whole run (time.end " +
-                        shown(s.t_end) + ")");
+      in.fail("dt", "the Euler step " + format_number(s.euler.dt) + " is longer than the whole run (time.end " +
+                        format_number(s.t_end) + ")");
     if (s.method == "euler" && s.t_end / s.euler.dt > kMaxEulerSteps)
-      in.fail("dt", "time.end / dt = " + shown(s.t_end / s.euler.dt) + " Euler steps, more than " +
-                        shown(kMaxEulerSteps) + ": the run would never end");
+      in.fail("dt", "time.end / dt = " + format_number(s.t_end / s.euler.dt) + " Euler steps, more than " +
+                        format_number(kMaxEulerSteps) + ": the run would never end");
     s.euler.newton_tolerance = in.get<double>("newton_tolerance", 1e-10);
     if (!(s.euler.newton_tolerance > 0)) in.fail("newton_tolerance", "must be positive");
     LinearSolverOptions& ls = s.ida.linear_solver;
@@ -296,12 +288,12 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     for (const CellSpec& c : s.cells) smallest = std::min(smallest, 2 * c.semi_axes.minCoeff());
     const double reach = s.adhesion_r_min + 3 * s.adhesion_width;
     if (reach > smallest)
-      cfg.fail("adhesion.width", "the potential reaches r_min + 3 width = " + shown(reach) +
-                                     ", more than the smallest cell's diameter " + shown(smallest) +
+      cfg.fail("adhesion.width", "the potential reaches r_min + 3 width = " + format_number(reach) +
+                                     ", more than the smallest cell's diameter " + format_number(smallest) +
                                      ": adhesion is short-ranged (lower width or r_min)");
     if (s.adhesion_skin > smallest)
-      cfg.fail("adhesion.skin", "the contact skin " + shown(s.adhesion_skin) + " exceeds the smallest cell's diameter " +
-                                    shown(smallest));
+      cfg.fail("adhesion.skin", "the contact skin " + format_number(s.adhesion_skin) + " exceeds the smallest cell's diameter " +
+                                    format_number(smallest));
   }
   // Friction with the medium is what fixes a cell's rigid motion; without it (and without an
   // adhering neighbour) the DAE is singular and IDA only shrinks its step.

@@ -17,6 +17,7 @@ import sys
 
 from activesurf.aggregate import (cell_counts, frame_near, largest_distance, mean_reduced_volume,
                                   plot_snapshot)
+from activesurf.commands import open_or_exit
 from activesurf.figures import save_and_report
 from activesurf.trajectory import Trajectory
 
@@ -74,12 +75,7 @@ def main(argv=None):
     parser.add_argument("--per-cycle", action="store_true", help="time in cycles, t / t_D (to compare growth rates)")
     parser.add_argument("--png")
     args = parser.parse_args(argv)
-    runs = []
-    for path in args.runs:
-        try:
-            runs.append((path, Trajectory(path)))
-        except (OSError, ValueError, KeyError) as e:
-            sys.exit(f"activesurf-plot aggregate: {path}: {e}")
+    runs = [(path, open_or_exit("aggregate", path, Trajectory)) for path in args.runs]
     import matplotlib
 
     matplotlib.use("Agg")

@@ -4,10 +4,10 @@
 Usage: activesurf-plot doublet RUN.h5 [--png FILE]
 """
 import argparse
-import sys
 
 from activesurf.doublet import Doublet
 from activesurf.doublet_theory import beta, doublet_equilibrium
+from activesurf.commands import open_or_exit
 from activesurf.figures import save_and_report
 
 
@@ -16,10 +16,7 @@ def main(argv=None):
     parser.add_argument("run")
     parser.add_argument("--png", default="doublet.png")
     args = parser.parse_args(argv)
-    try:
-        d = Doublet(args.run)
-    except (OSError, ValueError, KeyError) as e:
-        sys.exit(f"activesurf-plot doublet: {args.run}: {e}")
+    d = open_or_exit("doublet", args.run, Doublet)
     # The cap theory is for two equal tensions only.
     theory = doublet_equilibrium(d.d_tilde, beta(d.r_min / d.width), d.gamma_bar) if d.alpha == 0 else None
     f = d.final()

@@ -13,7 +13,6 @@ first cell's tension); the lateral area counts the surface within --contact-dist
 (default r_min + l) of another cell (activesurf/sheet.py). --table prints the medians.
 """
 import argparse
-import sys
 
 import numpy as np
 import yaml

@@ -15,6 +15,7 @@ import sys
 
 import numpy as np
 
+from activesurf.commands import open_or_exit
 from activesurf.trajectory import COLUMNS, Trajectory, reduced_volume
 
 PER_CELL = COLUMNS + ["reduced_volume", "generation"]
@@ -106,10 +107,7 @@ def main(argv=None):
     ap.add_argument("--view", type=float, nargs=2, metavar=("ELEV", "AZIM"), default=(20.0, -60.0))
     ap.add_argument("--png", default="snapshot.png")
     args = ap.parse_args(argv)
-    try:
-        tr = Trajectory(args.run)
-    except (OSError, ValueError, KeyError) as e:
-        sys.exit(f"activesurf-plot snapshot: {args.run}: {e}")
+    tr = open_or_exit("snapshot", args.run, Trajectory)
     frame = int(np.argmin(np.abs(tr.time - args.time))) if args.time is not None else args.frame
     if not -tr.frames <= frame < tr.frames:
         sys.exit(f"activesurf-plot snapshot: {args.run}: --frame {frame}: the file has frames 0 to {tr.frames - 1}")

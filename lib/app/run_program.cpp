@@ -16,6 +16,7 @@
 #include "app/command_line.hpp"
 #include "app/run_program.hpp"
 #include "io/text_parse.hpp"
+#include "io/trajectory_file.hpp"
 #include "simulation/simulation.hpp"
 #include "simulation/xdmf_writer.hpp"
 
@@ -66,13 +67,16 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
                "with an XDMF sidecar.", program);
   std::string scenario_file, output, restart;
   std::vector<std::string> overrides;
-  bool force = false, distributed = false;
+  bool force = false, distributed = false, check_only = false;
   app.add_option("scenario", scenario_file, "the scenario (YAML, docs/yaml-reference.md)")->required();
   app.add_option("--set", overrides, "override a value, key.path=value (repeatable)")->take_all()->allow_extra_args(false);
   app.add_option("--output", output, "trajectory file, replacing the scenario's 'output'")->check(non_empty_path);
   app.add_option("--restart", restart, "continue from frame N (default: the last) of an earlier run, FILE.h5[:N]")
       ->check(non_empty_path);
   app.add_flag("--force", force, "replace an existing output file (never an input file)");
+  app.add_flag("--check", check_only,
+               "validate the scenario, the overrides, the output path and the restart file, print 'ok' and exit "
+               "(0, or 1 naming what is wrong) without running");
   app.add_flag("--distributed", distributed,
                "integrate with the cells distributed over MPI ranks even on one rank (automatic under mpirun -np N > 1)");
   app.footer("Exit codes: 0 done (t_end or at rest), 1 bad input, 2 bad command line, 3 solver failure, "
@@ -93,6 +97,11 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
     if (!output.empty()) scenario.output = output;
     const RestartSource source = restart.empty() ? RestartSource{} : parse_restart(restart);
     check_trajectory_output(scenario.output, {scenario_file, source.path}, force);
+    if (check_only) {
+      if (!restart.empty()) trajectory_frame_count(source.path);  // throws naming the file
+      std::printf("ok\n");
+      return 0;
+    }
     // Fine meshes take minutes to set up and factorise: say so before going quiet.
     if (const double gb = estimated_memory_gb(scenario); gb > 1.0) {
       const double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) / 1e9;

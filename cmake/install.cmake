@@ -41,3 +41,8 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/activesurfConfig.cmake
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/activesurfConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/activesurfConfig.cmake ${PROJECT_BINARY_DIR}/activesurfConfigVersion.cmake
         DESTINATION ${activesurf_cmake_dir})
+
+# activesurf-sweep: its launcher beside the drivers, and the Python package it runs.
+install(PROGRAMS ${PROJECT_BINARY_DIR}/drivers/installed/activesurf-sweep DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/postproc/activesurf DESTINATION ${CMAKE_INSTALL_DATADIR}/activesurf/python
+        FILES_MATCHING PATTERN "*.py")

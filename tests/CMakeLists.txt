@@ -141,3 +141,10 @@ add_test(NAME installed_package
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_installed_package.py
           ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/postproc)
 set_tests_properties(installed_package PROPERTIES COST 500 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# activesurf-sweep: grid, physics of the rows, failing run, rerun without work, resume after
+# kill -9, bad sweeps (~45 s).
+add_test(NAME sweep_command
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_sweep.py
+          ${PROJECT_BINARY_DIR}/drivers/activesurf-sweep ${PROJECT_SOURCE_DIR}/postproc)
+set_tests_properties(sweep_command PROPERTIES COST 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

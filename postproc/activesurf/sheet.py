@@ -60,9 +60,10 @@ def inner_cells(centres, spacing):
     return np.flatnonzero(((d > 0) & (d < 1.1 * spacing)).sum(axis=1) == 6)
 
 
-def frame_observables(tr, frame, contact_distance):
+def frame_observables(tr, frame, contact_distance, origin=None):
     """{name: array over the cells living in `frame`, by increasing id}: id, v, area, A_l,
-    ratio (2 A_ab / A_l), aspect (a / h_c), P_z, and inner (bool, from frame 0's centres)."""
+    ratio (2 A_ab / A_l), aspect (a / h_c), P_z, and inner (bool, from frame 0's centres).
+    Frame 0 is that of `origin` when given: the first file of a run continued in another."""
     living = tr.living(frame)
     surfaces = [(c["surface_positions"][row], c["surface_triangles"]) for c, row in living]
     A = np.array([c["area"][row] for c, row in living])
@@ -75,7 +76,7 @@ def frame_observables(tr, frame, contact_distance):
         ratio = 2 * A_ab / A_l
         aspect = a / h_c
     # The sheet's plane: the initial centres' best-fit plane normal (z for a flat lattice).
-    first = [volume_centroid(c["surface_positions"][0], c["surface_triangles"]) for c, _ in tr.living(0)]
+    first = [volume_centroid(c["surface_positions"][row], c["surface_triangles"]) for c, row in (origin or tr).living(0)]
     x0 = np.asarray(first)
     normal = np.linalg.svd(x0 - x0.mean(axis=0))[2][-1]
     normal *= np.sign(normal[2]) if normal[2] != 0 else 1.0

@@ -9,6 +9,7 @@ a clean folder with only the prefix on CMAKE_PREFIX_PATH, built, and run:
 
 Usage: check_installed_package.py CMAKE BUILD_DIR SOURCE_DIR POSTPROC_DIR
 """
+import csv
 import os
 import re
 import subprocess
@@ -102,4 +103,21 @@ with tempfile.TemporaryDirectory() as tmp:
         checks["the cell flowed (the comparison is not of two resting states)"] = moved > 1e-2
         checks["with the medium the cell follows the same flow"] = len(tw.time) == len(tn.time) and shape_gap < 1e-5
         checks["with the medium the cell's pressure is higher by p at every frame"] = pressure_gap < 1e-5
+
+    # The installed activesurf-sweep: the package beside it, the installed activesurf-run by
+    # default, and one's own program with --run-command (the medium's pressure varied).
+    sweep_file = os.path.join(tmp, "medium.yaml")
+    with open(sweep_file, "w") as f:
+        f.write(f"scenario: {scenario}\nvary: {{terms.0.pressure: [0, {MEDIUM}]}}\nobservables: [time, pressure]\n")
+    sweep = os.path.join(prefix, "bin", "activesurf-sweep")
+    default = run([sweep, sweep_file, "--output", os.path.join(tmp, "sweep-default")])
+    checks["the installed activesurf-sweep checks its runs with the installed activesurf-run"] = (
+        default.returncode == 1 and "activesurf-run: " in default.stderr and "terms[0].type" in default.stderr)
+    own = run([sweep, sweep_file, "--output", os.path.join(tmp, "sweep-own"),
+               "--run-command", os.path.join(example_build, "cell-in-medium")])
+    rows = list(csv.DictReader(open(os.path.join(tmp, "sweep-own", "summary.csv")))) if own.returncode == 0 else []
+    checks["the installed activesurf-sweep runs one's own program: the pressure rises by the medium's"] = (
+        len(rows) == 2 and abs(float(rows[1]["pressure"]) - float(rows[0]["pressure"]) - MEDIUM) < 1e-5)
+    if own.returncode != 0:
+        print(own.stdout, own.stderr)
 sys.exit(report(checks))

@@ -1,0 +1,109 @@
+"""Named observables of a trajectory's last frame: the columns of activesurf-sweep's
+summary.csv (docs/user-guide.md, Sweeps). Each is a number computed from the file alone.
+
+  time                     the last frame's time [tau]
+  cells                    cells living in it
+  steps                    integrator steps to it (the /statistics row)
+  contact_fraction         A_contact / A (energy-equivalent contact area, docs/output-format.md)
+  pressure                 P, the volume constraint's multiplier [gamma_bar / ell]
+  reduced_volume           v = 6 sqrt(pi) V / A^(3/2)
+  largest_centre_distance  the largest distance between the volume centroids of two living
+                           cells, over r0 = the mean volume-equivalent radius of frame 0's cells
+  mean_speed               area-weighted mean |velocity| over the limit surfaces [ell / tau]
+  sheet_ratio              2 A_ab / A_l, mean over the sheet's inner cells (activesurf.sheet)
+  sheet_polarity           <|P_z|> over the inner cells [ell] (activesurf.sheet)
+
+The per-cell ones (contact_fraction, pressure, reduced_volume) are means over the living
+cells; NAME:ID gives cell ID's value instead (e.g. pressure:1 for the second cell of a
+doublet).
+"""
+import numpy as np
+import yaml
+
+from activesurf import sheet
+from activesurf.aggregate import cell_centres
+from activesurf.trajectory import reduced_volume
+
+PER_CELL = {
+    "contact_fraction": lambda c, r: c["contact_area"][r] / c["area"][r],
+    "pressure": lambda c, r: c["pressure"][r],
+    "reduced_volume": lambda c, r: reduced_volume(c["volume"][r], c["area"][r]),
+}
+
+
+def _largest_centre_distance(tr, origin):
+    x = np.array(list(cell_centres(tr, tr.frames - 1).values()))
+    if len(x) < 2:
+        return 0.0
+    r0 = np.mean([(3 * c["volume"][row] / (4 * np.pi)) ** (1 / 3) for c, row in origin.living(0)])
+    return float(np.linalg.norm(x[:, None] - x[None], axis=-1).max() / r0)
+
+
+def _mean_speed(tr):
+    speed = area = 0.0
+    for c, row in tr.living(tr.frames - 1):
+        x, v, t = c["surface_positions"][row], c["surface_velocities"][row], c["surface_triangles"]
+        a = sheet.triangle_areas(x, t)
+        speed += float((a * np.linalg.norm(v[t].mean(axis=1), axis=1)).sum())
+        area += float(a.sum())
+    return speed / area
+
+
+def _contact_distance(tr):
+    """r_min + l of the run's adhesion (activesurf.sheet: where the potential keeps 60 % of its depth)."""
+    adhesion = (yaml.safe_load(tr.configuration) or {}).get("adhesion")
+    if not adhesion:
+        raise ValueError("the sheet observables need a scenario with adhesion")
+    width = float(adhesion["width"])
+    return float(adhesion.get("r_min", 3 * width)) + width
+
+
+def _inner_sheet(tr, origin, name):
+    obs = sheet.frame_observables(tr, tr.frames - 1, _contact_distance(tr), origin)
+    inner = obs["inner"]
+    if not inner.any():
+        raise ValueError("no inner cells (six lattice neighbours in frame 0): not a sheet")
+    values = obs["ratio"] if name == "sheet_ratio" else np.abs(obs["P_z"])
+    return float(values[inner].mean())
+
+
+# f(trajectory, origin): origin is the trajectory whose frame 0 is the run's start.
+WHOLE_RUN = {
+    "time": lambda tr, origin: float(tr.time[-1]),
+    "cells": lambda tr, origin: len(tr.living(tr.frames - 1)),
+    "steps": lambda tr, origin: int(tr.statistics[-1][0]),
+    "largest_centre_distance": _largest_centre_distance,
+    "mean_speed": lambda tr, origin: _mean_speed(tr),
+    "sheet_ratio": lambda tr, origin: _inner_sheet(tr, origin, "sheet_ratio"),
+    "sheet_polarity": lambda tr, origin: _inner_sheet(tr, origin, "sheet_polarity"),
+}
+
+NAMES = list(WHOLE_RUN) + list(PER_CELL)
+
+
+def check_name(name):
+    """None if `name` is an observable (NAME or NAME:ID for a per-cell one), else why not."""
+    base, _, cell = name.partition(":")
+    if base not in WHOLE_RUN and base not in PER_CELL:
+        return f"unknown observable '{base}' (one of: {', '.join(NAMES)})"
+    if cell and (base not in PER_CELL or not cell.isdigit()):
+        return f"'{name}': only {', '.join(PER_CELL)} take ':ID', a cell id (integer >= 0)"
+    return None
+
+
+def last_frame(tr, names, origin=None):
+    """{name: value} of the last frame of Trajectory `tr`; frame 0 (the start, for r0 and the
+    sheet's lattice) is `origin`'s when given: the first file of a run continued in `tr`."""
+    origin = origin or tr
+    out = {}
+    living = tr.living(tr.frames - 1)
+    for name in names:
+        base, _, cell = name.partition(":")
+        if base in WHOLE_RUN:
+            out[name] = WHOLE_RUN[base](tr, origin)
+            continue
+        rows = [(c, r) for c, r in living if not cell or c["id"] == int(cell)]
+        if not rows:
+            raise ValueError(f"observable {name}: no cell {cell} in the last frame")
+        out[name] = float(np.mean([PER_CELL[base](c, r) for c, r in rows]))
+    return out

@@ -10,7 +10,12 @@ namespace activesurf {
 // so a run draws the same numbers for a cell whatever the order of events and, later, the
 // number of MPI ranks. SplitMix64's finaliser (a bijective 64-bit mixer) applied to a
 // combination of the counters; streams name the purpose (cycle time, division plane, ...).
-enum class RandomStream : std::uint64_t { cycle_time = 1, division_plane = 2 };
+enum class RandomStream : std::uint64_t {
+  cycle_time = 1,
+  division_plane = 2,
+  initial_rotation = 3,
+  initial_noise = 4,
+};
 
 inline std::uint64_t mix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;

@@ -1,5 +1,6 @@
 # The top layer: scenarios, the run loop and its output.
 add_library(activesurf_simulation
+  initial_perturbation.cpp
   restart_cells.cpp
   scenario.cpp
   term_registry.cpp

@@ -271,6 +271,23 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
       s.resolved = resolved_yaml(cfg);
     }
   }
+  if (cfg.has("perturbation")) {
+    auto q = cfg.section("perturbation");
+    s.perturbation.amplitude = q.get<double>("amplitude", 0.0);
+    // Beyond a tenth of the radius the noise is no longer a perturbation: it folds the net.
+    if (!(s.perturbation.amplitude >= 0 && s.perturbation.amplitude <= 0.1))
+      q.fail("amplitude", "must be in [0, 0.1] (relative radial noise), got " + format_number(s.perturbation.amplitude));
+    s.perturbation.rotate = q.get<bool>("rotate", false);
+    const int seed = q.get<int>("seed", 1);
+    if (seed < 0) q.fail("seed", "must be >= 0");
+    s.perturbation.seed = static_cast<std::uint64_t>(seed);
+    q.finish();
+    if (!cfg.node()["perturbation"]["seed"]) {  // stored, like the growth seed
+      YAML::Node root = cfg.node();
+      root["perturbation"]["seed"] = seed;
+      s.resolved = resolved_yaml(cfg);
+    }
+  }
   const int points = cfg.get<int>("quadrature_points", 6);
   try {
     triangle_rule(points);
@@ -368,7 +385,14 @@ BuiltSystem build_system(const Scenario& s) {
     // An ellipsoid is the affine image of the unit sphere; the limit surface follows the
     // control points exactly under affine maps.
     SphereCell cell = make_sphere_cell(spec.level, 1.0, Eigen::Vector3d::Zero(), spec.parameters);
-    const Eigen::Matrix3Xd material = cell.positions;
+    Eigen::Matrix3Xd material = cell.positions;
+    if (s.perturbation.active()) {
+      perturb_initial_cell(cell.positions, material, *cell.model.table, s.perturbation, k);
+      // The pattern stays where the scenario put it, on the turned mesh's material points.
+      if (!spec.parameters.tension_pattern.empty())
+        cell.model.tension =
+            TensionTerm(*cell.model.table, pattern_tension_at_points(spec, *cell.model.table, material));
+    }
     cell.positions = (spec.semi_axes.asDiagonal() * cell.positions).colwise() + spec.center;
     // Born at t = 0 with its initial volume. The scenario's cells get ids 0, 1, ... in order
     // (add_cell below), the counter of their draws.

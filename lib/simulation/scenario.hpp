@@ -11,6 +11,7 @@
 #include "events/reparametrisation.hpp"
 #include "integrators/semi_implicit_euler.hpp"
 #include "io/config_reader.hpp"
+#include "simulation/initial_perturbation.hpp"
 
 namespace activesurf {
 
@@ -40,6 +41,7 @@ struct Scenario {
   // A cell's surface repels itself where it folds (not in the paper; AdhesionModel).
   bool adhesion_self_repulsion = false;
   GrowthSpec growth;
+  InitialPerturbation perturbation;  // of the initial cells only (not of daughters or restarts)
   std::string output = "run.h5";
   std::string resolved;  // the configuration after overrides, as YAML text
 };

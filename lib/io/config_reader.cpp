@@ -169,6 +169,7 @@ double ConfigSection::require_positive(const std::string& key) {
 
 void ConfigSection::finish() const {
   std::vector<std::string> known(read_.begin(), read_.end());
+  known.insert(known.end(), asked_.begin(), asked_.end());
   for (const auto& kv : node_) {
     const std::string key = key_name(kv.first, file_, path_);
     if (read_.count(key)) continue;
@@ -208,8 +209,9 @@ void apply_override(YAML::Node root, const std::string& file, const std::string&
     } else {
       if (!node.IsMap())
         throw ConfigError(file + ": --set " + path + ": '" + keys[k - 1] + "' is a value, not a section");
-      if (!last && !node[keys[k]])
-        throw ConfigError(file + ": --set " + path + ": there is no section '" + keys[k] + "'");
+      // A section the scenario lacks is created (e.g. --set perturbation.amplitude=0.001): the
+      // validation that follows refuses a misspelt one as an unknown key, like any other.
+      if (!last && !node[keys[k]]) node[keys[k]] = YAML::Node(YAML::NodeType::Map);
       next = node[keys[k]];
     }
     if (last) {

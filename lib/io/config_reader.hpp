@@ -32,7 +32,11 @@ class ConfigSection {
   T require(const std::string& key);
   template <typename T>
   T get(const std::string& key, const T& fallback);
-  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  // Whether an optional key is given; the key counts as known for "did you mean" hints.
+  bool has(const std::string& key) const {
+    asked_.insert(key);
+    return static_cast<bool>(node_[key]);
+  }
   ConfigSection section(const std::string& key);
   // A required list of mappings; element k is addressed as key[k] in messages.
   std::vector<ConfigSection> list(const std::string& key);
@@ -52,12 +56,13 @@ class ConfigSection {
   YAML::Node node_;
   std::string path_, file_;
   std::set<std::string> read_;
+  mutable std::set<std::string> asked_;  // by has(): known names, for hints only
 };
 
 // Parses `file`; throws ConfigError naming the file and line on malformed YAML, and if the
 // document is not a mapping. Each override "key.path=value" (list items by index, e.g.
-// cells.0.tension=2) replaces or adds that value before validation, so an override with a
-// misspelt key is reported as an unknown key like any other.
+// cells.0.tension=2) replaces or adds that value (and any section on its path) before
+// validation, so an override with a misspelt key is reported as an unknown key like any other.
 ConfigSection load_config(const std::string& file, const std::vector<std::string>& overrides = {});
 
 // The fully resolved document (after overrides) as YAML text, for run metadata.

@@ -17,6 +17,8 @@ from checks import report  # noqa: E402
 import time
 import xml.etree.ElementTree as ET
 
+import numpy as np
+
 GOOD = """time: {end: 2.0, output_interval: 0.25}
 integrator: {method: ida}
 cells:
@@ -108,6 +110,8 @@ BAD_SETS = [
     ("time.end.x=1", "--set time.end.x: 'end' is a value, not a section"),
     ("time.end=[1", "--set time.end=[1: malformed value: end of sequence flow not found"),
     ("cells.1x.radius=1", "--set cells.1x.radius: '1x' must be a list index"),
+    # A section --set creates is validated like any: a misspelt one is an unknown key.
+    ("adhesoin.depth=1", "adhesoin: unknown key (did you mean 'adhesion'?)"),
 ]
 
 OVERLAPPING = """time: {end: 1.0, output_interval: 0.25}
@@ -172,6 +176,12 @@ def main():
         tr = Trajectory(out)
         checks["frames at 0, 0.25, 0.5"] = list(tr.time) == [0.0, 0.25, 0.5]
         checks["--set reached the run"] = "end: 0.5" in tr.configuration
+        # --set can add a section the scenario lacks; its setting then acts (the net moved).
+        noisy = os.path.join(tmp, "noisy.h5")
+        r = run(driver, [good, "--set", "time.end=0", "--set", "perturbation.amplitude=0.01", "--output", noisy])
+        moved = np.abs(Trajectory(noisy).cells[0]["positions"][0] - tr.cells[0]["positions"][0]).max() if r.returncode == 0 else 0
+        checks["--set adds a missing section, and it acts"] = (
+            r.returncode == 0 and "amplitude: 0.01" in Trajectory(noisy).configuration and moved > 1e-4)
         before = os.path.join(tmp, "before.h5")
         r = run(driver, ["--set", "time.end=0.25", good, "--set", "cells.0.level=2", "--output", before])
         checks["--set before and after the scenario, one value each"] = (

@@ -144,8 +144,9 @@ add_test(NAME installed_package
 set_tests_properties(installed_package PROPERTIES COST 500 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # activesurf-sweep: grid, physics of the rows, failing run, rerun without work, resume after
-# kill -9, bad sweeps (~45 s).
+# kill -9, bad sweeps, the shipped sweep files valid (~45 s).
+file(GLOB shipped_sweeps ${PROJECT_SOURCE_DIR}/yaml/sweeps/*.yaml)
 add_test(NAME sweep_command
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/regression/check_sweep.py
-          ${PROJECT_BINARY_DIR}/drivers/activesurf-sweep ${PROJECT_SOURCE_DIR}/postproc)
+          ${PROJECT_BINARY_DIR}/drivers/activesurf-sweep ${PROJECT_SOURCE_DIR}/postproc ${shipped_sweeps})
 set_tests_properties(sweep_command PROPERTIES COST 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

@@ -3,7 +3,8 @@
 runs' physics, a failing run is a row, a rerun does no work, an interrupted sweep resumes to
 the uninterrupted summary, and bad sweeps are refused naming the key or the run.
 
-Usage: check_sweep.py ACTIVESURF_SWEEP POSTPROC_DIR
+Usage: check_sweep.py ACTIVESURF_SWEEP POSTPROC_DIR [SWEEP_FILE ...]
+The sweep files given (the repository's yaml/sweeps) must pass --check: every run valid.
 """
 import csv
 import json
@@ -16,6 +17,7 @@ import tempfile
 import time
 
 sweep_command, postproc = sys.argv[1:3]
+shipped = sys.argv[3:]
 sys.path.insert(0, postproc)
 from activesurf.trajectory import Trajectory  # noqa: E402
 import yaml  # noqa: E402
@@ -185,8 +187,16 @@ def interrupted(tmp):
     check("tension=1.5.part1.h5:" in xdmf and ">tension=1.5.h5:" not in xdmf, "the earlier file keeps a sidecar pointing at it")
 
 
+def shipped_sweeps(tmp):
+    for path in shipped:
+        r = sweep([path, "--output", os.path.join(tmp, "never-created"), "--check"])
+        check(r.returncode == 0 and " runs to run" in r.stdout and not os.path.exists(os.path.join(tmp, "never-created")),
+              f"{os.path.basename(path)}: every run passes activesurf-run --check ({r.stderr.strip() or r.stdout.splitlines()[-1]})")
+
+
 def main():
     with tempfile.TemporaryDirectory() as tmp:
+        shipped_sweeps(tmp)
         grid_and_physics(tmp)
         bad_input(tmp)
         interrupted(tmp)

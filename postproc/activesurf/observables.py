@@ -10,6 +10,10 @@ summary.csv (docs/user-guide.md, Sweeps). Each is a number computed from the fil
   largest_centre_distance  the largest distance between the volume centroids of two living
                            cells, over r0 = the mean volume-equivalent radius of frame 0's cells
   mean_speed               area-weighted mean |velocity| over the limit surfaces [ell / tau]
+  contact_roughness        RMS distance of each cell's contact region (its limit-surface triangles
+                           within r_min + l of another cell) from the region's best-fit plane,
+                           area-weighted, mean over the cells with contact [ell]: ~0 for the
+                           doublet's flat contact face, of the fold's size once it buckles (Fig. 4A)
   sheet_ratio              2 A_ab / A_l, mean over the sheet's inner cells (activesurf.sheet)
   sheet_polarity           <|P_z|> over the inner cells [ell] (activesurf.sheet)
 
@@ -58,6 +62,21 @@ def _contact_distance(tr):
     return float(adhesion.get("r_min", 3 * width)) + width
 
 
+def _contact_roughness(tr):
+    surfaces = [(c["surface_positions"][row], c["surface_triangles"]) for c, row in tr.living(tr.frames - 1)]
+    values = []
+    for (p, t), near in zip(surfaces, sheet.contact_masks(surfaces, _contact_distance(tr))):
+        if near.sum() < 3:
+            continue
+        x, w = p[t][near].mean(axis=1), sheet.triangle_areas(p, t)[near]
+        mean = (w[:, None] * x).sum(axis=0) / w.sum()
+        normal = np.linalg.svd((x - mean) * np.sqrt(w)[:, None], full_matrices=False)[2][-1]
+        values.append(np.sqrt((w * ((x - mean) @ normal) ** 2).sum() / w.sum()))
+    if not values:
+        raise ValueError("no cell has a contact region")
+    return float(np.mean(values))
+
+
 def _inner_sheet(tr, origin, name):
     obs = sheet.frame_observables(tr, tr.frames - 1, _contact_distance(tr), origin)
     inner = obs["inner"]
@@ -74,6 +93,7 @@ WHOLE_RUN = {
     "steps": lambda tr, origin: int(tr.statistics[-1][0]),
     "largest_centre_distance": _largest_centre_distance,
     "mean_speed": lambda tr, origin: _mean_speed(tr),
+    "contact_roughness": lambda tr, origin: _contact_roughness(tr),
     "sheet_ratio": lambda tr, origin: _inner_sheet(tr, origin, "sheet_ratio"),
     "sheet_polarity": lambda tr, origin: _inner_sheet(tr, origin, "sheet_polarity"),
 }

@@ -33,9 +33,9 @@ def polarity(points, triangles):
     return (areas[:, None] * centres).sum(axis=0) / areas.sum() - volume_centroid(points, triangles)
 
 
-def lateral_areas(surfaces, contact_distance):
-    """Per cell (surfaces: list of (points, triangles)), the area of its triangles whose
-    centroid lies within contact_distance of a point of another cell's surface."""
+def contact_masks(surfaces, contact_distance):
+    """Per cell (surfaces: list of (points, triangles)), which of its triangles have their
+    centroid within contact_distance of a point of another cell's surface."""
     boxes = [(p.min(axis=0) - contact_distance, p.max(axis=0) + contact_distance) for p, _ in surfaces]
     out = []
     for i, (p, t) in enumerate(surfaces):
@@ -49,8 +49,14 @@ def lateral_areas(surfaces, contact_distance):
                 c = centres[chunk:chunk + 512]
                 d2 = ((c[:, None, :] - q[None, :, :]) ** 2).sum(axis=-1).min(axis=1)
                 near[chunk:chunk + 512] |= d2 <= contact_distance**2
-        out.append(triangle_areas(p, t)[near].sum())
-    return np.array(out)
+        out.append(near)
+    return out
+
+
+def lateral_areas(surfaces, contact_distance):
+    """Per cell, the area of its triangles in contact (contact_masks)."""
+    return np.array([triangle_areas(p, t)[near].sum()
+                     for (p, t), near in zip(surfaces, contact_masks(surfaces, contact_distance))])
 
 
 def inner_cells(centres, spacing):

@@ -71,3 +71,35 @@ def test_names():
         observables.last_frame(pair(6.0), ["pressure:7"])
     with pytest.raises(ValueError, match="not a sheet"):
         observables.last_frame(pair(6.0), ["sheet_ratio"])
+
+
+def test_contact_roughness_zero_for_flat_contact_and_the_bulge_for_a_curved_one():
+    # Two square grids facing each other 0.2 apart (within r_min + l = 0.4): the contact
+    # regions are the grids themselves. Flat: 0. One bent to a paraboloid of sag s: the
+    # area-weighted RMS distance from its best plane, known in closed form for a grid.
+    n = 21
+    u = np.linspace(-1, 1, n)
+    U, V = np.meshgrid(u, u)
+    faces = np.array([[i * n + j, i * n + j + 1, (i + 1) * n + j] for i in range(n - 1) for j in range(n - 1)] +
+                     [[i * n + j + 1, (i + 1) * n + j + 1, (i + 1) * n + j] for i in range(n - 1) for j in range(n - 1)])
+
+    def sheet_at(z):
+        return np.column_stack([U.ravel(), V.ravel(), z.ravel()])
+
+    def frames(bottom, top):
+        tr = Frames([[(0, 0, 0)], [(0, 0, 0)]], [{k: [1.0] for k in ("pressure", "volume", "area", "contact_area")}] * 2)
+        tr.configuration = "adhesion: {depth: 1, width: 0.1}\n"
+        for c, points in zip(tr.cells, (bottom, top)):
+            c["surface_positions"], c["surface_triangles"] = points[None], faces
+            c["meshes"] = [c]
+        return tr
+
+    flat = frames(sheet_at(0 * U), sheet_at(0 * U + 0.2))
+    assert observables.last_frame(flat, ["contact_roughness"])["contact_roughness"] < 1e-12
+    sag = 0.05
+    bent = frames(sheet_at(0 * U), sheet_at(0.2 + sag * (U**2 + V**2) / 2))
+    got = observables.last_frame(bent, ["contact_roughness"])["contact_roughness"]
+    # The bent grid: z = s r^2 / 2 over [-1, 1]^2 deviates from its mean plane with RMS
+    # s/2 * std(u^2 + v^2) = s/2 * sqrt(2 * 4/45); the flat one 0: mean of the two.
+    expected = (sag / 2 * np.sqrt(2 * 4 / 45)) / 2
+    assert got == pytest.approx(expected, rel=0.05)

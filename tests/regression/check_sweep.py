@@ -134,6 +134,22 @@ def bad_input(tmp):
               f"bad command line {args}: exit 2 naming {what}: {r.stderr.strip()}")
 
 
+def ranks(tmp):
+    # ranks: N launches each run as `MPIRUN -np N activesurf-run ...`; a stand-in launcher
+    # records how it was called and runs the rest serially.
+    launcher = os.path.join(tmp, "fake-mpirun")
+    calls = os.path.join(tmp, "mpirun-calls")
+    with open(launcher, "w") as f:
+        f.write(f'#!/bin/sh\necho "$@" >> {calls}\nshift 2\nexec "$@"\n')
+    os.chmod(launcher, 0o755)
+    with open(os.path.join(tmp, "ranks.yaml"), "w") as f:
+        f.write("scenario: cell.yaml\nvary: {cells.0.tension: [1, 2]}\nranks: 3\nobservables: [time]\n")
+    r = sweep([os.path.join(tmp, "ranks.yaml"), "--output", os.path.join(tmp, "ranks"), "--mpirun", launcher])
+    lines = open(calls).read().splitlines() if os.path.exists(calls) else []
+    check(r.returncode == 0 and len(lines) == 2 and all(l.startswith("-np 3 ") and "activesurf-run" in l for l in lines),
+          f"ranks: 3 runs each under the launcher with -np 3 ({lines})")
+
+
 def interrupted(tmp):
     # Level 3, 30 frames: ~8 s per run on 2 cores, long enough to be killed in the middle.
     with open(os.path.join(tmp, "slow.yaml"), "w") as f:
@@ -199,6 +215,7 @@ def main():
         shipped_sweeps(tmp)
         grid_and_physics(tmp)
         bad_input(tmp)
+        ranks(tmp)
         interrupted(tmp)
     print(f"{failures} failed")
     return 1 if failures else 0

@@ -70,6 +70,12 @@ with tempfile.TemporaryDirectory() as tmp:
     env = {**os.environ, "PYTHONPATH": site[0], "PYTHONDONTWRITEBYTECODE": "1"}
     elsewhere = os.path.join(tmp, "elsewhere")
     os.mkdir(elsewhere)
+    # pip installs activesurf-sweep too: it runs, and refuses a missing sweep file in one line.
+    sweeper = os.path.join(os.path.dirname(command), "activesurf-sweep")
+    swept = subprocess.run([sweeper, "nowhere.yaml", "--output", "out", "--run-command", sys.executable],
+                           capture_output=True, text=True, env=env, cwd=elsewhere) if os.access(sweeper, os.X_OK) else None
+    checks["pip installs the activesurf-sweep command"] = (
+        swept is not None and swept.returncode == 1 and "nowhere.yaml: cannot open file" in swept.stderr)
 
     by_pressure = subprocess.run([command, "snapshot", reference, "--frame", str(FRAME), "--field", "pressure",
                                   "--png", "p.png"], capture_output=True, text=True, env=env, cwd=elsewhere)

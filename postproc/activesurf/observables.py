@@ -55,11 +55,10 @@ def _mean_speed(tr):
 
 def _contact_distance(tr):
     """r_min + l of the run's adhesion (activesurf.sheet: where the potential keeps 60 % of its depth)."""
-    adhesion = (yaml.safe_load(tr.configuration) or {}).get("adhesion")
-    if not adhesion:
+    if not (yaml.safe_load(tr.configuration) or {}).get("adhesion"):
         raise ValueError("the sheet observables need a scenario with adhesion")
-    width = float(adhesion["width"])
-    return float(adhesion.get("r_min", 3 * width)) + width
+    width, r_min = sheet.adhesion_lengths(tr)
+    return r_min + width
 
 
 def _contact_roughness(tr):

@@ -16,6 +16,7 @@ Observables of cell I (its limit surface, as written in the trajectory):
 Inner cells: those with six neighbours on the initial lattice (16 of a 6 x 6 sheet).
 """
 import numpy as np
+import yaml
 
 from activesurf.aggregate import volume_centroid
 from activesurf.trajectory import reduced_volume
@@ -64,6 +65,24 @@ def inner_cells(centres, spacing):
     x = np.asarray(centres)
     d = np.linalg.norm(x[:, None, :] - x[None, :, :], axis=-1)
     return np.flatnonzero(((d > 0) & (d < 1.1 * spacing)).sum(axis=1) == 6)
+
+
+def adhesion_lengths(tr):
+    """(l, r_min) of a run's adhesion, from its stored configuration (r_min defaults to 3 l);
+    (1, 3) without adhesion."""
+    a = (yaml.safe_load(tr.configuration) or {}).get("adhesion") or {}
+    width = float(a.get("width", 1))
+    return width, float(a.get("r_min", 3 * width))
+
+
+def run_parameters(tr):
+    """(D~, r_min / l, r_min + l) of a run, from its stored configuration (r_min + l: the
+    default contact distance of the lateral area)."""
+    cfg = yaml.safe_load(tr.configuration)
+    depth = float((cfg.get("adhesion") or {}).get("depth", 0))
+    width, r_min = adhesion_lengths(tr)
+    gamma = float(cfg["cells"][0].get("tension", 1.0))
+    return depth * r_min * width / gamma, r_min / width, r_min + width
 
 
 def frame_observables(tr, frame, contact_distance, origin=None):

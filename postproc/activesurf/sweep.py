@@ -191,6 +191,11 @@ def describe(record):
     return status + t
 
 
+def progress(sweep, run):
+    """'[k/N] name:', the start of every line the sweep prints about a run."""
+    return f"[{sweep.runs.index(run) + 1}/{len(sweep.runs)}] {run.name}:"
+
+
 class Stop(Exception):
     pass
 
@@ -199,8 +204,6 @@ def run_all(sweep, out, pending, records, run_command, mpirun, jobs, lock_fd):
     """Runs `pending` (--jobs at a time); returns the names of runs interrupted by a signal."""
     interrupted, running = [], {}
     queue = list(pending)
-    total = len(sweep.runs)
-    index = {run.name: k + 1 for k, run in enumerate(sweep.runs)}
 
     def stop(signum, frame):
         raise Stop()
@@ -217,7 +220,7 @@ def run_all(sweep, out, pending, records, run_command, mpirun, jobs, lock_fd):
                 # The lock goes with the run: a sweep started while it still writes is refused.
                 proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, pass_fds=(lock_fd,))
                 running[proc.pid] = (run, proc, log, time.monotonic())
-                print(f"[{index[run.name]}/{total}] {run.name}: " +
+                print(f"{progress(sweep, run)} " +
                       (f"continued from {os.path.basename(restart)}" if restart else "started"), flush=True)
             pid, status = os.wait()
             if pid not in running:
@@ -228,7 +231,7 @@ def run_all(sweep, out, pending, records, run_command, mpirun, jobs, lock_fd):
             seconds = time.monotonic() - started
             if proc.returncode < 0:
                 interrupted.append(run.name)
-                print(f"[{index[run.name]}/{total}] {run.name}: interrupted (signal {-proc.returncode}) after "
+                print(f"{progress(sweep, run)} interrupted (signal {-proc.returncode}) after "
                       f"{seconds:.0f} s; a rerun continues it", flush=True)
                 continue
             record = dict(settings(sweep, run), exit=proc.returncode,
@@ -238,7 +241,7 @@ def run_all(sweep, out, pending, records, run_command, mpirun, jobs, lock_fd):
             out.write_record(run, record)
             records[run.name] = record
             write_summary(sweep, out, records)
-            print(f"[{index[run.name]}/{total}] {run.name}: {describe(record)} ({seconds:.0f} s)", flush=True)
+            print(f"{progress(sweep, run)} {describe(record)} ({seconds:.0f} s)", flush=True)
     except Stop:
         for run, proc, log, _ in running.values():
             proc.terminate()
@@ -313,9 +316,9 @@ def main(argv=None):
         records, pending = read_records(sweep, out)
         check_runs(sweep, pending, out, run_command)
         if args.check:
-            for k, run in enumerate(sweep.runs):
+            for run in sweep.runs:
                 state = "done earlier" if run.name in records else "to run"
-                print(f"[{k + 1}/{len(sweep.runs)}] {run.name}: {state}: {' '.join('--set ' + a for a in run.assignments)}")
+                print(f"{progress(sweep, run)} {state}: {' '.join('--set ' + a for a in run.assignments)}")
             print(f"{PROGRAM}: ok, {len(pending)} of {len(sweep.runs)} runs to run")
             return 0
     except sweep_file.SweepError as e:
@@ -325,7 +328,6 @@ def main(argv=None):
         print(f"{PROGRAM}: {e.filename or args.output}: {e.strerror}", file=sys.stderr)
         return 1
 
-    index = {run.name: k + 1 for k, run in enumerate(sweep.runs)}
     for run in sweep.runs:
         r = records.get(run.name)
         if r is None:
@@ -334,7 +336,7 @@ def main(argv=None):
         if missing and frames_in(out.path(run, "h5")) > 0:
             r["observables"].update(compute_observables(out, run, missing))
             out.write_record(run, r)
-        print(f"[{index[run.name]}/{len(sweep.runs)}] {run.name}: done earlier, {describe(r)}", flush=True)
+        print(f"{progress(sweep, run)} done earlier, {describe(r)}", flush=True)
     write_summary(sweep, out, records)
     try:
         interrupted = run_all(sweep, out, pending, records, run_command, args.mpirun, args.jobs, lock_fd)

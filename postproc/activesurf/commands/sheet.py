@@ -15,7 +15,6 @@ first cell's tension); the lateral area counts the surface within --contact-dist
 import argparse
 
 import numpy as np
-import yaml
 
 from activesurf import sheet
 from activesurf.doublet_theory import beta
@@ -23,20 +22,11 @@ from activesurf.figures import save_and_report
 from activesurf.trajectory import Trajectory
 
 
-def run_parameters(tr):
-    """(D~, r_min / l, r_min + l) of a run, from its stored configuration."""
-    cfg = yaml.safe_load(tr.configuration)
-    a = cfg.get("adhesion") or {}
-    depth, width, r_min = float(a.get("depth", 0)), float(a.get("width", 1)), float(a.get("r_min", 3 * float(a.get("width", 1))))
-    gamma = float(cfg["cells"][0].get("tension", 1.0))
-    return depth * r_min * width / gamma, r_min / width, r_min + width
-
-
 def observables(paths, contact_distance):
     out = []
     for p in paths:
         tr = Trajectory(p)
-        d_tilde, ratio_rl, default_distance = run_parameters(tr)
+        d_tilde, ratio_rl, default_distance = sheet.run_parameters(tr)
         obs = sheet.frame_observables(tr, tr.frames - 1, contact_distance or default_distance)
         out.append((d_tilde, ratio_rl, obs, tr.time[-1]))
     return sorted(out, key=lambda r: r[0])

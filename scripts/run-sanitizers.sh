@@ -14,7 +14,13 @@ cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DACTIVESURF_
 cmake --build "$build_dir" -j"$jobs"
 # halt_on_error: a report is a failure, not a log line. Python's own allocations are not ours:
 # the sanitizer runtime is not preloaded into the interpreter, only our executables carry it.
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=0"
+asan="detect_leaks=1:halt_on_error=1:abort_on_error=0:detect_stack_use_after_return=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$here/scripts/lsan-suppressions.txt:print_suppressions=0"
-ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" "$@"
+status=0
+ASAN_OPTIONS="$asan" ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" -LE mpi "$@" || status=$?
+# The MPI tests with full unwinding (slower): Open MPI keeps what MPI_Init allocated until exit,
+# and only a full stack shows it is Open MPI's (scripts/lsan-suppressions.txt).
+ASAN_OPTIONS="$asan:fast_unwind_on_malloc=0" \
+  ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" -L mpi "$@" || status=$?
+exit "$status"

@@ -115,7 +115,8 @@ activesurf_test(test_events unit/events/test_reparametrisation.cpp unit/events/t
 target_link_libraries(test_events PRIVATE activesurf_events)
 
 # Distributed cells (MPI): the same tests on 1, 2 and 3 ranks (oversubscribed on 2 cores;
-# CI runs as root, which Open MPI refuses unless told).
+# CI runs as root, which Open MPI refuses unless told). Label mpi: scripts/run-sanitizers.sh
+# runs these with full unwinding, to tell Open MPI's exit-time allocations from ours.
 add_executable(test_distributed_system parallel/test_distributed_system.cpp parallel/test_distributed_ida.cpp
   parallel/test_distributed_euler.cpp
   support/mpi_gtest_main.cpp)
@@ -126,7 +127,7 @@ foreach(ranks 1 2 3)
     COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:test_distributed_system>)
   set_tests_properties(distributed_system_np${ranks} PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
-    PROCESSORS ${ranks})
+    PROCESSORS ${ranks} LABELS mpi)
 endforeach()
 # activesurf-run under mpirun: 1 (--distributed), 2 and 3 ranks equal the serial run; a
 # 2-rank run restarts on 1 and 3 ranks (~75 s).
@@ -135,7 +136,7 @@ add_test(NAME driver_run_mpi
           $<TARGET_FILE:activesurf-run> ${PROJECT_SOURCE_DIR}/postproc ${MPIEXEC_EXECUTABLE})
 set_tests_properties(driver_run_mpi PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;PYTHONDONTWRITEBYTECODE=1"
-  PROCESSORS 2 COST 500)
+  PROCESSORS 2 COST 500 LABELS mpi)
 
 # The installed package and a program of one's own built against it (examples/custom_term).
 add_test(NAME installed_package

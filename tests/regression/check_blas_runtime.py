@@ -18,7 +18,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import report  # noqa: E402
+from checks import SANITIZED, report  # noqa: E402
 
 GOOD = """time: {end: 0.5, output_interval: 0.25}
 integrator: {method: ida}
@@ -26,8 +26,6 @@ cells:
   - {semi_axes: [1.3, 0.877, 0.877], level: 1, tension: 1.0, viscosity: 1.0, friction: 0.3}
 """
 
-# AddressSanitizer reserves terabytes of address space: no address-space limit under it.
-SANITIZED = "ASAN_OPTIONS" in os.environ
 MiB = 1 << 20
 
 

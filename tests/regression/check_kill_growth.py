@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import report  # noqa: E402
+from checks import SANITIZED, SLOWDOWN, report  # noqa: E402
 
 driver, postproc = sys.argv[1:3]
 sys.path.insert(0, postproc)
@@ -37,8 +37,6 @@ growth: {{cycle_time: 1.0, seed: 3, max_cells: 8}}
 cells:
   - {{radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.3}}
 """
-SANITIZED = "ASAN_OPTIONS" in os.environ
-SLOWDOWN = 10 if SANITIZED else 1
 
 
 def frames_in(path):

@@ -16,7 +16,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import report  # noqa: E402
+from checks import SLOWDOWN, report  # noqa: E402
 
 CELL = ("    level: {level}\n    radius: 1.0\n    tension: 1.0\n    bending_modulus: 0.01\n"
         "    viscosity: 1.0\n    friction: 0.001\n")
@@ -53,7 +53,7 @@ def run(driver, mpiexec, ranks, yaml_path, out, *extra):
     cmd = [driver, yaml_path, "--output", out, "--force", *extra]
     if ranks is not None:
         cmd = [mpiexec, "--oversubscribe", "-np", str(ranks)] + cmd
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600 * SLOWDOWN)
     if p.returncode != 0:
         print(" ".join(cmd), "->", p.returncode, p.stderr.strip()[-400:])
     return p.returncode == 0
@@ -160,7 +160,7 @@ def main():
             with open(y, "w") as f:
                 f.write(DOUBLET.replace("method: ida,", f"method: ida, {key}: {value},"))
             p = subprocess.run([mpiexec, "--oversubscribe", "-np", "2", driver, y, "--output", os.path.join(d, "refused.h5"),
-                                "--force"], capture_output=True, text=True, timeout=600)
+                                "--force"], capture_output=True, text=True, timeout=600 * SLOWDOWN)
             print(f"{key}: {value} on 2 ranks -> exit {p.returncode}: {p.stderr.strip()[-200:]}")
             checks[f"{key}: {value} is refused on 2 ranks with a message naming the key"] = (
                 p.returncode != 0 and says in p.stderr)

@@ -13,7 +13,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import report  # noqa: E402
+from checks import SANITIZED, SLOWDOWN, report  # noqa: E402
 import time
 import xml.etree.ElementTree as ET
 
@@ -123,10 +123,6 @@ cells:
 """
 
 
-# Under scripts/run-sanitizers.sh the driver runs ~10x slower, and AddressSanitizer needs
-# terabytes of address space, so an address-space limit cannot be tested there.
-SANITIZED = "ASAN_OPTIONS" in os.environ
-SLOWDOWN = 10 if SANITIZED else 1
 
 
 def run(driver, args, timeout=120):

@@ -19,7 +19,9 @@ import time
 sweep_command, postproc = sys.argv[1:3]
 shipped = sys.argv[3:]
 sys.path.insert(0, postproc)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from activesurf.trajectory import Trajectory  # noqa: E402
+from checks import SLOWDOWN  # noqa: E402
 import yaml  # noqa: E402
 
 failures = 0
@@ -32,7 +34,7 @@ def check(ok, what):
 
 
 def sweep(args, **kw):
-    return subprocess.run([sweep_command] + args, capture_output=True, text=True, timeout=600, **kw)
+    return subprocess.run([sweep_command] + args, capture_output=True, text=True, timeout=600 * SLOWDOWN, **kw)
 
 
 def summary(folder):

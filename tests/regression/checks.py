@@ -1,4 +1,11 @@
-"""Shared reporting for the regression scripts: one line per check, then 'N passed, N failed'."""
+"""Shared by the regression scripts: one line per check, then 'N passed, N failed'; whether
+they run under scripts/run-sanitizers.sh."""
+import os
+
+# Under scripts/run-sanitizers.sh (it sets ASAN_OPTIONS) the drivers run ~10x slower, and
+# AddressSanitizer reserves terabytes of address space, so no address-space limit there.
+SANITIZED = "ASAN_OPTIONS" in os.environ
+SLOWDOWN = 10 if SANITIZED else 1
 
 
 def report(checks):

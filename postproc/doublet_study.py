@@ -5,10 +5,13 @@ yaml/doublet.yaml or yaml/asymmetric_doublet.yaml with --set overrides, one run 
   adhesion     contact fraction and pressure vs D~ for several (l~, kappa~, level), with the
                spherical-cap theory (beta from zeta of Eq. 37) beside them (--fine: level 4 too)
   asymmetry    centre positions X_1, X_2 vs alpha = (g1 - g2) / (g1 + g2) at fixed D~
-  convergence  pressure error vs mesh size h against the finest level, for several D~
+  convergence  Fig. 4F from a sweep folder (--sweep DIR, yaml/sweeps/doublet_convergence.yaml):
+               pressure error vs mesh size h against the finest level and against the limit
+               fitted without a reference, per D~
 
 Usage: /usr/bin/python3 postproc/doublet_study.py STUDY [--driver build/drivers/activesurf-run]
        [--dir study_runs] [--jobs 2] [--png FILE] [--quick] [--fine] [--equilibrium-speed 1e-4]
+       [--sweep DIR]
 Each run's file is DIR/<study>_<parameters>.h5; the table is printed and written as CSV.
 """
 import argparse
@@ -22,6 +25,7 @@ import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
+from activesurf.convergence import extrapolated_fit, observed_orders  # noqa: E402
 from activesurf.doublet import Doublet  # noqa: E402
 from activesurf.doublet_theory import beta, doublet_equilibrium  # noqa: E402
 
@@ -82,9 +86,9 @@ def run_all(args, points):
 
 
 def write_table(rows, path):
-    keys = list(rows[0].keys())
+    keys = list(dict.fromkeys(k for r in rows for k in r))
     with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, keys)
+        w = csv.DictWriter(f, keys, restval="")
         w.writeheader()
         w.writerows(rows)
     for r in rows:
@@ -159,31 +163,70 @@ def study_asymmetry(args):
 
 
 def study_convergence(args):
-    levels = [1, 2, 3] if args.quick else [1, 2, 3, 4]
-    d_values = [0.1] if args.quick else [0.05, 0.08, 0.1, 0.12]
-    width = 0.1
-    points = [(f"convergence_L{L}_D{D}", "yaml/doublet.yaml", overrides(D, width, 1e-2, L),
-               {"d_tilde": D, "level": L}) for L in levels for D in d_values]
-    rows = sorted(run_all(args, points), key=lambda r: (r["d_tilde"], r["level"]))
-    for r in rows:
-        r["h"] = Doublet(os.path.join(args.dir, f"convergence_L{r['level']}_D{r['d_tilde']}.h5")).mean_edge_length
-    finest = {r["d_tilde"]: r["pressure"] for r in rows if r["level"] == levels[-1]}
-    for r in rows:
-        r["pressure_error"] = abs(r["pressure"] - finest[r["d_tilde"]]) / finest[r["d_tilde"]]
+    """Fig. 4F from the folder of `activesurf-sweep yaml/sweeps/doublet_convergence.yaml`: per
+    D~, each level's pressure error against the finest level and against the limit fitted
+    without a reference (P = P* + C h^p); per h, the spread over D~ (the paper's box plot)."""
+    if not args.sweep:
+        sys.exit("doublet_study convergence: --sweep DIR, the output folder of "
+                 "activesurf-sweep yaml/sweeps/doublet_convergence.yaml")
+    summary = os.path.join(args.sweep, "summary.csv")
+    try:
+        with open(summary) as f:
+            runs = list(csv.DictReader(f))
+    except OSError as e:
+        sys.exit(f"doublet_study convergence: {summary}: {e.strerror}")
+    missing = {"pressure", "edge_length", "pressure_rate"} - set(runs[0] if runs else {})
+    if missing:
+        sys.exit(f"doublet_study convergence: {summary}: no column {', '.join(sorted(missing))} (observables of the sweep)")
+    by_d = {}
+    for r in runs:
+        if r["exit"] != "0" or not r["pressure"]:
+            print(f"{r['name']}: left out (exit {r['exit']} {r['message']})")
+            continue
+        d = round(Doublet(os.path.join(args.sweep, r["name"] + ".h5")).d_tilde, 6)
+        by_d.setdefault(d, []).append({"d_tilde": d, "run": r["name"], "mesh": r.get("point", ""), "time": float(r["time"]),
+                                       "h": float(r["edge_length"]), "pressure": float(r["pressure"]),
+                                       "pressure_rate": float(r["pressure_rate"])})
+    rows = []
+    for d, sel in sorted(by_d.items()):
+        sel.sort(key=lambda r: -r["h"])
+        reference = sel[-1]["pressure"]
+        for r in sel[:-1]:
+            r["error_vs_finest"] = abs(r["pressure"] - reference) / reference
+        if len(sel) >= 3:
+            p, limit, _ = extrapolated_fit([r["h"] for r in sel], [r["pressure"] for r in sel])
+            for r in sel:
+                r["fitted_order"], r["fitted_limit"] = p, limit
+                r["error_vs_limit"] = abs(r["pressure"] - limit) / limit
+        if len(sel) >= 3:
+            orders = observed_orders([r["h"] for r in sel[:-1]], [r["error_vs_finest"] for r in sel[:-1]])
+            for r, q in zip(sel[1:-1], orders):
+                r["order_vs_finest"] = q
+        rows += sel
+    if not rows:
+        sys.exit(f"doublet_study convergence: {summary}: no run ended")
     write_table(rows, os.path.splitext(args.png)[0] + ".csv")
+    # The box plot: per mesh (the sweep's point), the spread of the error over D~.
+    for mesh in dict.fromkeys(r["mesh"] for r in rows if "error_vs_finest" in r):
+        sel = [r for r in rows if r["mesh"] == mesh and "error_vs_finest" in r]
+        e = [r["error_vs_finest"] for r in sel]
+        print(f"{mesh}: h = {np.mean([r['h'] for r in sel]):.4f}, error vs finest over D~: median {np.median(e):.3g}, "
+              f"min {min(e):.3g}, max {max(e):.3g}")
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(5, 4))
-    for D in d_values:
-        sel = [r for r in rows if r["d_tilde"] == D and r["level"] != levels[-1]]
-        ax.loglog([r["h"] for r in sel], [r["pressure_error"] for r in sel], "o-", label=f"D~={D}")
-    h = np.array(sorted({r["h"] for r in rows if r["level"] != levels[-1]}, reverse=True))
-    ax.loglog(h, (h / h[0]) ** 3 * max(r["pressure_error"] for r in rows), "k--", label="h^3")
+    for d, sel in sorted(by_d.items()):
+        sel = [r for r in sel if "error_vs_finest" in r]
+        ax.loglog([r["h"] for r in sel], [r["error_vs_finest"] for r in sel], "o-", label=f"D~={d:g}")
+    errors = [r for r in rows if "error_vs_finest" in r]
+    if errors:
+        h = np.array(sorted({r["h"] for r in errors}, reverse=True))
+        ax.loglog(h, (h / h[0]) ** 3 * max(r["error_vs_finest"] for r in errors), "k--", label="h^3")
     ax.set_xlabel("h / ell (control edge length)")
-    ax.set_ylabel(f"|P - P(level {levels[-1]})| / P")
+    ax.set_ylabel("|P - P(finest)| / P")
     ax.legend()
     fig.tight_layout()
     fig.savefig(args.png, dpi=120)
@@ -200,12 +243,13 @@ def main():
     p.add_argument("--png", default=None)
     p.add_argument("--quick", action="store_true", help="fewer, coarser points")
     p.add_argument("--fine", action="store_true", help="adhesion: add l~ = 0.02 at level 4 (minutes per point)")
+    p.add_argument("--sweep", help="convergence: the output folder of its sweep")
     p.add_argument("--equilibrium-speed", type=float, default=1e-4,
                    help="stop a run once the shape moves slower (normal speed of the limit surfaces, rigid "
                         "motions removed; tangential creep does not count)")
     args = p.parse_args()
     args.png = args.png or f"doublet_{args.study}.png"
-    if not os.access(args.driver, os.X_OK):
+    if args.study != "convergence" and not os.access(args.driver, os.X_OK):
         sys.exit(f"doublet_study: {args.driver}: not an executable (build first, or pass --driver)")
     studies[args.study](args)
 

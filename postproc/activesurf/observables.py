@@ -10,6 +10,10 @@ summary.csv (docs/user-guide.md, Sweeps). Each is a number computed from the fil
   largest_centre_distance  the largest distance between the volume centroids of two living
                            cells, over r0 = the mean volume-equivalent radius of frame 0's cells
   mean_speed               area-weighted mean |velocity| over the limit surfaces [ell / tau]
+  pressure_rate            dP/dt over the last output interval, mean over the cells living in
+                           both frames [gamma_bar / (ell tau)]: how far from rest P still is
+  edge_length              mean control-net edge length h of the living cells [ell] (the mesh
+                           size of a convergence study)
   contact_roughness        RMS distance of each cell's contact region (its limit-surface triangles
                            within r_min + l of another cell) from the region's best-fit plane,
                            area-weighted, mean over the cells with contact [ell]: ~0 for the
@@ -53,6 +57,26 @@ def _mean_speed(tr):
     return speed / area
 
 
+def _pressure_rate(tr):
+    if tr.frames < 2:
+        raise ValueError("pressure_rate needs two frames")
+    dt = float(tr.time[-1] - tr.time[-2])
+    before = {c["id"]: c["pressure"][r] for c, r in tr.living(tr.frames - 2)}
+    rates = [(c["pressure"][r] - before[c["id"]]) / dt for c, r in tr.living(tr.frames - 1) if c["id"] in before]
+    if not rates:
+        raise ValueError("pressure_rate: no cell lives in both of the last two frames")
+    return float(np.mean(rates))
+
+
+def _edge_length(tr):
+    lengths = []
+    for c, row in tr.living(tr.frames - 1):
+        t, x = np.asarray(c["triangles"]), c["positions"][row]
+        edges = np.unique(np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]), axis=1), axis=0)
+        lengths.append(np.linalg.norm(x[edges[:, 0]] - x[edges[:, 1]], axis=1))
+    return float(np.concatenate(lengths).mean())
+
+
 def _contact_distance(tr):
     """r_min + l of the run's adhesion (activesurf.sheet: where the potential keeps 60 % of its depth)."""
     if not (yaml.safe_load(tr.configuration) or {}).get("adhesion"):
@@ -92,6 +116,8 @@ WHOLE_RUN = {
     "steps": lambda tr, origin: int(tr.statistics[-1][0]),
     "largest_centre_distance": _largest_centre_distance,
     "mean_speed": lambda tr, origin: _mean_speed(tr),
+    "pressure_rate": lambda tr, origin: _pressure_rate(tr),
+    "edge_length": lambda tr, origin: _edge_length(tr),
     "contact_roughness": lambda tr, origin: _contact_roughness(tr),
     "sheet_ratio": lambda tr, origin: _inner_sheet(tr, origin, "sheet_ratio"),
     "sheet_polarity": lambda tr, origin: _inner_sheet(tr, origin, "sheet_polarity"),

@@ -13,7 +13,7 @@ FACES = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 
 class Frames(Trajectory):
     """A trajectory in memory: cells given by centre per frame and the scalars of each frame."""
 
-    def __init__(self, centres, scalars, velocity=(0.0, 0.0, 0.0), times=None):
+    def __init__(self, centres, scalars, velocity=(0.0, 0.0, 0.0), times=None, scale=1.0):
         frames = len(centres[0])
         self.time = np.arange(frames, dtype=float) if times is None else np.asarray(times)
         self.configuration = "adhesion: {depth: 1, width: 0.1}\n"
@@ -23,6 +23,7 @@ class Frames(Trajectory):
             cell = {"id": i, "frames": np.arange(frames), "first_frame": 0,
                     "surface_triangles": FACES, "triangles": FACES,
                     "surface_positions": np.array([OCTAHEDRON + c for c in path]),
+                    "positions": np.array([scale * OCTAHEDRON + c for c in path]),
                     "surface_velocities": np.tile(np.asarray(velocity, float), (frames, 6, 1))}
             for name in ("pressure", "volume", "area", "contact_area"):
                 cell[name] = np.asarray(scalars[i][name], float)
@@ -51,6 +52,22 @@ def test_last_frame_values():
     assert got["mean_speed"] == pytest.approx(5.0)
     v = 4 * np.pi / 3 * 8
     assert got["reduced_volume:1"] == pytest.approx(6 * np.sqrt(np.pi) * v / 40**1.5)
+
+
+def test_pressure_rate_over_the_last_interval_and_the_control_edge_length():
+    v = 4 * np.pi / 3
+    tr = Frames([[(0, 0, 0)] * 3, [(5, 0, 0)] * 3],
+                [{"pressure": [9, 2, 2.5], "volume": [v] * 3, "area": [1] * 3, "contact_area": [0] * 3},
+                 {"pressure": [9, 4, 3.0], "volume": [v] * 3, "area": [1] * 3, "contact_area": [0] * 3}],
+                times=[0.0, 1.0, 1.25], scale=0.3)
+    got = observables.last_frame(tr, ["pressure_rate", "edge_length"])
+    # (0.5 / 0.25 - 1 / 0.25) / 2: the last interval only, signed, mean over the cells.
+    assert got["pressure_rate"] == pytest.approx((2.0 - 4.0) / 2)
+    # The control net's edges (an octahedron of circumradius 0.3), not the limit surface's.
+    assert got["edge_length"] == pytest.approx(0.3 * np.sqrt(2))
+    with pytest.raises(ValueError, match="two frames"):
+        observables.last_frame(Frames([[(0, 0, 0)]], [{"pressure": [1], "volume": [v], "area": [1],
+                                                         "contact_area": [0]}]), ["pressure_rate"])
 
 
 def test_frame_zero_from_the_origin_file():

@@ -48,6 +48,13 @@ Scenario read_scenario(const std::string& file) {
   } catch (const std::invalid_argument& e) {
     cfg.fail("quadrature_points", e.what());
   }
+  const std::string fit = cfg.get<std::string>("sphere_fit", "limit_points");
+  if (fit == "curvature")
+    s.setup.sphere_fit = SphereFit::curvature;
+  else if (fit == "equilibrium")
+    s.setup.sphere_fit = SphereFit::equilibrium;
+  else if (fit != "limit_points")
+    cfg.fail("sphere_fit", "must be limit_points, curvature or equilibrium, got '" + fit + "'");
   s.output = cfg.get<std::string>("output", "sphere_flow.h5");
   if (s.output.empty()) cfg.fail("output", "a file name must not be empty");
   for (auto& term : cfg.list("tension_pattern")) {
@@ -57,6 +64,14 @@ Scenario read_scenario(const std::string& file) {
     if (std::abs(c.a) > c.A) term.fail("a", "need 0 <= |a| <= A");
     term.finish();
     ph.tension.push_back(c);
+  }
+  if (s.setup.sphere_fit == SphereFit::equilibrium) {
+    double uniform = 0;
+    for (const auto& c : ph.tension)
+      if (c.A == 0) uniform = c.value;
+    for (double k : s.kappas)
+      if (uniform == 0 && k == 0)
+        cfg.fail("sphere_fit", "equilibrium needs a uniform tension (A = 0) or bending: neither is given for bending modulus 0");
   }
   cfg.finish();
   return s;

@@ -14,7 +14,8 @@ add_library(activesurf_assembly
   linear_solvers.cpp
   mechanics_system.cpp
   flow_solve.cpp
-  cell_factory.cpp)
+  cell_factory.cpp
+  sphere_energy_fit.cpp)
 target_link_libraries(activesurf_assembly
   PUBLIC activesurf_model SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu SUNDIALS::sunlinsolspgmr SUNDIALS::nvecserial
   PRIVATE ${UMFPACK_LIBRARY} ${METIS_LIBRARY} activesurf_blas ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:activesurf_warnings>)

@@ -1,5 +1,9 @@
 #include "assembly/cell_factory.hpp"
 
+#include <cmath>
+#include <numbers>
+
+#include "assembly/sphere_energy_fit.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "mesh/icosphere.hpp"
@@ -18,6 +22,19 @@ std::vector<double> sample_tension(const CellParameters& p, const BasisTable& ta
   return gamma;
 }
 
+namespace {
+
+// The energy whose discrete equilibrium the sphere is fitted to (SphereFit).
+SphereEnergy sphere_energy(const CellParameters& p, double radius) {
+  if (p.sphere_fit == SphereFit::curvature) return {0.0, 1.0, 2.0 / radius};
+  double tension = p.tension;  // a pattern's uniform part: gamma^00 Y_0^0 / radius
+  for (const HarmonicCoefficient& c : p.tension_pattern)
+    if (c.A == 0) tension = c.value / (2 * std::sqrt(std::numbers::pi) * radius);
+  return {tension, p.kappa, p.spontaneous_curvature};
+}
+
+}  // namespace
+
 CellModel make_cell_on_mesh(std::shared_ptr<const TriangleMesh> mesh, const CellParameters& p) {
   auto table = std::make_shared<const BasisTable>(*mesh, triangle_rule(p.quadrature_points));
   TensionTerm tension(*table, p.tension);
@@ -31,6 +48,8 @@ SphereCell make_sphere_cell(int level, double radius, const Eigen::Vector3d& cen
   ControlMesh ico = make_icosphere(level);
   CellModel model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(std::move(ico.mesh)), p);
   Eigen::Matrix3Xd X = fit_sphere(*model.mesh, ico.positions, radius, centre);
+  if (p.sphere_fit != SphereFit::limit_points)
+    X = fit_sphere_to_energy(model.mesh, model.table, X, radius, centre, sphere_energy(p, radius)).positions;
   if (!p.tension_pattern.empty()) model.tension = TensionTerm(*model.table, sample_tension(p, *model.table, X, centre, radius));
   PressureControl& pressure = model.pressure;
   if (pressure.constrained && pressure.target_volume == 0) pressure.target_volume = measure_surface(*model.table, X).volume;

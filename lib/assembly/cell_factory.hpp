@@ -19,6 +19,13 @@ struct ExtraTerm {
   Maker make;
 };
 
+// How a sphere's control points are found: its limit surface through points of the sphere
+// (fit_sphere); moved to the discrete surface a uniform pressure balances under the mean
+// curvature functional int (H - 2 / radius)^2 alone (curvature: geometry only) or under the
+// cell's own uniform tension and bending (equilibrium: the sphere at rest, as the model sees
+// it). Both remove the spurious bending flow of the valence-5 vertices (assembly/sphere_energy_fit.hpp).
+enum class SphereFit { limit_points, curvature, equilibrium };
+
 // Physical parameters of one cell (units: any consistent set; the drivers use the paper's
 // nondimensionalisation, docs/yaml-reference.md).
 struct CellParameters {
@@ -29,6 +36,7 @@ struct CellParameters {
   PressureControl pressure;                         // target_volume 0 means "the initial volume"
   int quadrature_points = 6;
   std::vector<ExtraTerm> extra_terms;
+  SphereFit sphere_fit = SphereFit::limit_points;   // used by make_sphere_cell
 };
 
 struct SphereCell {

@@ -22,6 +22,7 @@ FlowOnSphere solve(int level, const SphereFlowSetup& s, const std::vector<Harmon
   p.pressure.constrained = false;
   p.pressure.imposed = s.physics.pressure;
   p.quadrature_points = s.quadrature_points;
+  p.sphere_fit = s.sphere_fit;
   SphereCell cell = make_sphere_cell(level, s.physics.radius, Eigen::Vector3d::Zero(), p);
   const MechanicsSystem sys({cell.model});
   const std::vector<double> y(cell.positions.data(), cell.positions.data() + cell.positions.size());

@@ -32,6 +32,7 @@ struct SphereFlowLevel {
 struct SphereFlowSetup {
   SphereFlowParameters physics;  // radius, eta, xi, kappa, c0, imposed pressure, pattern
   int quadrature_points = 6;
+  SphereFit sphere_fit = SphereFit::limit_points;  // how the initial sphere's control points are found
 };
 
 SphereFlowLevel run_sphere_flow_level(int level, const SphereFlowSetup& setup, SUNContext ctx);

@@ -35,6 +35,8 @@ FLOW_CASES = [
     (FLOW_OK.replace("{A: 0, a: 0, value: 3.5}", "{A: 2147483647, a: 0, value: 1}"),
      "tension_pattern[0].A: must be in [0, 200], got 2147483647"),
     (FLOW_OK.replace("pressure: 2", "pressure: .inf"), "pressure: expected a finite number, got '.inf'"),
+    (FLOW_OK + "sphere_fit: exact\n", "sphere_fit: must be limit_points, curvature or equilibrium, got 'exact'"),
+    (FLOW_OK.replace("value: 3.5", "value: 0") + "sphere_fit: equilibrium\n", "sphere_fit: equilibrium needs a uniform tension"),
 ]
 
 

@@ -21,11 +21,12 @@ std::vector<HarmonicCoefficient> paper_pattern(double gamma_bar, double l) {
   return c;
 }
 
-SphereFlowSetup paper_setup(double kappa_tilde) {
+SphereFlowSetup paper_setup(double kappa_tilde, SphereFit fit = SphereFit::limit_points) {
   const double l = 1.0, gamma_bar = 1.0, eta = 1.0;
   SphereFlowSetup s;
   s.physics = {l, eta, 4 * eta / (l * l), kappa_tilde * gamma_bar * l * l, 1 / l, 2 * gamma_bar / l,
                paper_pattern(gamma_bar, l)};
+  s.sphere_fit = fit;
   return s;
 }
 
@@ -35,11 +36,11 @@ struct Study {
   std::vector<double> h, gradient, full, low;
 };
 
-Study refine(double kappa_tilde) {
+Study refine(double kappa_tilde, SphereFit fit = SphereFit::limit_points) {
   SundialsContext ctx;
   Study s;
   for (int level = 2; level <= 4; ++level) {
-    const SphereFlowLevel r = run_sphere_flow_level(level, paper_setup(kappa_tilde), ctx);
+    const SphereFlowLevel r = run_sphere_flow_level(level, paper_setup(kappa_tilde, fit), ctx);
     s.h.push_back(r.h), s.gradient.push_back(r.gradient_error), s.full.push_back(r.error);
     s.low.push_back(r.low_mode_error);
     std::printf("kappa~ %.1f level %d  h/l %.4f  gradient-driven %.3e  full %.3e  full, degrees <= 8 %.3e\n",
@@ -88,3 +89,18 @@ TEST_P(SphereFlow, LowModesOfTheFullErrorConvergeQuadraticallyWithBending) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kappa, SphereFlow, ::testing::Values(0.1, 1.0));
+
+// The remedy (docs/sphere-flow.md): the initial sphere fitted to the discrete equilibrium of
+// the cell's own uniform tension and bending. The spurious flow of the valence-5 vertices is
+// gone and the full error converges for every kappa (measured for kappa~ = 1: 5.6e-3,
+// 3.8e-4, 8.8e-5 against 0.11, 0.32, 0.70 on the interpolated sphere).
+class SphereFlowOnTheEquilibriumSphere : public ::testing::TestWithParam<double> {};
+
+TEST_P(SphereFlowOnTheEquilibriumSphere, FullErrorConvergesWithBending) {
+  const double kappa_tilde = GetParam();
+  const Study s = refine(kappa_tilde, SphereFit::equilibrium);
+  EXPECT_GE(slowest_order(s.h, s.full), 1.8);
+  EXPECT_LT(s.full.back(), 2e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kappa, SphereFlowOnTheEquilibriumSphere, ::testing::Values(0.1, 1.0));

@@ -198,7 +198,6 @@ def study_convergence(args):
             for r in sel:
                 r["fitted_order"], r["fitted_limit"] = p, limit
                 r["error_vs_limit"] = abs(r["pressure"] - limit) / limit
-        if len(sel) >= 3:
             orders = observed_orders([r["h"] for r in sel[:-1]], [r["error_vs_finest"] for r in sel[:-1]])
             for r, q in zip(sel[1:-1], orders):
                 r["order_vs_finest"] = q

@@ -12,7 +12,7 @@ D~                 D r_min l / gamma_bar, gamma_bar the mean tension of the cell
 import numpy as np
 import yaml
 
-from activesurf.trajectory import Trajectory, reduced_volume
+from activesurf.trajectory import Trajectory, edge_lengths, reduced_volume
 
 
 class Doublet:
@@ -40,8 +40,7 @@ class Doublet:
         self.centre_distance = np.linalg.norm(self.centres[1] - self.centres[0], axis=1)
         # Mean control edge length h of the first frame (both cells share the mesh level here).
         tri, x = t.cells[0]["meshes"][0]["triangles"], t.cells[0]["meshes"][0]["positions"][0]
-        edges = {tuple(sorted((int(a), int(b)))) for f in tri for a, b in ((f[0], f[1]), (f[1], f[2]), (f[2], f[0]))}
-        self.mean_edge_length = float(np.mean([np.linalg.norm(x[a] - x[b]) for a, b in edges]))
+        self.mean_edge_length = float(edge_lengths(tri, x).mean())
 
     @property
     def alpha(self):

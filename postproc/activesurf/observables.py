@@ -30,7 +30,7 @@ import yaml
 
 from activesurf import sheet
 from activesurf.aggregate import cell_centres
-from activesurf.trajectory import reduced_volume
+from activesurf.trajectory import edge_lengths, reduced_volume
 
 PER_CELL = {
     "contact_fraction": lambda c, r: c["contact_area"][r] / c["area"][r],
@@ -69,11 +69,7 @@ def _pressure_rate(tr):
 
 
 def _edge_length(tr):
-    lengths = []
-    for c, row in tr.living(tr.frames - 1):
-        t, x = np.asarray(c["triangles"]), c["positions"][row]
-        edges = np.unique(np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]), axis=1), axis=0)
-        lengths.append(np.linalg.norm(x[edges[:, 0]] - x[edges[:, 1]], axis=1))
+    lengths = [edge_lengths(c["triangles"], c["positions"][row]) for c, row in tr.living(tr.frames - 1)]
     return float(np.concatenate(lengths).mean())
 
 

@@ -101,5 +101,12 @@ def reduced_volume(volume, area):
     return 6 * np.sqrt(np.pi) * np.asarray(volume) / np.asarray(area) ** 1.5
 
 
+def edge_lengths(triangles, positions):
+    """Length of every edge (each once) of a mesh given by its triangles and vertex positions."""
+    t = np.asarray(triangles)
+    edges = np.unique(np.sort(np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]]), axis=1), axis=0)
+    return np.linalg.norm(positions[edges[:, 0]] - positions[edges[:, 1]], axis=1)
+
+
 def _text(value):
     return value.decode() if isinstance(value, bytes) else str(value)

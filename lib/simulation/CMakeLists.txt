@@ -1,6 +1,7 @@
 # The top layer: scenarios, the run loop and its output.
 add_library(activesurf_simulation
   initial_perturbation.cpp
+  rest_criterion.cpp
   restart_cells.cpp
   scenario.cpp
   term_registry.cpp

@@ -121,6 +121,7 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     if (!(s.t_end >= 0)) t.fail("end", "must be >= 0, got " + std::to_string(s.t_end));
     s.output_interval = t.require_positive("output_interval");
     s.equilibrium_speed = non_negative(t, "equilibrium_speed", 0.0);
+    s.equilibrium_rate = non_negative(t, "equilibrium_rate", 0.0);
     // Each frame holds every control point and limit point of every cell; beyond this many
     // the output interval is surely a slip (and the file would be huge).
     constexpr double kMaxFrames = 1e5;

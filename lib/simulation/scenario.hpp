@@ -18,7 +18,11 @@ namespace activesurf {
 // A validated run description (docs/yaml-reference.md lists every key, unit and default).
 struct Scenario {
   std::vector<CellSpec> cells;
-  double t_end = 0, output_interval = 0, equilibrium_speed = 0;
+  double t_end = 0, output_interval = 0;
+  // At rest (the run stops at an output time) when the shape speed falls below
+  // equilibrium_speed, or when every reported observable changed by less than
+  // equilibrium_rate per tau since the last frame (rest_criterion.hpp); 0 disables either.
+  double equilibrium_speed = 0, equilibrium_rate = 0;
   std::string method = "ida";
   IdaOptions ida;
   EulerOptions euler;

@@ -199,6 +199,42 @@ double Simulation::shape_speed(const std::vector<double>& y, const std::vector<d
   return fastest;
 }
 
+RestObservables Simulation::rest_observables(double t, const std::vector<double>& y) const {
+  const MechanicsSystem& sys = *cells_.system;
+  RestObservables o;
+  o.time = t;
+  o.contact_area = sys.contact_areas(y.data());
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    o.ids.push_back(sys.cell_id(c));
+    o.pressure.push_back(sys.pressure_dof(c) >= 0 ? y[sys.pressure_dof(c)] : sys.cell(c).pressure.imposed);
+    o.area.push_back(sys.area(c, y.data()));
+  }
+  return o;
+}
+
+std::optional<Simulation::Outcome> Simulation::at_rest(double t) {
+  char buf[240];
+  if (scenario_.equilibrium_speed > 0) {
+    const double speed = shape_speed(integrator_->state(), integrator_->state_derivative());
+    if (speed < scenario_.equilibrium_speed) {
+      std::snprintf(buf, sizeof buf, "equilibrium at t = %g (shape speed %.3g < %.3g)", t, speed,
+                    scenario_.equilibrium_speed);
+      return Outcome{Outcome::equilibrium, buf};
+    }
+  }
+  if (scenario_.equilibrium_rate > 0) {
+    RestObservables now = rest_observables(t, integrator_->state());
+    const std::optional<ObservableRate> fastest = fastest_relative_rate(last_observables_, now);
+    last_observables_ = std::move(now);
+    if (fastest && fastest->rate < scenario_.equilibrium_rate) {
+      std::snprintf(buf, sizeof buf, "equilibrium at t = %g (fastest observable change %.3g per tau, the %s, < %.3g)",
+                    t, fastest->rate, fastest->what.c_str(), scenario_.equilibrium_rate);
+      return Outcome{Outcome::equilibrium, buf};
+    }
+  }
+  return std::nullopt;
+}
+
 TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,
                                      const std::vector<Tessellation>& surfaces) {
   const MechanicsSystem& sys = *cells_.system;
@@ -294,6 +330,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
 
   try {
     output(t0_);
+    if (scenario_.equilibrium_rate > 0) last_observables_ = rest_observables(t0_, integrator_->state());
     return advance(times, output, progress);
   } catch (const TrajectoryWriteError& e) {
     const int kept = static_cast<int>(times.size());
@@ -335,15 +372,7 @@ Simulation::Outcome Simulation::advance(const std::vector<double>& times,
       return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
                                                "); that state is frame " + std::to_string(times.size() - 1) + " in " +
                                                scenario_.output};
-    if (scenario_.equilibrium_speed > 0) {
-      const double speed = shape_speed(integrator_->state(), integrator_->state_derivative());
-      if (speed < scenario_.equilibrium_speed) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "equilibrium at t = %g (shape speed %.3g < %.3g)", t_out, speed,
-                      scenario_.equilibrium_speed);
-        return {Outcome::equilibrium, buf};
-      }
-    }
+    if (auto rest = at_rest(t_out)) return *rest;
   }
   return {Outcome::reached_end, "reached t_end = " + std::to_string(scenario_.t_end)};
 }

@@ -14,6 +14,7 @@
 #include "events/reparametrisation_event.hpp"
 #include "integrators/integrator.hpp"
 #include "io/trajectory_file.hpp"
+#include "simulation/rest_criterion.hpp"
 #include "simulation/scenario.hpp"
 
 namespace activesurf {
@@ -24,7 +25,8 @@ std::vector<int> flat_triangles(const std::vector<Triangle>& triangles);
 // Runs a scenario: integrates to every output time (IDA stop times or Euler steps), writes
 // a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (the
 // shape at rest: no cell's limit surface moves normal to itself, rigid motion removed,
-// faster than the scenario's tolerance). Events (lib/events: Event) stop the integrator in
+// faster than the scenario's tolerance; or no reported observable changing faster than its
+// rate tolerance). Events (lib/events: Event) stop the integrator in
 // between, in this order: an expiring contact list (adhesion), division (with growth, at every
 // division time each dividing cell is replaced by its two daughters: a new layout),
 // reparametrisation of a distorted mesh, then remeshing where that is not enough; events due
@@ -113,6 +115,10 @@ class Simulation {
   TrajectoryWriter::CellTopology topology(int c, const Tessellation& surface) const;
   // The equilibrium test: the fastest normal, non-rigid motion of any cell's limit surface.
   double shape_speed(const std::vector<double>& y, const std::vector<double>& yp);
+  // The observables the rate criterion compares, of the state y at time t.
+  RestObservables rest_observables(double t, const std::vector<double>& y) const;
+  // The outcome at rest when either criterion holds at the frame just written at t.
+  std::optional<Outcome> at_rest(double t);
 
   Scenario scenario_;
   MPI_Comm comm_ = MPI_COMM_NULL;  // distributed runs
@@ -129,6 +135,7 @@ class Simulation {
   std::vector<LoggedEvent> log_;
   std::vector<std::string> warnings_;
   std::vector<Tessellation> last_surfaces_;  // of the last frame written
+  RestObservables last_observables_;         // of the last frame written (equilibrium_rate > 0)
 };
 
 }  // namespace activesurf

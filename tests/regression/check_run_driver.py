@@ -31,6 +31,8 @@ BAD = [
     (GOOD.replace("tension: 1.0", "tensoin: 1.0"), "cells[0].tension: required value is missing (found 'cells[0].tensoin': misspelt?)"),
     (GOOD.replace("end: 2.0", "end: -1.0"), "time.end: must be >= 0"),
     (GOOD.replace("viscosity: 1.0", "viscosity: 0"), "cells[0].viscosity: must be positive"),
+    (GOOD.replace("output_interval: 0.25", "output_interval: 0.25, equilibrium_rate: -1.0e-4"),
+     "time.equilibrium_rate: must be >= 0"),
     (GOOD.replace("method: ida", "method: rk4"), "integrator.method: must be 'ida' or 'euler'"),
     (GOOD.replace("method: ida", "method: ida, distributed_preconditioner: ranks"),
      "integrator.distributed_preconditioner: expected 'rank' or 'cells', got 'ranks'"),
@@ -214,6 +216,38 @@ def main():
         checks["restarted run stops at rest at the same time"] = (
             r2.returncode == 0 and "equilibrium at t" in r2.stdout and Trajectory(eq2).time[-1] == t_last
             and abs(Trajectory(eq2).cells[0]["positions"][-1] - Trajectory(eq).cells[0]["positions"][-1]).max() < 1e-5)
+
+        # Stop when the observables are stationary: the rate printed is that of the last two
+        # frames of the file (pressure, area, contact area as the reader gives them), below the
+        # tolerance, and the frames before were not yet (the run stopped at the first such frame).
+        rate_tol = 2.0e-3
+        rq = os.path.join(tmp, "rate.h5")
+        r = run(driver, [good, "--set", "time.end=50", "--set", f"time.equilibrium_rate={rate_tol}", "--output", rq])
+        shown = float(r.stdout.split("observable change ")[1].split()[0]) if "observable change " in r.stdout else 1e9
+        if r.returncode == 0 and shown < 1e9:
+            tr = Trajectory(rq)
+
+            def fastest_rate(k):  # between frames k - 1 and k, over every cell
+                dt = tr.time[k] - tr.time[k - 1]
+                rates = []
+                for c in tr.cells:
+                    p, a, ac = c["pressure"], c["area"], c["contact_area"]
+                    scale = max(a[k], a[k - 1])
+                    rates += [abs(p[k] - p[k - 1]) / (dt * max(abs(p[k]), abs(p[k - 1]))),
+                              abs(a[k] - a[k - 1]) / (dt * scale), abs(ac[k] - ac[k - 1]) / (dt * scale)]
+                return max(rates)
+
+            last = tr.frames - 1
+            checks["rate stop: the printed rate is the last two frames' fastest relative change"] = (
+                tr.time[-1] < 50 and abs(fastest_rate(last) - shown) <= 2e-3 * shown)
+            checks["rate stop: below the tolerance, and not yet at the frame before"] = (
+                fastest_rate(last) < rate_tol and last >= 2 and fastest_rate(last - 1) >= rate_tol)
+            r2 = run(driver, [good, "--set", "time.end=50", "--set", f"time.equilibrium_rate={rate_tol}",
+                              "--restart", rq + ":2", "--output", os.path.join(tmp, "rate2.h5")])
+            checks["rate stop: a restarted run stops at the same time"] = (
+                r2.returncode == 0 and Trajectory(os.path.join(tmp, "rate2.h5")).time[-1] == tr.time[-1])
+        else:
+            checks["rate stop: the run stops at rest, saying how fast its observables change"] = False
 
         # Cells placed through each other: refused with the intersection guard's exit code 4.
         overlap = os.path.join(tmp, "overlap.yaml")

@@ -4,9 +4,13 @@
 #   activesurf-sweep yaml/sweeps/sheet_adhesion.yaml --output sheet_adhesion
 # D = D~ / (r_min l) = D~ / 0.03 (l~ = 0.1, level 2: the finest affordable serially; the
 # paper's l~ = 0.04 needs level 3, issue 20's scalable solver). 22-80 min per run serially on
-# 2 cores.
+# 2 cores. "To rest": the shape-speed test is never met (the surfaces creep, docs/
+# validation.md, The late creep), so the runs stop once no cell's pressure, area or contact
+# area changes by more than 1e-4 per tau (relative), or at t = 40.
 scenario: ../sheet_6x6.yaml
 set:
+  time.equilibrium_speed: 0
+  time.equilibrium_rate: 1.0e-4
   perturbation.amplitude: 1.0e-3
   perturbation.rotate: true
   perturbation.seed: 1

@@ -1,8 +1,5 @@
 #include "assembly/cell_factory.hpp"
 
-#include <cmath>
-#include <numbers>
-
 #include "assembly/sphere_energy_fit.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_integrals.hpp"
@@ -27,10 +24,12 @@ namespace {
 // The energy whose discrete equilibrium the sphere is fitted to (SphereFit).
 SphereEnergy sphere_energy(const CellParameters& p, double radius) {
   if (p.sphere_fit == SphereFit::curvature) return {0.0, 1.0, 2.0 / radius};
-  double tension = p.tension;  // a pattern's uniform part: gamma^00 Y_0^0 / radius
+  if (p.tension_pattern.empty()) return {p.tension, p.kappa, p.spontaneous_curvature};
+  // A pattern's uniform part (zero without an A = 0 term): the sphere of the mean tension.
+  std::vector<HarmonicCoefficient> uniform;
   for (const HarmonicCoefficient& c : p.tension_pattern)
-    if (c.A == 0) tension = c.value / (2 * std::sqrt(std::numbers::pi) * radius);
-  return {tension, p.kappa, p.spontaneous_curvature};
+    if (c.A == 0) uniform.push_back(c);
+  return {pattern_tension(uniform, radius, Eigen::Vector3d::UnitZ()), p.kappa, p.spontaneous_curvature};
 }
 
 }  // namespace

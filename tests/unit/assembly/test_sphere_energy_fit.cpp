@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "assembly/cell_factory.hpp"
@@ -94,6 +95,31 @@ TEST(SphereFit, EquilibriumFitBalancesTensionAndBendingOfAnySpontaneousCurvature
       EXPECT_LT(after, 1e-2 * before) << "level " << level << ", C0 " << c0;
     }
   }
+}
+
+// A tension pattern's sphere is that of its uniform part, c_00 Y_0^0 / R (zero without an
+// A = 0 term), never the cell's unused uniform tension.
+TEST(SphereFit, APatternedCellIsFittedToItsMeanTension) {
+  const double radius = 1.2, y00 = 1 / (2 * std::sqrt(std::numbers::pi));
+  const Eigen::Vector3d centre(0.1, 0.2, -0.3);
+  auto patterned = [&](std::vector<HarmonicCoefficient> pattern) {
+    CellParameters p;
+    p.tension = 1.0;  // ignored where there is a pattern
+    p.tension_pattern = std::move(pattern);
+    p.kappa = 0.5;
+    p.pressure.constrained = false;
+    p.sphere_fit = SphereFit::equilibrium;
+    return make_sphere_cell(2, radius, centre, p);
+  };
+  const double mean = 0.3;
+  const SphereCell with_mean = patterned({{0, 0, mean * radius / y00}, {2, 1, 0.2}});
+  const SphereCell without_mean = patterned({{2, 1, 0.2}});
+  const SphereCell uniform = sphere(2, SphereFit::equilibrium, radius, centre, mean, 0.5, 0);
+  const SphereCell bending_only = sphere(2, SphereFit::equilibrium, radius, centre, 0.0, 0.5, 0);
+  EXPECT_LT(largest_move(with_mean, uniform), 1e-12);
+  EXPECT_LT(largest_move(without_mean, bending_only), 1e-12);
+  // The two fits differ (so the comparison above can tell the tensions apart).
+  EXPECT_GT(largest_move(uniform, bending_only), 1e-6);
 }
 
 TEST(SphereFit, AnEnergyWithoutTensionOrBendingIsRefused) {

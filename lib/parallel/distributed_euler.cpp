@@ -111,58 +111,43 @@ void DistributedEuler::step(double dt) {
 // G_X = d(Phi + E + W_adhesion)/dX - P grad V, G_P = V(X) - V0(t^{n+1}) on the owned rows.
 int DistributedEuler::residual(N_Vector u, N_Vector G, void* self) {
   auto* me = static_cast<DistributedEuler*>(self);
-  bool ok = true, finite = true;
-  try {
+  // Non-finite values on any rank are recoverable: the line search backs off.
+  return collective_callback(me->comm_, me->callback_error_, [&] {
     me->system_.step_residual(me->t_next_, N_VGetArrayPointer(u), me->dissipation_, N_VGetArrayPointer(G));
     const double* g = N_VGetArrayPointer(G);
-    for (int i = 0; i < me->system_.owned_size(); ++i) finite = finite && std::isfinite(g[i]);
-  } catch (const std::exception& e) {
-    me->callback_error_ = callback_error_text(e);
-    ok = false;
-  }
-  if (failed_on_any_rank(me->comm_, ok)) return -1;
-  return failed_on_any_rank(me->comm_, finite) ? 1 : 0;  // recoverable: the line search backs off
+    return std::all_of(g, g + me->system_.owned_size(), [](double v) { return std::isfinite(v); });
+  });
 }
 
 // Every Newton iteration (KINSetMaxSetupCalls 1): the exact step Jacobian at u, for the
 // products, and its owned blocks factorised, for the preconditioner.
 int DistributedEuler::preconditioner_setup(N_Vector u, N_Vector, N_Vector, N_Vector, void* self) {
   auto* me = static_cast<DistributedEuler*>(self);
-  bool ok = true;
-  try {
-    me->system_.step_matrix(me->t_next_, N_VGetArrayPointer(u), me->dissipation_, me->jacobian_);
-    ok = me->blocks_.factor(me->system_, me->jacobian_);
-  } catch (const std::exception& e) {
-    me->callback_error_ = callback_error_text(e);
-    ok = false;
-  }
-  return failed_on_any_rank(me->comm_, ok) ? -1 : 0;
+  // A singular block is as fatal as a throw: KINSOL has no recovery from a failed setup.
+  return collective_callback(me->comm_, me->callback_error_, [&] {
+           me->system_.step_matrix(me->t_next_, N_VGetArrayPointer(u), me->dissipation_, me->jacobian_);
+           return me->blocks_.factor(me->system_, me->jacobian_);
+         }) == 0
+             ? 0
+             : -1;
 }
 
 int DistributedEuler::preconditioner_solve(N_Vector, N_Vector, N_Vector, N_Vector, N_Vector v, void* self) {
   auto* me = static_cast<DistributedEuler*>(self);
-  bool ok = true;
-  try {
+  return collective_callback(me->comm_, me->callback_error_, [&] {
     me->rhs_.assign(N_VGetArrayPointer(v), N_VGetArrayPointer(v) + me->system_.owned_size());
     me->blocks_.solve(me->rhs_.data(), N_VGetArrayPointer(v));  // KINSOL's v is in and out
-  } catch (const std::exception& e) {
-    me->callback_error_ = callback_error_text(e);
-    ok = false;
-  }
-  return failed_on_any_rank(me->comm_, ok) ? -1 : 0;
+    return true;
+  });
 }
 
 int DistributedEuler::jacobian_times(N_Vector v, N_Vector Jv, N_Vector, sunbooleantype* new_u, void* self) {
   auto* me = static_cast<DistributedEuler*>(self);
-  bool ok = true;
-  try {
-    me->system_.multiply(me->jacobian_, nullptr, 0.0, N_VGetArrayPointer(v), N_VGetArrayPointer(Jv));
-  } catch (const std::exception& e) {
-    me->callback_error_ = callback_error_text(e);
-    ok = false;
-  }
   *new_u = SUNFALSE;  // the setup of this iterate assembled the Jacobian at u
-  return failed_on_any_rank(me->comm_, ok) ? -1 : 0;
+  return collective_callback(me->comm_, me->callback_error_, [&] {
+    me->system_.multiply(me->jacobian_, nullptr, 0.0, N_VGetArrayPointer(v), N_VGetArrayPointer(Jv));
+    return true;
+  });
 }
 
 }  // namespace activesurf

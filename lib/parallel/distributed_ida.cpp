@@ -43,8 +43,6 @@ void DistributedIdaIntegrator::check(int code, const char* call, double t) const
                                    take_flag_name(IDAGetReturnFlagName(code)), callback_error_, sundials_message_));
 }
 
-bool DistributedIdaIntegrator::any_failed(bool ok) const { return failed_on_any_rank(comm_, ok); }
-
 void DistributedIdaIntegrator::set_event_functions(std::vector<EventFunction> g) {
   events_ = std::move(g);
   events_changed_ = true;
@@ -52,18 +50,12 @@ void DistributedIdaIntegrator::set_event_functions(std::vector<EventFunction> g)
 
 int DistributedIdaIntegrator::residual(double t, N_Vector y, N_Vector yp, N_Vector r, void* self) {
   auto* me = static_cast<DistributedIdaIntegrator*>(self);
-  bool ok = true, finite = true;
-  try {
+  // A degenerate trial surface (non-finite values) on any rank: IDA cuts the step on every rank.
+  return collective_callback(me->comm_, me->callback_error_, [&] {
     me->system_.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), N_VGetArrayPointer(r));
     const double* f = N_VGetArrayPointer(r);
-    for (int i = 0; i < me->system_.owned_size(); ++i) finite = finite && std::isfinite(f[i]);
-  } catch (const std::exception& e) {
-    me->callback_error_ = callback_error_text(e);
-    ok = false;
-  }
-  if (me->any_failed(ok)) return -1;
-  // A degenerate trial surface on any rank: IDA cuts the step on every rank.
-  return me->any_failed(finite) ? 1 : 0;
+    return std::all_of(f, f + me->system_.owned_size(), [](double v) { return std::isfinite(v); });
+  });
 }
 
 int DistributedIdaIntegrator::roots(double, N_Vector y, N_Vector, double* g, void* self) {
@@ -73,8 +65,7 @@ int DistributedIdaIntegrator::roots(double, N_Vector y, N_Vector, double* g, voi
 }
 
 bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp, double cj) {
-  bool ok = true;
-  try {
+  return collective_callback(comm_, callback_error_, [&] {
     system_.matrix(t, y, yp, 1.0, 0.0, dF_dy_);     // dF/dX + dF/dP
     system_.matrix(t, y, yp, 0.0, 1.0, dF_dydot_);  // dF/dXdot + dF/dP
     // dF/dP is in both: keep it only in dF/dy.
@@ -85,16 +76,13 @@ bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp
         if (std::binary_search(pressures.begin(), pressures.end(), static_cast<int>(p.cols[e]))) dF_dydot_[e] = 0;
     newton_.resize(dF_dy_.size());
     for (std::size_t e = 0; e < newton_.size(); ++e) newton_[e] = dF_dy_[e] + cj * dF_dydot_[e];
-    ok = blocks_.factor(system_, newton_);
+    const bool factored = blocks_.factor(system_, newton_);
     ++assemblies_;
     setup_t_ = t;
     setup_cj_ = cj;
     pattern_epoch_ = system_.pattern_epoch();
-  } catch (const std::exception& e) {
-    callback_error_ = callback_error_text(e);
-    ok = false;
-  }
-  return !any_failed(ok);
+    return factored;
+  }) == 0;
 }
 
 int DistributedIdaIntegrator::preconditioner_setup(double t, N_Vector y, N_Vector yp, N_Vector, double cj, void* self) {
@@ -105,27 +93,19 @@ int DistributedIdaIntegrator::preconditioner_setup(double t, N_Vector y, N_Vecto
 int DistributedIdaIntegrator::preconditioner_solve(double, N_Vector, N_Vector, N_Vector, N_Vector in, N_Vector out,
                                                    double, double, void* self) {
   auto* me = static_cast<DistributedIdaIntegrator*>(self);
-  bool ok = true;
-  try {
+  return collective_callback(me->comm_, me->callback_error_, [&] {
     me->blocks_.solve(N_VGetArrayPointer(in), N_VGetArrayPointer(out));
-  } catch (const std::exception& e) {
-    me->callback_error_ = callback_error_text(e);
-    ok = false;
-  }
-  return me->any_failed(ok) ? -1 : 0;
+    return true;
+  });
 }
 
 int DistributedIdaIntegrator::jacobian_times(double, N_Vector, N_Vector, N_Vector, N_Vector v, N_Vector Jv, double cj,
                                              void* self, N_Vector, N_Vector) {
   auto* me = static_cast<DistributedIdaIntegrator*>(self);
-  bool ok = true;
-  try {
+  return collective_callback(me->comm_, me->callback_error_, [&] {
     me->system_.multiply(me->dF_dy_, &me->dF_dydot_, cj, N_VGetArrayPointer(v), N_VGetArrayPointer(Jv));
-  } catch (const std::exception& e) {
-    me->callback_error_ = callback_error_text(e);
-    ok = false;
-  }
-  return me->any_failed(ok) ? -1 : 0;
+    return true;
+  });
 }
 
 void DistributedIdaIntegrator::create(double t0) {
@@ -183,7 +163,7 @@ bool DistributedIdaIntegrator::advance_to(double t_out) {
   if (!mem_) throw SolverError("DistributedIdaIntegrator::advance_to called before initialize");
   if (!(t_out > t_)) return false;
   // A new contact pattern on any rank: every rank assembles again (the exchange is collective).
-  if (pattern_epoch_ >= 0 && any_failed(pattern_epoch_ == system_.pattern_epoch())) {
+  if (pattern_epoch_ >= 0 && failed_on_any_rank(comm_, pattern_epoch_ == system_.pattern_epoch())) {
     if (!setup(t_, y_.data(), yp_.data(), setup_cj_))
       throw SolverError("the preconditioner setup after a contact change failed at t = " + std::to_string(t_) + ": " +
                         callback_error_);

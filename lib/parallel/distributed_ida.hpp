@@ -56,8 +56,6 @@ class DistributedIdaIntegrator : public DistributedIntegrator {
   // Assembles dF/dy and dF/dydot at (t, y, yp) and factorises the owned blocks of
   // dF/dy + cj dF/dydot; false when a block is singular on any rank.
   bool setup(double t, const double* y, const double* yp, double cj);
-  // True on every rank when `ok` is false on any: a collective verdict for callbacks.
-  bool any_failed(bool ok) const;
   void check(int code, const char* call, double t) const;
   void create(double t0);
   void free_memory();

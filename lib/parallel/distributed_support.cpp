@@ -48,6 +48,12 @@ bool failed_on_any_rank(MPI_Comm comm, bool ok) {
   return failed != 0;
 }
 
+int collective_callback_code(MPI_Comm comm, bool returned_true, bool threw) {
+  int worst = threw ? 2 : returned_true ? 0 : 1;
+  check_mpi(MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_INT, MPI_MAX, comm), "MPI_Allreduce (callback verdict)");
+  return worst == 2 ? -1 : worst;
+}
+
 void distributed_instantaneous_flow(DistributedSystem& system, double t, std::vector<double>& y,
                                     std::vector<double>& yp, OwnedPreconditioner& blocks,
                                     const LinearSolverOptions& krylov, SUNContext ctx) {

@@ -4,9 +4,12 @@
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_nvector.h>
 
+#include <exception>
+#include <string>
 #include <vector>
 
 #include "assembly/linear_solvers.hpp"
+#include "integrators/sundials_messages.hpp"
 #include "parallel/distributed_system.hpp"
 #include "parallel/owned_preconditioner.hpp"
 
@@ -29,5 +32,22 @@ N_Vector new_owned_vector(const DistributedSystem& system, SUNContext ctx);
 // True on every rank when `ok` is false on any: the collective verdict of a callback, so the
 // ranks never disagree about a failure.
 bool failed_on_any_rank(MPI_Comm comm, bool ok);
+
+// The return code of a SUNDIALS callback run on every rank, agreed by all of them in one
+// reduction: 0 when `work` returned true everywhere; 1 (recoverable: IDA cuts the step,
+// KINSOL's line search backs off) when it returned false on some rank and threw on none;
+// -1 (unrecoverable) when it threw on some rank, whose message is kept in `error` there.
+int collective_callback_code(MPI_Comm comm, bool returned_true, bool threw);
+template <typename Work>
+int collective_callback(MPI_Comm comm, std::string& error, Work&& work) {
+  bool returned_true = false, threw = false;
+  try {
+    returned_true = work();
+  } catch (const std::exception& e) {
+    error = callback_error_text(e);
+    threw = true;
+  }
+  return collective_callback_code(comm, returned_true, threw);
+}
 
 }  // namespace activesurf

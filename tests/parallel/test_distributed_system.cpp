@@ -6,8 +6,11 @@
 #include <mpi.h>
 
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "parallel/cell_partition.hpp"
+#include "parallel/distributed_support.hpp"
 #include "parallel/owned_preconditioner.hpp"
 #include "support/distributed_test_systems.hpp"
 
@@ -151,4 +154,24 @@ TEST(OwnedPreconditioner, TheRankBlockInvertsTheOwnedRowsAndColumns) {
     d.system->multiply(A, nullptr, 0.0, z.data(), w.data());
     for (int i = 0; i < n; ++i) EXPECT_NEAR(w[i], r[i], 1e-9);
   }
+}
+
+// A callback's verdict is the worst of any rank's, the same on all (so no rank goes on
+// while another stops): a throw anywhere is fatal (-1) with its message kept where it was
+// thrown; a false anywhere, without a throw, recoverable (1); true everywhere, 0.
+TEST(CollectiveCallback, EveryRankGetsTheWorstVerdict) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  const int last = size - 1;
+  std::string error;
+  EXPECT_EQ(collective_callback(MPI_COMM_WORLD, error, [] { return true; }), 0);
+  EXPECT_TRUE(error.empty());
+  EXPECT_EQ(collective_callback(MPI_COMM_WORLD, error, [&] { return rank != last; }), 1);
+  EXPECT_EQ(collective_callback(MPI_COMM_WORLD, error, [&] {
+              if (rank == last) throw std::runtime_error("a degenerate element");
+              return rank != 0;  // and a recoverable false elsewhere (with 3 ranks): the throw wins
+            }),
+            -1);
+  EXPECT_EQ(error.find("a degenerate element") != std::string::npos, rank == last) << error;
 }

@@ -62,6 +62,31 @@ SolverStatistics read_ida_counters(void* mem) {
   return s;
 }
 
+void set_falling_roots(void* mem, int count, IDARootFn g, double t, const IdaCheck& check) {
+  check(IDARootInit(mem, count, count == 0 ? nullptr : g), "IDARootInit", t);
+  if (count == 0) return;
+  std::vector<int> falling(static_cast<std::size_t>(count), -1);
+  check(IDASetRootDirection(mem, falling.data()), "IDASetRootDirection", t);
+}
+
+void calc_consistent_start(void* mem, double t0, N_Vector y, N_Vector yp, const IdaCheck& check) {
+  const double first_out = t0 + std::max(1e-6, 1e-3 * std::abs(t0));
+  check(IDACalcIC(mem, IDA_YA_YDP_INIT, first_out), "IDACalcIC", t0);
+  check(IDAGetConsistentIC(mem, y, yp), "IDAGetConsistentIC", t0);
+}
+
+bool solve_until(void* mem, double t_out, N_Vector y, N_Vector yp, double& t_reached, const IdaCheck& check) {
+  while (t_reached < t_out) {
+    // IDA_NORMAL: IDA steps to or past t_out and returns the solution there (interpolated
+    // when it stepped past), or the earlier root of an event function.
+    const int flag = IDASolve(mem, t_out, &t_reached, y, yp, IDA_NORMAL);
+    check(flag, "IDASolve", t_reached);
+    if (flag == IDA_ROOT_RETURN) return true;
+    if (flag == IDA_TSTOP_RETURN || flag == IDA_SUCCESS) break;
+  }
+  return false;
+}
+
 void IdaIntegrator::check(int code, const char* call, double t) const {
   if (code >= 0) return;
   throw SolverError(solver_failure(std::string(call) + " failed at t = " + std::to_string(t),
@@ -182,18 +207,13 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
       check(IDASetJacFn(mem_, jacobian), "IDASetJacFn", t0);
     }
   }
+  const IdaCheck checked = [this](int code, const char* call, double t) { check(code, call, t); };
   if (events_changed_) {
-    check(IDARootInit(mem_, static_cast<int>(events_.size()), events_.empty() ? nullptr : roots), "IDARootInit", t0);
-    if (!events_.empty()) {
-      std::vector<int> falling(events_.size(), -1);  // positive -> negative only
-      check(IDASetRootDirection(mem_, falling.data()), "IDASetRootDirection", t0);
-    }
+    set_falling_roots(mem_, static_cast<int>(events_.size()), roots, t0, checked);
     events_changed_ = false;
   }
-  // IDA's own consistent-initial-condition step (docs/design.md §2): algebraic y and all of ydot.
-  const double first_out = t0 + std::max(1e-6, 1e-3 * std::abs(t0));
-  check(IDACalcIC(mem_, IDA_YA_YDP_INIT, first_out), "IDACalcIC", t0);
-  check(IDAGetConsistentIC(mem_, y_nv_->v, yp_nv_->v), "IDAGetConsistentIC", t0);
+  // IDA's own consistent-initial-condition step (docs/design.md §2).
+  calc_consistent_start(mem_, t0, y_nv_->v, yp_nv_->v, checked);
   t_ = t0;
   pull();
 }
@@ -207,21 +227,11 @@ bool IdaIntegrator::advance_to(double t_out) {
   if (linear_.update(system_, y_nv_->v)) attach_linear_solver(t_);
   if (options_.stop_at_outputs) check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
   double t_reached = t_;
-  while (t_reached < t_out) {
-    // IDA_NORMAL: IDA steps to or past t_out and returns the solution there (interpolated
-    // when it stepped past), or the earlier root of an event function.
-    const int flag = IDASolve(mem_, t_out, &t_reached, y_nv_->v, yp_nv_->v, IDA_NORMAL);
-    check(flag, "IDASolve", t_reached);
-    if (flag == IDA_ROOT_RETURN) {
-      t_ = t_reached;
-      pull();
-      return true;
-    }
-    if (flag == IDA_TSTOP_RETURN || flag == IDA_SUCCESS) break;
-  }
-  t_ = t_out;
+  const bool root = solve_until(mem_, t_out, y_nv_->v, yp_nv_->v, t_reached,
+                                [this](int code, const char* call, double t) { check(code, call, t); });
+  t_ = root ? t_reached : t_out;
   pull();
-  return false;
+  return root;
 }
 
 void IdaIntegrator::pull() {

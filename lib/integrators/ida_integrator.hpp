@@ -1,4 +1,7 @@
 #pragma once
+#include <ida/ida.h>
+
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -36,6 +39,17 @@ void apply_ida_options(void* ida_mem, const IdaOptions& options);
 // IDA's counters (residual evaluations including the linear solver's; jacobian_evaluations
 // from IDAGetNumJacEvals: zero for matrix-free solvers).
 SolverStatistics read_ida_counters(void* ida_mem);
+
+// The control flow both IDA integrators (this serial one, the distributed one) share; each
+// passes its own check, which throws SolverError naming the call and the time.
+using IdaCheck = std::function<void(int code, const char* call, double t)>;
+// `count` event functions evaluated by `g`, each firing from positive to negative only.
+void set_falling_roots(void* ida_mem, int count, IDARootFn g, double t, const IdaCheck& check);
+// IDA's consistent-initial-condition step at t0 (algebraic y and all of ydot), left in y, yp.
+void calc_consistent_start(void* ida_mem, double t0, N_Vector y, N_Vector yp, const IdaCheck& check);
+// IDASolve (IDA_NORMAL) towards t_out: true at the earlier root of an event function, false
+// at t_out; t_reached is where IDA stopped.
+bool solve_until(void* ida_mem, double t_out, N_Vector y, N_Vector yp, double& t_reached, const IdaCheck& check);
 
 // SUNDIALS IDA (variable-order, variable-step BDF) on the index-1 DAE of MechanicsSystem:
 // differential positions, algebraic pressures (IDASetId), the exact sparse Jacobian

@@ -141,17 +141,12 @@ void DistributedIdaIntegrator::initialize(double t0, const std::vector<double>& 
   y_ = y0;
   distributed_instantaneous_flow(system_, t0, y_, yp_, blocks_, options_.linear_solver, ctx_);
   create(t0);
+  const IdaCheck checked = [this](int code, const char* call, double t) { check(code, call, t); };
   if (events_changed_) {
-    check(IDARootInit(mem_, static_cast<int>(events_.size()), events_.empty() ? nullptr : roots), "IDARootInit", t0);
-    if (!events_.empty()) {
-      std::vector<int> falling(events_.size(), -1);
-      check(IDASetRootDirection(mem_, falling.data()), "IDASetRootDirection", t0);
-    }
+    set_falling_roots(mem_, static_cast<int>(events_.size()), roots, t0, checked);
     events_changed_ = false;
   }
-  const double first_out = t0 + std::max(1e-6, 1e-3 * std::abs(t0));
-  check(IDACalcIC(mem_, IDA_YA_YDP_INIT, first_out), "IDACalcIC", t0);
-  check(IDAGetConsistentIC(mem_, y_nv_, yp_nv_), "IDAGetConsistentIC", t0);
+  calc_consistent_start(mem_, t0, y_nv_, yp_nv_, checked);
   t_ = t0;
   const double* y = N_VGetArrayPointer(y_nv_);
   const double* yp = N_VGetArrayPointer(yp_nv_);
@@ -170,18 +165,14 @@ bool DistributedIdaIntegrator::advance_to(double t_out) {
   }
   if (options_.stop_at_outputs) check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
   double t_reached = t_;
-  int flag = IDA_SUCCESS;
-  while (t_reached < t_out) {
-    flag = IDASolve(mem_, t_out, &t_reached, y_nv_, yp_nv_, IDA_NORMAL);
-    check(flag, "IDASolve", t_reached);
-    if (flag == IDA_ROOT_RETURN || flag == IDA_TSTOP_RETURN || flag == IDA_SUCCESS) break;
-  }
-  t_ = flag == IDA_ROOT_RETURN ? t_reached : t_out;
+  const bool root = solve_until(mem_, t_out, y_nv_, yp_nv_, t_reached,
+                                [this](int code, const char* call, double t) { check(code, call, t); });
+  t_ = root ? t_reached : t_out;
   const double* y = N_VGetArrayPointer(y_nv_);
   const double* yp = N_VGetArrayPointer(yp_nv_);
   y_.assign(y, y + system_.owned_size());
   yp_.assign(yp, yp + system_.owned_size());
-  return flag == IDA_ROOT_RETURN;
+  return root;
 }
 
 std::vector<int> DistributedIdaIntegrator::events_found() const {

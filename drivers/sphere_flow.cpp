@@ -48,13 +48,11 @@ Scenario read_scenario(const std::string& file) {
   } catch (const std::invalid_argument& e) {
     cfg.fail("quadrature_points", e.what());
   }
-  const std::string fit = cfg.get<std::string>("sphere_fit", "limit_points");
-  if (fit == "curvature")
-    s.setup.sphere_fit = SphereFit::curvature;
-  else if (fit == "equilibrium")
-    s.setup.sphere_fit = SphereFit::equilibrium;
-  else if (fit != "limit_points")
-    cfg.fail("sphere_fit", "must be limit_points, curvature or equilibrium, got '" + fit + "'");
+  try {
+    s.setup.sphere_fit = sphere_fit_named(cfg.get<std::string>("sphere_fit", "limit_points"));
+  } catch (const std::invalid_argument& e) {
+    cfg.fail("sphere_fit", e.what());
+  }
   s.output = cfg.get<std::string>("output", "sphere_flow.h5");
   if (s.output.empty()) cfg.fail("output", "a file name must not be empty");
   for (auto& term : cfg.list("tension_pattern")) {

@@ -78,7 +78,8 @@ activesurf_test(test_simulation unit/simulation/test_restart.cpp unit/simulation
   unit/simulation/test_term_registry.cpp
   unit/simulation/test_run_failures.cpp
   unit/simulation/test_initial_perturbation.cpp
-  unit/simulation/test_rest_criterion.cpp)
+  unit/simulation/test_rest_criterion.cpp
+  unit/simulation/test_scenario_sphere_fit.cpp)
 target_link_libraries(test_simulation PRIVATE activesurf_simulation)
 activesurf_test(test_doublet verification/test_doublet.cpp COST 1000)  # ~2.5 min
 target_link_libraries(test_doublet PRIVATE activesurf_simulation)

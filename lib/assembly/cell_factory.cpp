@@ -1,5 +1,7 @@
 #include "assembly/cell_factory.hpp"
 
+#include <stdexcept>
+
 #include "assembly/sphere_energy_fit.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_integrals.hpp"
@@ -19,17 +21,27 @@ std::vector<double> sample_tension(const CellParameters& p, const BasisTable& ta
   return gamma;
 }
 
+SphereFit sphere_fit_named(const std::string& name) {
+  if (name == "limit_points") return SphereFit::limit_points;
+  if (name == "curvature") return SphereFit::curvature;
+  if (name == "equilibrium") return SphereFit::equilibrium;
+  throw std::invalid_argument("must be limit_points, curvature or equilibrium, got '" + name + "'");
+}
+
 namespace {
 
 // The energy whose discrete equilibrium the sphere is fitted to (SphereFit).
 SphereEnergy sphere_energy(const CellParameters& p, double radius) {
   if (p.sphere_fit == SphereFit::curvature) return {0.0, 1.0, 2.0 / radius};
-  if (p.tension_pattern.empty()) return {p.tension, p.kappa, p.spontaneous_curvature};
+  // At scale s the energy gamma A + kappa W(C0) is s^2 (gamma A + kappa / s^2 W(C0 s)) of
+  // the unscaled surface (W, the Helfrich integral, is invariant under scaling for C0 = 0).
+  const double s = p.sphere_fit_scale, kappa = p.kappa / (s * s), c0 = p.spontaneous_curvature * s;
+  if (p.tension_pattern.empty()) return {p.tension, kappa, c0};
   // A pattern's uniform part (zero without an A = 0 term): the sphere of the mean tension.
   std::vector<HarmonicCoefficient> uniform;
   for (const HarmonicCoefficient& c : p.tension_pattern)
     if (c.A == 0) uniform.push_back(c);
-  return {pattern_tension(uniform, radius, Eigen::Vector3d::UnitZ()), p.kappa, p.spontaneous_curvature};
+  return {pattern_tension(uniform, radius, Eigen::Vector3d::UnitZ()), kappa, c0};
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ struct ExtraTerm {
 // cell's own uniform tension and bending (equilibrium: the sphere at rest, as the model sees
 // it). Both remove the spurious bending flow of the valence-5 vertices (assembly/sphere_energy_fit.hpp).
 enum class SphereFit { limit_points, curvature, equilibrium };
+// The fit named as in the scenarios (limit_points, curvature, equilibrium); throws
+// std::invalid_argument naming the choices otherwise.
+SphereFit sphere_fit_named(const std::string& name);
 
 // Physical parameters of one cell (units: any consistent set; the drivers use the paper's
 // nondimensionalisation, docs/yaml-reference.md).
@@ -37,6 +40,10 @@ struct CellParameters {
   int quadrature_points = 6;
   std::vector<ExtraTerm> extra_terms;
   SphereFit sphere_fit = SphereFit::limit_points;   // used by make_sphere_cell
+  // The factor the caller scales the built sphere by afterwards (a scenario builds every cell
+  // on the unit sphere): the equilibrium fit balances the energy at that size, i.e. bending
+  // kappa / scale^2 and spontaneous curvature C0 scale on the unit sphere.
+  double sphere_fit_scale = 1;
 };
 
 struct SphereCell {

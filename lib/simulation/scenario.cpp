@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "geometry/surface_integrals.hpp"
 #include "io/text_parse.hpp"
@@ -102,6 +103,21 @@ CellSpec read_cell(ConfigSection& c, int default_points, const std::vector<Extra
     p.pressure.constrained = false;
     if (c.has("volume_relaxation_time"))
       c.fail("volume_relaxation_time", "applies only to pressure: constrained");
+  }
+  try {
+    p.sphere_fit = sphere_fit_named(c.get<std::string>("sphere_fit", "limit_points"));
+  } catch (const std::invalid_argument& e) {
+    c.fail("sphere_fit", e.what());
+  }
+  if (p.sphere_fit != SphereFit::limit_points) {
+    if (s.semi_axes.maxCoeff() != s.semi_axes.minCoeff())
+      c.fail("sphere_fit", "fits a sphere: give radius (or equal semi_axes), not an ellipsoid");
+    p.sphere_fit_scale = s.semi_axes[0];  // the cell is built on the unit sphere, then scaled
+    const bool uniform_tension = p.tension_pattern.empty() ||
+                                 std::any_of(p.tension_pattern.begin(), p.tension_pattern.end(),
+                                             [](const HarmonicCoefficient& h) { return h.A == 0 && h.value != 0; });
+    if (p.sphere_fit == SphereFit::equilibrium && !uniform_tension && p.kappa == 0)
+      c.fail("sphere_fit", "equilibrium needs a uniform tension (a tension_pattern term with A = 0) or bending");
   }
   c.finish();
   return s;

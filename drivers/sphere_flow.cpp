@@ -64,9 +64,7 @@ Scenario read_scenario(const std::string& file) {
     ph.tension.push_back(c);
   }
   if (s.setup.sphere_fit == SphereFit::equilibrium) {
-    double uniform = 0;
-    for (const auto& c : ph.tension)
-      if (c.A == 0) uniform = c.value;
+    const double uniform = pattern_tension(uniform_part(ph.tension), 1.0, Eigen::Vector3d::UnitZ());
     for (double k : s.kappas)
       if (uniform == 0 && k == 0)
         cfg.fail("sphere_fit", "equilibrium needs a uniform tension (A = 0) or bending: neither is given for bending modulus 0");

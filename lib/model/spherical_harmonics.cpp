@@ -73,4 +73,11 @@ double pattern_tension(const std::vector<HarmonicCoefficient>& pattern, double r
   return evaluate_harmonic_series(pattern, d) / radius;
 }
 
+std::vector<HarmonicCoefficient> uniform_part(const std::vector<HarmonicCoefficient>& pattern) {
+  std::vector<HarmonicCoefficient> uniform;
+  for (const HarmonicCoefficient& c : pattern)
+    if (c.A == 0) uniform.push_back(c);
+  return uniform;
+}
+
 }  // namespace activesurf

@@ -32,5 +32,7 @@ double evaluate_harmonic_series(const std::vector<HarmonicCoefficient>& series, 
 // A tension pattern on a sphere of radius l at direction d from its centre: the coefficients
 // are of harmonics orthonormal on that sphere, Y / l, so gamma(d) = sum c_Aa Y_A^a(d / |d|) / l.
 double pattern_tension(const std::vector<HarmonicCoefficient>& pattern, double radius, const Eigen::Vector3d& d);
+// The pattern's uniform part: its A = 0 terms (empty when it has none).
+std::vector<HarmonicCoefficient> uniform_part(const std::vector<HarmonicCoefficient>& pattern);
 
 }  // namespace activesurf

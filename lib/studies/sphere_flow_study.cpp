@@ -31,9 +31,7 @@ std::vector<double> instantaneous_flow(const SphereCell& cell, SUNContext ctx) {
 }  // namespace
 
 SphereFlowLevel run_sphere_flow_level(int level, const SphereFlowSetup& setup, SUNContext ctx) {
-  std::vector<HarmonicCoefficient> uniform;
-  for (const auto& c : setup.physics.tension)
-    if (c.A == 0) uniform.push_back(c);
+  const std::vector<HarmonicCoefficient> uniform = uniform_part(setup.physics.tension);
   const SphereCell cell = make_sphere_cell(level, setup.physics.radius, Eigen::Vector3d::Zero(),
                                           cell_parameters(setup, setup.physics.tension));
   const std::vector<double> full_ydot = instantaneous_flow(cell, ctx);

@@ -23,6 +23,15 @@
 namespace activesurf {
 namespace {
 
+std::string preconditioner_description(OwnedBlocks kind) {
+  switch (kind) {
+    case OwnedBlocks::rank: return "each rank's block";
+    case OwnedBlocks::cells: return "each cell's block";
+    case OwnedBlocks::overlap: return "each cell's block with one layer of overlap";
+  }
+  return "?";
+}
+
 struct RestartSource {
   std::string path;
   int frame = -1;  // negative counts from the end
@@ -141,8 +150,8 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
     std::printf("%s\n", current_blas().describe().c_str());
     const std::string solver =
         mpi.size > 1 || distributed
-            ? "distributed over " + std::to_string(mpi.size) + " rank(s), GMRES preconditioned by each " +
-                  (scenario.ida.linear_solver.distributed_cell_blocks ? "cell's" : "rank's") + " block, cells moved " +
+            ? "distributed over " + std::to_string(mpi.size) + " rank(s), GMRES preconditioned by " +
+                  preconditioner_description(scenario.ida.linear_solver.distributed_blocks) + ", cells moved " +
                   std::to_string(sim.repartitions()) + " times as the contacts changed"
             : "linear solver: " + linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size())) +
                   (scenario.ida.linear_solver.krylov_overlap > 0

@@ -28,6 +28,22 @@ std::string linear_solver_name(LinearSolverKind kind) {
   return "?";
 }
 
+OwnedBlocks parse_owned_blocks(const std::string& name) {
+  if (name == "rank") return OwnedBlocks::rank;
+  if (name == "cells") return OwnedBlocks::cells;
+  if (name == "overlap") return OwnedBlocks::overlap;
+  throw std::invalid_argument("expected 'rank', 'cells' or 'overlap', got '" + name + "'");
+}
+
+std::string owned_blocks_name(OwnedBlocks kind) {
+  switch (kind) {
+    case OwnedBlocks::rank: return "rank";
+    case OwnedBlocks::cells: return "cells";
+    case OwnedBlocks::overlap: return "overlap";
+  }
+  return "?";
+}
+
 LinearSolverKind resolve_linear_solver(const LinearSolverOptions& options, int unknowns) {
   if (options.kind != LinearSolverKind::automatic) return options.kind;
   return unknowns < options.auto_threshold ? LinearSolverKind::klu : LinearSolverKind::umfpack;

@@ -24,6 +24,18 @@ namespace activesurf {
 //   auto     klu below `auto_threshold` unknowns, umfpack above (measured, docs/performance.md).
 enum class LinearSolverKind { automatic, klu, umfpack, krylov };
 
+// The preconditioner of the distributed GMRES (lib/parallel, OwnedPreconditioner), YAML
+// integrator.distributed_preconditioner:
+//   rank     the rank's whole owned block (every owned cell, the adhesion among them);
+//   cells    each owned cell's own block (block Jacobi over the cells);
+//   overlap  each owned cell's block grown by one layer across her contacts, the neighbours'
+//            rows fetched from the ranks owning them (restricted additive Schwarz,
+//            DistributedCellSchwarz): the serial krylov_overlap 1, on any partition.
+enum class OwnedBlocks { rank, cells, overlap };
+// "rank", "cells" or "overlap"; throws std::invalid_argument naming the choices.
+OwnedBlocks parse_owned_blocks(const std::string& name);
+std::string owned_blocks_name(OwnedBlocks kind);
+
 struct LinearSolverOptions {
   LinearSolverKind kind = LinearSolverKind::automatic;
   int auto_threshold = 3000;  // unknowns: where UMFPACK overtakes KLU
@@ -31,9 +43,8 @@ struct LinearSolverOptions {
   int krylov_restarts = 5;
   // krylov: layers of overlap of each cell's block (0: block Jacobi; OverlappingCellBlocks).
   int krylov_overlap = 0;
-  // Distributed runs (lib/parallel): GMRES preconditioned by each rank's whole owned block
-  // (false, the default: far fewer iterations on adhering cells) or by each cell's own block.
-  bool distributed_cell_blocks = false;
+  // Distributed runs (lib/parallel): GMRES's preconditioner.
+  OwnedBlocks distributed_blocks = OwnedBlocks::rank;
 };
 
 // "auto", "klu", "umfpack" or "krylov"; throws std::invalid_argument naming the choices.

@@ -4,6 +4,7 @@ add_library(activesurf_parallel
   cell_partition.cpp
   distributed_system.cpp
   owned_preconditioner.cpp
+  distributed_cell_schwarz.cpp
   distributed_support.cpp
   distributed_ida.cpp
   distributed_euler.cpp

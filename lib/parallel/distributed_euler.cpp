@@ -16,7 +16,7 @@ DistributedEuler::DistributedEuler(DistributedSystem& system, EulerOptions optio
     : system_(system),
       options_(options),
       comm_(system.comm()),
-      blocks_(options.linear_solver.distributed_cell_blocks ? OwnedBlocks::cells : OwnedBlocks::rank) {
+      blocks_(options.linear_solver.distributed_blocks) {
   if (!(options.dt > 0)) throw SolverError("Euler time step dt must be positive");
   check_sundials(SUNContext_Create(&comm_, &ctx_), "SUNContext_Create");
 }
@@ -124,10 +124,13 @@ int DistributedEuler::residual(N_Vector u, N_Vector G, void* self) {
 int DistributedEuler::preconditioner_setup(N_Vector u, N_Vector, N_Vector, N_Vector, void* self) {
   auto* me = static_cast<DistributedEuler*>(self);
   // A singular block is as fatal as a throw: KINSOL has no recovery from a failed setup.
-  return collective_callback(me->comm_, me->callback_error_, [&] {
-           me->system_.step_matrix(me->t_next_, N_VGetArrayPointer(u), me->dissipation_, me->jacobian_);
-           return me->blocks_.factor(me->system_, me->jacobian_);
-         }) == 0
+  // Two verdicts, as in DistributedIdaIntegrator::setup: the factorisation may communicate.
+  const bool assembled = collective_callback(me->comm_, me->callback_error_, [&] {
+                           me->system_.step_matrix(me->t_next_, N_VGetArrayPointer(u), me->dissipation_, me->jacobian_);
+                           return true;
+                         }) == 0;
+  return assembled && collective_callback(me->comm_, me->callback_error_,
+                                          [&] { return me->blocks_.factor(me->system_, me->jacobian_); }) == 0
              ? 0
              : -1;
 }

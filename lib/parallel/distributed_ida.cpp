@@ -16,7 +16,7 @@ DistributedIdaIntegrator::DistributedIdaIntegrator(DistributedSystem& system, Id
     : system_(system),
       options_(options),
       comm_(system.comm()),
-      blocks_(options.linear_solver.distributed_cell_blocks ? OwnedBlocks::cells : OwnedBlocks::rank) {
+      blocks_(options.linear_solver.distributed_blocks) {
   check_sundials(SUNContext_Create(&comm_, &ctx_), "SUNContext_Create");
 }
 
@@ -65,7 +65,9 @@ int DistributedIdaIntegrator::roots(double, N_Vector y, N_Vector, double* g, voi
 }
 
 bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp, double cj) {
-  return collective_callback(comm_, callback_error_, [&] {
+  // Two verdicts: the factorisation may talk to the neighbours (the overlap's rows), so no
+  // rank enters it while another has failed in the assembly.
+  const bool assembled = collective_callback(comm_, callback_error_, [&] {
     system_.matrix(t, y, yp, 1.0, 0.0, dF_dy_);     // dF/dX + dF/dP
     system_.matrix(t, y, yp, 0.0, 1.0, dF_dydot_);  // dF/dXdot + dF/dP
     // dF/dP is in both: keep it only in dF/dy.
@@ -76,13 +78,13 @@ bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp
         if (std::binary_search(pressures.begin(), pressures.end(), static_cast<int>(p.cols[e]))) dF_dydot_[e] = 0;
     newton_.resize(dF_dy_.size());
     for (std::size_t e = 0; e < newton_.size(); ++e) newton_[e] = dF_dy_[e] + cj * dF_dydot_[e];
-    const bool factored = blocks_.factor(system_, newton_);
     ++assemblies_;
     setup_t_ = t;
     setup_cj_ = cj;
     pattern_epoch_ = system_.pattern_epoch();
-    return factored;
+    return true;
   }) == 0;
+  return assembled && collective_callback(comm_, callback_error_, [&] { return blocks_.factor(system_, newton_); }) == 0;
 }
 
 int DistributedIdaIntegrator::preconditioner_setup(double t, N_Vector y, N_Vector yp, N_Vector, double cj, void* self) {

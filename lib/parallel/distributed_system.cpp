@@ -19,11 +19,13 @@ DistributedSystem::DistributedSystem(MPI_Comm comm, std::vector<CellModel> cells
   if (owners_.size() != cells_.size())
     throw std::invalid_argument("DistributedSystem: " + std::to_string(owners_.size()) + " owners for " +
                                 std::to_string(cells_.size()) + " cells");
+  global_first_.push_back(0);
   for (int c = 0; c < num_cells(); ++c) {
     if (owners_[c] < 0 || owners_[c] >= ranks_)
       throw std::invalid_argument("DistributedSystem: cell " + std::to_string(c) + " is owned by rank " +
                                   std::to_string(owners_[c]) + " of " + std::to_string(ranks_));
     global_size_ += cells_[c].num_dofs();
+    global_first_.push_back(global_size_);
     if (owners_[c] == rank_) {
       owned_.push_back(c);
       owned_size_ += cells_[c].num_dofs();
@@ -234,6 +236,38 @@ std::vector<int> DistributedSystem::owned_pressure_dofs() const {
   for (std::size_t k = 0; k < owned_.size(); ++k)
     if (const int p = local_->pressure_dof(static_cast<int>(k)); p >= 0) dofs.push_back(p);
   return dofs;
+}
+
+int DistributedSystem::cell_of_global_dof(long global) const {
+  if (global < 0 || global >= global_size_)
+    throw std::out_of_range("DistributedSystem: global dof " + std::to_string(global) + " of " +
+                            std::to_string(global_size_));
+  return static_cast<int>(std::upper_bound(global_first_.begin(), global_first_.end(), global) - global_first_.begin()) - 1;
+}
+
+long DistributedSystem::global_dof(int local) const {
+  const auto& first = local_->layout().offsets;
+  const int k = static_cast<int>(std::upper_bound(first.begin(), first.end(), local) - first.begin()) - 1;
+  const int n_owned = static_cast<int>(owned_.size());
+  const int cell = k < n_owned ? owned_[k] : ghosts_[k - n_owned];
+  return global_first_[cell] + (local - first[k]);
+}
+
+int DistributedSystem::local_dof(long global) const {
+  const int cell = cell_of_global_dof(global);
+  const int offset = static_cast<int>(global - global_first_[cell]);
+  const int n_owned = static_cast<int>(owned_.size());
+  if (owners_[cell] == rank_)
+    return local_->first_dof(static_cast<int>(std::lower_bound(owned_.begin(), owned_.end(), cell) - owned_.begin())) + offset;
+  const auto g = std::lower_bound(ghosts_.begin(), ghosts_.end(), cell);
+  if (g == ghosts_.end() || *g != cell) return -1;
+  return local_->first_dof(n_owned + static_cast<int>(g - ghosts_.begin())) + offset;
+}
+
+std::vector<int> DistributedSystem::neighbour_ranks() const {
+  std::vector<int> ranks;
+  for (const Neighbour& n : plan_) ranks.push_back(n.rank);
+  return ranks;
 }
 
 CellGraph cell_graph(const MechanicsSystem& whole) {

@@ -79,6 +79,20 @@ class DistributedSystem {
   // The pressure dofs of the owned vector (their columns are dF/dP).
   std::vector<int> owned_pressure_dofs() const;
 
+  // The global numbering of the unknowns (the serial layout's: cells in index order) against
+  // the local one (owned cells, then ghosts): global_dof of a local dof, and local_dof of a
+  // global one (-1 when its cell is neither owned nor a ghost here).
+  long global_dof(int local) const;
+  int local_dof(long global) const;
+  // The cell a global dof belongs to.
+  int cell_of_global_dof(long global) const;
+  // The ranks this one exchanges ghosts with (increasing): those owning a ghost of ours, which
+  // are those holding one of our cells as a ghost.
+  std::vector<int> neighbour_ranks() const;
+  // An owned vector into a local one, the ghosts' entries received from their owners.
+  // Collective over the neighbours.
+  void exchange_ghosts(const double* owned, std::vector<double>& local) { exchange(owned, local); }
+
  private:
   void rebuild_local();
   void choose_ghosts(const double* y);
@@ -92,6 +106,7 @@ class DistributedSystem {
   std::vector<int> owned_, ghosts_;
   int owned_size_ = 0;
   long global_size_ = 0;
+  std::vector<long> global_first_;  // per cell, and the total last: the global layout
   std::unique_ptr<MechanicsSystem> local_;
   // Exchange plan: per neighbouring rank, the owned cells it needs from us and the ghosts it
   // sends us (cell indices, increasing, so both sides pack and unpack in the same order), as

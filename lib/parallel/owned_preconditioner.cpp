@@ -2,7 +2,8 @@
 
 namespace activesurf {
 
-bool OwnedPreconditioner::factor(const DistributedSystem& system, const std::vector<double>& values) {
+bool OwnedPreconditioner::factor(DistributedSystem& system, const std::vector<double>& values) {
+  if (kind_ == OwnedBlocks::overlap) return overlap_.factor(system, values);
   const MechanicsSystem& local = system.local();
   const int owned_cells = static_cast<int>(system.owned_cells().size());
   if (kind_ == OwnedBlocks::cells) return cells_.factor(local.block_pattern(), owned_cells, values.data());
@@ -38,7 +39,8 @@ bool OwnedPreconditioner::factor(const DistributedSystem& system, const std::vec
 }
 
 void OwnedPreconditioner::solve(const double* r, double* z) const {
-  if (kind_ == OwnedBlocks::cells) cells_.solve(r, z);
+  if (kind_ == OwnedBlocks::overlap) overlap_.solve(r, z);
+  else if (kind_ == OwnedBlocks::cells) cells_.solve(r, z);
   else if (lu_) lu_->solve(r, z);
 }
 

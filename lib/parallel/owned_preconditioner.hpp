@@ -4,26 +4,29 @@
 
 #include "assembly/cell_block_factors.hpp"
 #include "assembly/sparse_lu.hpp"
+#include "assembly/linear_solvers.hpp"
+#include "parallel/distributed_cell_schwarz.hpp"
 #include "parallel/distributed_system.hpp"
 
 namespace activesurf {
 
-// The preconditioner of the distributed GMRES: a direct factorisation of diagonal blocks of
-// the Newton matrix that live on this rank, so applying it needs no communication.
-//   cells  each owned cell's own block (CellBlockFactors): cheapest to factorise (constant
-//          per cell), but blind to all adhesion between cells;
-//   rank   the rank's whole owned block — every owned cell with the adhesion among them —
-//          factorised with UMFPACK (METIS nested dissection): exact on one rank, and on
-//          several it leaves only the contacts cut by the partition to GMRES. Dearer to
-//          factorise (fill across the contacts) but far fewer iterations on adhering
-//          aggregates (docs/performance.md, Distributed cells).
-enum class OwnedBlocks { cells, rank };
-
+// The preconditioner of the distributed GMRES (OwnedBlocks, linear_solvers.hpp):
+//   cells    each owned cell's own block (CellBlockFactors): cheapest to factorise (constant
+//            per cell), but blind to all adhesion between cells; no communication;
+//   rank     the rank's whole owned block — every owned cell with the adhesion among them —
+//            factorised with UMFPACK (METIS nested dissection): exact on one rank, and on
+//            several it leaves only the contacts cut by the partition to GMRES. Dearer to
+//            factorise (fill across the contacts) but far fewer iterations on adhering
+//            aggregates (docs/performance.md, Distributed cells); no communication;
+//   overlap  each owned cell's block grown by one layer across her contacts
+//            (DistributedCellSchwarz): the same preconditioner on every partition; its
+//            setup fetches rows from the neighbouring ranks, its solve exchanges ghosts.
+// factor and solve are collective (every rank calls them), whichever the kind.
 class OwnedPreconditioner {
  public:
   explicit OwnedPreconditioner(OwnedBlocks kind) : kind_(kind) {}
   // Factorises from `values` (the local pattern of `system`); false when singular.
-  bool factor(const DistributedSystem& system, const std::vector<double>& values);
+  bool factor(DistributedSystem& system, const std::vector<double>& values);
   // z = M^-1 r on owned vectors.
   void solve(const double* r, double* z) const;
   OwnedBlocks kind() const { return kind_; }
@@ -31,6 +34,7 @@ class OwnedPreconditioner {
  private:
   OwnedBlocks kind_;
   CellBlockFactors cells_;
+  DistributedCellSchwarz overlap_;
   // rank: the owned rows and columns of the local pattern, and where their values are.
   std::shared_ptr<const BlockPattern> pattern_of_;
   SparsePattern owned_;

@@ -181,10 +181,11 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
       in.fail("linear_solver", e.what());
     }
     ls.krylov_dimension = in.get<int>("krylov_dimension", ls.krylov_dimension);
-    const std::string blocks = in.get<std::string>("distributed_preconditioner", "rank");
-    if (blocks != "rank" && blocks != "cells")
-      in.fail("distributed_preconditioner", "expected 'rank' or 'cells', got '" + blocks + "'");
-    ls.distributed_cell_blocks = blocks == "cells";
+    try {
+      ls.distributed_blocks = parse_owned_blocks(in.get<std::string>("distributed_preconditioner", "rank"));
+    } catch (const std::invalid_argument& e) {
+      in.fail("distributed_preconditioner", e.what());
+    }
     if (ls.krylov_dimension < 1 || ls.krylov_dimension > 500) in.fail("krylov_dimension", "must be in [1, 500]");
     ls.krylov_overlap = in.get<int>("krylov_overlap", 0);
     if (ls.krylov_overlap < 0 || ls.krylov_overlap > 3) in.fail("krylov_overlap", "must be in [0, 3]");

@@ -98,8 +98,8 @@ void Simulation::distribute_over(MPI_Comm comm) {
                       "' cannot run distributed (mpirun or --distributed): use 'krylov' or 'auto', with "
                       "integrator.distributed_preconditioner");
   if (scenario_.ida.linear_solver.krylov_overlap > 0)
-    throw ConfigError("integrator.krylov_overlap: the overlapping cell blocks are serial for now; distributed runs "
-                      "precondition by integrator.distributed_preconditioner");
+    throw ConfigError("integrator.krylov_overlap: serial runs only; distributed runs take "
+                      "integrator.distributed_preconditioner: overlap (one layer)");
   comm_ = comm;
   check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
   make_integrator();

@@ -34,7 +34,7 @@ struct Newton {
   std::vector<double> dy, dydot;
   double cj;
   OwnedPreconditioner blocks;
-  std::unique_ptr<OverlappingCellBlocks> overlapping;  // one rank only: OWNED_BLOCKS=overlap1, overlap2, neighbours
+  std::unique_ptr<OverlappingCellBlocks> overlapping;  // one rank only: OWNED_BLOCKS=overlap2, neighbours
   void factor(const std::vector<double>& J) {
     if (overlapping) overlapping->factor(d->local().block_pattern(), J.data());
     else blocks.factor(*d, J);
@@ -89,13 +89,16 @@ int main(int argc, char** argv) {
   const std::vector<double> yp(y.size(), 0.01);
   d.update_contacts(y.data(), true);
 
+  // OWNED_BLOCKS: rank, cells, overlap (the distributed preconditioners, any number of ranks),
+  // or, on one rank, the serial OverlappingCellBlocks variants overlap2 and neighbours.
   const std::string blocks_kind = std::getenv("OWNED_BLOCKS") ? std::getenv("OWNED_BLOCKS") : "cells";
-  const bool rank_blocks = blocks_kind == "rank";
-  Newton n{&d, {}, {}, 10.0, OwnedPreconditioner(rank_blocks ? OwnedBlocks::rank : OwnedBlocks::cells), nullptr};
-  if (blocks_kind.rfind("overlap", 0) == 0 || blocks_kind == "neighbours") {
+  const bool serial_variant = blocks_kind == "overlap2" || blocks_kind == "neighbours";
+  Newton n{&d, {}, {}, 10.0, OwnedPreconditioner(serial_variant ? OwnedBlocks::cells : parse_owned_blocks(blocks_kind)),
+           nullptr};
+  if (serial_variant) {
     if (ranks != 1) throw std::runtime_error("OWNED_BLOCKS=" + blocks_kind + " is serial: run on one rank");
     n.overlapping = blocks_kind == "neighbours" ? std::make_unique<OverlappingCellBlocks>(1, true)
-                                                : std::make_unique<OverlappingCellBlocks>(std::stoi(blocks_kind.substr(7)));
+                                                : std::make_unique<OverlappingCellBlocks>(2);
   }
   const int owned_cells = static_cast<int>(d.owned_cells().size());
   std::vector<double> F(d.owned_size()), w(d.owned_size());

@@ -12,14 +12,14 @@
 using namespace activesurf;
 using namespace activesurf::testing;
 
-class DistributedEulerSteps : public ::testing::TestWithParam<bool> {};
+class DistributedEulerSteps : public ::testing::TestWithParam<OwnedBlocks> {};
 
 TEST_P(DistributedEulerSteps, EqualTheSerialSchemesStepsOnAnAdheringCluster) {
   TestSystem t = make_test_system(square_of_four(), 1, true);
   Distributed d = distribute(t);
   EulerOptions o;
   o.dt = 0.01;
-  o.linear_solver.distributed_cell_blocks = GetParam();
+  o.linear_solver.distributed_blocks = GetParam();
   EulerOptions serial_options = o;
   serial_options.linear_solver.kind = LinearSolverKind::klu;
   SemiImplicitEuler serial(*t.system, serial_options);
@@ -50,5 +50,6 @@ TEST_P(DistributedEulerSteps, EqualTheSerialSchemesStepsOnAnAdheringCluster) {
   if (rank() == 0) std::printf("distributed: %s\nserial: %s\n", s.summary().c_str(), serial.statistics().summary().c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedEulerSteps, ::testing::Values(false, true),
-                         [](const auto& p) { return p.param ? "CellBlocks" : "RankBlocks"; });
+INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedEulerSteps,
+                         ::testing::Values(OwnedBlocks::rank, OwnedBlocks::cells, OwnedBlocks::overlap),
+                         [](const auto& p) { return owned_blocks_name(p.param); });

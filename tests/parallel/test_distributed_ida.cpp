@@ -12,14 +12,15 @@
 using namespace activesurf;
 using namespace activesurf::testing;
 
-class DistributedIda : public ::testing::TestWithParam<bool> {};
+class DistributedIda : public ::testing::TestWithParam<OwnedBlocks> {};
 
-// Both preconditioners (the rank's block, each cell's block) must give the serial trajectory.
+// Every preconditioner (the rank's block, each cell's block, the overlapping cell blocks) must
+// give the serial trajectory.
 TEST_P(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
   TestSystem t = make_test_system(square_of_four(), 1, true);
   Distributed d = distribute(t);
   IdaOptions o;
-  o.linear_solver.distributed_cell_blocks = GetParam();
+  o.linear_solver.distributed_blocks = GetParam();
   o.relative_tolerance = 1e-7;
   o.absolute_tolerance = 1e-9;
   IdaOptions serial_options = o;
@@ -45,8 +46,9 @@ TEST_P(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
   if (rank() == 0) std::printf("distributed: %s\nserial: %s\n", s.summary().c_str(), serial.statistics().summary().c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedIda, ::testing::Values(false, true),
-                         [](const auto& p) { return p.param ? "CellBlocks" : "RankBlocks"; });
+INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedIda,
+                         ::testing::Values(OwnedBlocks::rank, OwnedBlocks::cells, OwnedBlocks::overlap),
+                         [](const auto& p) { return owned_blocks_name(p.param); });
 
 // Rebalancing mid-run: cells 0-2 and 1-3 adhere in two far-apart pairs; started while the
 // whole system's contact list is empty, the cells are cut into index runs {0, 1}, {2, 3} —

@@ -1,7 +1,8 @@
 // Cells distributed over MPI ranks (run by ctest under mpirun with 1, 2 and 3 ranks): the
 // owned rows of the distributed residual and Jacobian products equal the serial system's to
 // round-off, whichever rank a cell's neighbours live on; ranks without cells take part; the
-// partition is balanced and deterministic; the rank-block preconditioner inverts the owned block.
+// partition is balanced and deterministic; the rank-block preconditioner inverts the owned block;
+// the overlapping cell blocks are the serial ones on every partition.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -9,7 +10,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "assembly/overlapping_blocks.hpp"
 #include "parallel/cell_partition.hpp"
+#include "parallel/distributed_cell_schwarz.hpp"
 #include "parallel/distributed_support.hpp"
 #include "parallel/owned_preconditioner.hpp"
 #include "support/distributed_test_systems.hpp"
@@ -154,6 +157,41 @@ TEST(OwnedPreconditioner, TheRankBlockInvertsTheOwnedRowsAndColumns) {
     d.system->multiply(A, nullptr, 0.0, z.data(), w.data());
     for (int i = 0; i < n; ++i) EXPECT_NEAR(w[i], r[i], 1e-9);
   }
+}
+
+// The distributed restricted additive Schwarz is the serial one (OverlappingCellBlocks(1)):
+// the same subdomains, the same z = M^-1 r, wherever the neighbours' rows live — and not
+// block Jacobi (which would pass the first comparison only if the overlap were empty).
+TEST(DistributedCellSchwarz, IsTheSerialOverlappingPreconditionerOnEveryPartition) {
+  const TestSystem t = make_test_system(square_of_four(), 1, true);
+  Distributed d = distribute(t);
+  if (world_size() > 1) {
+    EXPECT_GT(total_ghosts(*d.system), 0) << "no neighbour lives on another rank: nothing fetched";
+  }
+  const MechanicsSystem& s = *t.system;
+  std::vector<double> values(s.pattern().nnz());
+  s.matrix(0.3, t.y.data(), t.yp.data(), 1.0, 4.0, values.data());
+  OverlappingCellBlocks serial(1);
+  ASSERT_TRUE(serial.factor(s.block_pattern(), values.data()));
+  std::vector<double> r(s.size()), z(s.size());
+  for (int i = 0; i < s.size(); ++i) r[i] = std::sin(0.37 * i + 0.2);
+  serial.solve(r.data(), z.data());
+
+  std::vector<double> A;
+  d.system->matrix(0.3, d.y.data(), d.yp.data(), 1.0, 4.0, A);
+  DistributedCellSchwarz P;
+  ASSERT_FALSE(failed_on_any_rank(MPI_COMM_WORLD, P.factor(*d.system, A)));
+  for (std::size_t k = 0; k < d.system->owned_cells().size(); ++k)
+    EXPECT_EQ(P.subdomain_size(static_cast<int>(k)), serial.subdomain_size(d.system->owned_cells()[k])) << "cell " << k;
+  const std::vector<double> r_owned = owned_part(s, *d.system, r.data());
+  std::vector<double> z_owned(d.system->owned_size());
+  P.solve(r_owned.data(), z_owned.data());
+  EXPECT_LT(owned_rows_difference(s, *d.system, z, z_owned), 1e-10 * max_abs(z));
+
+  OwnedPreconditioner jacobi(OwnedBlocks::cells);
+  ASSERT_FALSE(failed_on_any_rank(MPI_COMM_WORLD, jacobi.factor(*d.system, A)));
+  jacobi.solve(r_owned.data(), z_owned.data());
+  EXPECT_GT(owned_rows_difference(s, *d.system, z, z_owned), 1e-3 * max_abs(z)) << "the overlap changes nothing here";
 }
 
 // A callback's verdict is the worst of any rank's, the same on all (so no rank goes on

@@ -118,6 +118,15 @@ def main():
                 checks[f"{name} on {n} rank(s) equals the serial run"] = rel is not None and rel < tolerance
                 if n == 2:
                     checks[f"{name}: the 2-rank file has every dataset of the serial one"] = ran and same_datasets(serial, out)
+            if name == "cluster":
+                # The overlapping cell blocks (rows fetched across ranks) give the same run.
+                for n in (2, 3):
+                    out = os.path.join(d, f"{name}_overlap_np{n}.h5")
+                    ran = run(driver, mpiexec, n, y, out, "--set", "integrator.distributed_preconditioner=overlap")
+                    rel = largest_difference(serial, out) if ran and ok else None
+                    print(f"{name} on {n} ranks, overlapping cell blocks: positions differ by {rel} of the motion")
+                    checks[f"{name} on {n} ranks with the overlapping cell blocks equals the serial run"] = (
+                        rel is not None and rel < tolerance)
         # The Euler reference distributed: the same fixed steps, each solved to the Newton
         # tolerance (1e-10), so the trajectories agree far below the IDA tolerance (measured
         # 9e-12 of the motion). More friction than above: at 0.001 the cells snap together

@@ -42,7 +42,7 @@ BAD = [
      "time.equilibrium_rate: must be >= 0"),
     (GOOD.replace("method: ida", "method: rk4"), "integrator.method: must be 'ida' or 'euler'"),
     (GOOD.replace("method: ida", "method: ida, distributed_preconditioner: ranks"),
-     "integrator.distributed_preconditioner: expected 'rank' or 'cells', got 'ranks'"),
+     "integrator.distributed_preconditioner: expected 'rank', 'cells' or 'overlap', got 'ranks'"),
     (GOOD.replace("method: ida", "method: ida, krylov_overlap: 1"),
      "integrator.krylov_overlap: applies to linear_solver: krylov only"),
     (GOOD.replace("method: ida", "method: ida, linear_solver: krylov, krylov_overlap: 4"),

@@ -73,6 +73,7 @@ void CellOperator::element(int e, const CellRequest& r, double P, double* pressu
   if (hessian)
     for (auto& m : J) m.setZero(K, K);
 
+  const bool energies = r.F != nullptr || r.alpha != 0;
   PointSums sums;
   sums.hessian = hessian;
   sums.alpha = r.alpha;
@@ -88,7 +89,10 @@ void CellOperator::element(int e, const CellRequest& r, double P, double* pressu
       for (int s = 0; s < 3; ++s) z.slot[6 + s][k] = Zv(k, s);
     }
     sums.clear();
-    for (const PointTerm* term : terms_) term->add_point(z, e, q, w, sums);
+    // The energies depend on positions only: a velocity matrix (alpha = 0) without a
+    // residual needs none of them (the distributed IDA assembles dF/dXdot apart).
+    if (energies)
+      for (const PointTerm* term : terms_) term->add_point(z, e, q, w, sums);
     r.dissipation->add_point(z, e, q, w, sums);
 
     // Volume (1/3) x . (e_1 x e_2) and its pressure: gradient columns per slot x, e_1, e_2.

@@ -229,6 +229,7 @@ void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, Blo
   Workspace& w = *work_;
   const AdhesionTerm& term = adhesion_->term;
   const bool hessian = blocks != nullptr && alpha != 0;
+  if (!hessian && !F) return;  // a velocity matrix: adhesion depends on positions only
   prepare_interaction_elements(y, hessian);
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     const ElementPair& p = pairs_[k];

@@ -93,7 +93,9 @@ int main(int argc, char** argv) {
   // or, on one rank, the serial OverlappingCellBlocks variants overlap2 and neighbours.
   const std::string blocks_kind = std::getenv("OWNED_BLOCKS") ? std::getenv("OWNED_BLOCKS") : "cells";
   const bool serial_variant = blocks_kind == "overlap2" || blocks_kind == "neighbours";
-  Newton n{&d, {}, {}, 10.0, OwnedPreconditioner(serial_variant ? OwnedBlocks::cells : parse_owned_blocks(blocks_kind)),
+  // BENCH_CJ: IDA's c_j (1 / step, about) of the Newton matrix dF/dy + c_j dF/dydot; 10 by default.
+  const double cj = std::getenv("BENCH_CJ") ? std::stod(std::getenv("BENCH_CJ")) : 10.0;
+  Newton n{&d, {}, {}, cj, OwnedPreconditioner(serial_variant ? OwnedBlocks::cells : parse_owned_blocks(blocks_kind)),
            nullptr};
   if (serial_variant) {
     if (ranks != 1) throw std::runtime_error("OWNED_BLOCKS=" + blocks_kind + " is serial: run on one rank");
@@ -149,7 +151,7 @@ int main(int argc, char** argv) {
   MPI_Gather(row.data(), 4, MPI_INT, rows.data(), 4, MPI_INT, 0, MPI_COMM_WORLD);
   if (rank == 0) {
     std::printf("%s: %d cells, %ld unknowns, %d ranks\n", argv[1], s.num_cells(), d.global_size(), ranks);
-    std::printf("preconditioner: %s blocks\n", blocks_kind.c_str());
+    std::printf("preconditioner: %s blocks, c_j = %g\n", blocks_kind.c_str(), cj);
     std::printf("seconds (slowest rank): residual %.4f, setup (2 assemblies + block factors) %.4f, J v %.5f, "
                 "preconditioner solve %.5f\n", t_res, t_setup, t_mult, t_prec);
     std::printf("GMRES to 1e-2 / 1e-4 / 1e-6 of the scaled residual: %.4f / %.4f / %.4f s (%d / %d / %d iterations; "

@@ -3,6 +3,8 @@
 // flattened cell repelling itself: its self-coupling block and forces the same way.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "assembly/cell_factory.hpp"
 #include "assembly/mechanics_system.hpp"
 #include "support/test_meshes.hpp"
@@ -81,6 +83,40 @@ TEST(AdhesionSystem, JacobianWithCellCellBlocksEqualsFiniteDifferences) {
   const int n0 = 3 * sys.cell(0).num_vertices() + 1;
   EXPECT_GT(J.block(0, n0, n0, n - n0).norm(), 1e-3 * J.norm());
   EXPECT_LT((J.block(0, n0, n0, n - n0) - fd.block(0, n0, n0, n - n0)).norm(), 1e-6 * J.norm());
+}
+
+// IDA's distributed setup assembles dF/dy (alpha = 1, beta = 0) and dF/dydot (alpha = 0,
+// beta = 1) apart and adds them with c_j; the velocity matrix skips the position-only terms
+// (energies, adhesion), so the parts must still add up to the full matrix checked above.
+TEST(AdhesionSystem, PositionAndVelocityPartsAddUpToTheFullMatrix) {
+  Doublet d = doublet(0.25, true);
+  const MechanicsSystem& sys = *d.system;
+  ASSERT_FALSE(sys.contacts().empty());
+  const int n = sys.size();
+  std::vector<double> yp(n);
+  for (int i = 0; i < n; ++i) yp[i] = 0.1 * std::cos(0.7 * i);
+  const double cj = 2.0;
+  const std::size_t nnz = static_cast<std::size_t>(sys.pattern().nnz());
+  std::vector<double> full(nnz), dy(nnz), dydot(nnz);
+  sys.matrix(0.0, d.y.data(), yp.data(), 1.0, cj, full.data());
+  sys.matrix(0.0, d.y.data(), yp.data(), 1.0, 0.0, dy.data());
+  sys.matrix(0.0, d.y.data(), yp.data(), 0.0, 1.0, dydot.data());
+  // The pressure column dF/dP multiplies neither X nor Xdot: each part has it whole.
+  const std::vector<int>& pressures = sys.layout().pressure_dofs;
+  const SparsePattern& p = sys.pattern();
+  double diff = 0, scale = 0, dFdP = 0;
+  for (int i = 0; i < n; ++i)
+    for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) {
+      scale = std::max(scale, std::abs(full[e]));
+      if (std::find(pressures.begin(), pressures.end(), static_cast<int>(p.cols[e])) != pressures.end()) {
+        diff = std::max({diff, std::abs(dy[e] - full[e]), std::abs(dydot[e] - full[e])});
+        dFdP = std::max(dFdP, std::abs(full[e]));
+      } else {
+        diff = std::max(diff, std::abs(dy[e] + cj * dydot[e] - full[e]));
+      }
+    }
+  EXPECT_GT(dFdP, 0);
+  EXPECT_LT(diff, 1e-12 * scale);
 }
 
 TEST(AdhesionSystem, CellsOutOfRangeFeelNothing) {

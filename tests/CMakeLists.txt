@@ -146,6 +146,15 @@ add_test(NAME installed_package
           ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/postproc)
 set_tests_properties(installed_package PROPERTIES COST 500 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
+# Every shipped activesurf-run scenario passes its own --check (the sphere_* files are the
+# flow and geometry drivers'): a key renamed in the code, or a value made invalid, fails here.
+file(GLOB shipped_scenarios ${PROJECT_SOURCE_DIR}/yaml/*.yaml)
+list(FILTER shipped_scenarios EXCLUDE REGEX "/sphere_[a-z]+\\.yaml$")
+foreach(scenario ${shipped_scenarios})
+  get_filename_component(name ${scenario} NAME_WE)
+  add_test(NAME shipped_scenario_${name} COMMAND $<TARGET_FILE:activesurf-run> ${scenario} --check)
+endforeach()
+
 # activesurf-sweep: grid, physics of the rows, failing run, rerun without work, resume after
 # kill -9, bad sweeps, the shipped sweep files valid (~45 s).
 file(GLOB shipped_sweeps ${PROJECT_SOURCE_DIR}/yaml/sweeps/*.yaml)

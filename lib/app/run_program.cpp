@@ -114,8 +114,12 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
     // Fine meshes take minutes to set up and factorise: say so before going quiet.
     if (const double gb = estimated_memory_gb(scenario); gb > 1.0) {
       const double physical = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)) / 1e9;
-      std::fprintf(stderr, "%s: %ld unknowns: expect ~%.1f GB of memory%s; setting up, which takes a while\n",
+      // The estimate is the cells' own; adhesion's contact blocks multiply it (measured: 4.7x
+      // for the level-2 6x6 sheet, and each rank of a distributed run needs about as much).
+      const bool adhering = scenario.adhesion_depth > 0 && scenario.cells.size() > 1;
+      std::fprintf(stderr, "%s: %ld unknowns: expect ~%.1f GB of memory%s%s; setting up, which takes a while\n",
                    program.c_str(), scenario_unknowns(scenario), gb,
+                   adhering ? " for the cells alone, several times that with their contacts (docs/performance.md, Memory)" : "",
                    gb > physical ? (" (more than this machine's " + std::to_string(int(physical)) + " GB)").c_str() : "");
     }
     Simulation sim(scenario);

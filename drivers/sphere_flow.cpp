@@ -64,7 +64,7 @@ Scenario read_scenario(const std::string& file) {
     ph.tension.push_back(c);
   }
   if (s.setup.sphere_fit == SphereFit::equilibrium) {
-    const double uniform = pattern_tension(uniform_part(ph.tension), 1.0, Eigen::Vector3d::UnitZ());
+    const double uniform = uniform_tension(ph.tension, 1.0);
     for (double k : s.kappas)
       if (uniform == 0 && k == 0)
         cfg.fail("sphere_fit", "equilibrium needs a uniform tension (A = 0) or bending: neither is given for bending modulus 0");

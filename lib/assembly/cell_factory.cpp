@@ -38,7 +38,7 @@ SphereEnergy sphere_energy(const CellParameters& p, double radius) {
   const double s = p.sphere_fit_scale, kappa = p.kappa / (s * s), c0 = p.spontaneous_curvature * s;
   if (p.tension_pattern.empty()) return {p.tension, kappa, c0};
   // A pattern's uniform part (zero without an A = 0 term): the sphere of the mean tension.
-  return {pattern_tension(uniform_part(p.tension_pattern), radius, Eigen::Vector3d::UnitZ()), kappa, c0};
+  return {uniform_tension(p.tension_pattern, radius), kappa, c0};
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ void OverlappingCellBlocks::build(const BlockPattern& blocks) {
     if (p >= 0) pressure[p] = 1;
   std::vector<char> in(A.size, 0);  // membership of the subdomain being grown (reset after each)
   for (int c = 0; c < blocks.num_cells(); ++c) {
-    Subdomain& s = subdomains_[c];
+    SchwarzSubdomain& s = subdomains_[c];
     // Grow by layers: every column the rows of the last layer reach.
     std::vector<int> members, frontier;
     for (int i = layout.offsets[c]; i < layout.offsets[c + 1]; ++i) members.push_back(i), frontier.push_back(i), in[i] = 1;
@@ -56,7 +56,7 @@ void OverlappingCellBlocks::build(const BlockPattern& blocks) {
         const int j = local[A.cols[k]];
         if (j < 0) continue;
         s.pattern.cols.push_back(j);  // ascending: the global columns are, and the map keeps order
-        s.source.push_back(k);
+        s.source.push_back(static_cast<std::size_t>(k));
       }
       s.pattern.row_ptr.push_back(static_cast<sunindextype>(s.pattern.cols.size()));
       // A vertex's three unknowns enter together (their rows and columns share a pattern):
@@ -67,10 +67,7 @@ void OverlappingCellBlocks::build(const BlockPattern& blocks) {
       else if ((i - layout.offsets[owner]) % 3 == 0) groups.vertex_first_dof.push_back(l);
     }
     for (int i : s.dofs) local[i] = -1;
-    s.values.resize(s.source.size());
-    s.rhs.resize(n);
-    s.solution.resize(n);
-    s.lu = std::make_unique<SparseLU>(s.pattern, nested_dissection_ordering(s.pattern, groups));
+    s.prepare(groups);
   }
 }
 
@@ -79,19 +76,13 @@ bool OverlappingCellBlocks::factor(std::shared_ptr<const BlockPattern> blocks, c
     blocks_ = std::move(blocks);
     build(*blocks_);
   }
-  for (Subdomain& s : subdomains_) {
-    for (std::size_t e = 0; e < s.source.size(); ++e) s.values[e] = values[s.source[e]];
-    if (s.lu->factor(s.values.data()) != 0) return false;
-  }
+  for (SchwarzSubdomain& s : subdomains_)
+    if (!s.factor(values)) return false;
   return true;
 }
 
 void OverlappingCellBlocks::solve(const double* r, double* z) const {
-  for (const Subdomain& s : subdomains_) {
-    for (std::size_t l = 0; l < s.dofs.size(); ++l) s.rhs[l] = r[s.dofs[l]];
-    s.lu->solve(s.rhs.data(), s.solution.data());
-    std::copy_n(s.solution.begin() + s.own_first, s.own_count, z + s.dofs[s.own_first]);
-  }
+  for (const SchwarzSubdomain& s : subdomains_) s.solve(r, z);
 }
 
 }  // namespace activesurf

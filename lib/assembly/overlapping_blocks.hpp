@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "assembly/block_pattern.hpp"
-#include "assembly/sparse_lu.hpp"
+#include "assembly/schwarz_subdomain.hpp"
 
 namespace activesurf {
 
@@ -29,21 +29,12 @@ class OverlappingCellBlocks {
   int subdomain_size(int c) const { return static_cast<int>(subdomains_.at(c).dofs.size()); }
 
  private:
-  struct Subdomain {
-    std::vector<int> dofs;  // global, ascending
-    int own_first = 0, own_count = 0;  // the cell's own unknowns: dofs[own_first ...] (contiguous)
-    SparsePattern pattern;              // A[S, S]
-    std::vector<sunindextype> source;   // per local entry: its position in the global values
-    std::vector<double> values;
-    std::unique_ptr<SparseLU> lu;
-    mutable std::vector<double> rhs, solution;
-  };
   void build(const BlockPattern& blocks);
 
   int overlap_;
   bool whole_cells_;
   std::shared_ptr<const BlockPattern> blocks_;
-  std::vector<Subdomain> subdomains_;
+  std::vector<SchwarzSubdomain> subdomains_;
 };
 
 }  // namespace activesurf

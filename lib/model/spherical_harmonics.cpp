@@ -80,4 +80,8 @@ std::vector<HarmonicCoefficient> uniform_part(const std::vector<HarmonicCoeffici
   return uniform;
 }
 
+double uniform_tension(const std::vector<HarmonicCoefficient>& pattern, double radius) {
+  return pattern_tension(uniform_part(pattern), radius, Eigen::Vector3d::UnitZ());
+}
+
 }  // namespace activesurf

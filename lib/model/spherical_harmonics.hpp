@@ -34,5 +34,7 @@ double evaluate_harmonic_series(const std::vector<HarmonicCoefficient>& series, 
 double pattern_tension(const std::vector<HarmonicCoefficient>& pattern, double radius, const Eigen::Vector3d& d);
 // The pattern's uniform part: its A = 0 terms (empty when it has none).
 std::vector<HarmonicCoefficient> uniform_part(const std::vector<HarmonicCoefficient>& pattern);
+// The tension of that uniform part on a sphere of this radius (0 when it has none).
+double uniform_tension(const std::vector<HarmonicCoefficient>& pattern, double radius);
 
 }  // namespace activesurf

@@ -29,7 +29,7 @@ void DistributedCellSchwarz::build(DistributedSystem& system) {
   subdomains_.resize(owned_cells);
   std::vector<char> in(A.size, 0), needed(A.size, 0);
   for (int k = 0; k < owned_cells; ++k) {
-    Subdomain& s = subdomains_[k];
+    SchwarzSubdomain& s = subdomains_[k];
     for (int i = first[k]; i < first[k + 1]; ++i) in[i] = 1, s.dofs.push_back(i);
     for (int i = first[k]; i < first[k + 1]; ++i)
       for (sunindextype e = A.row_ptr[i]; e < A.row_ptr[i + 1]; ++e)
@@ -98,7 +98,7 @@ void DistributedCellSchwarz::build(DistributedSystem& system) {
   // Each subdomain's matrix A[S, S]: owned rows from the local pattern, ghost rows fetched.
   std::vector<int> position(A.size, -1);
   for (int k = 0; k < owned_cells; ++k) {
-    Subdomain& s = subdomains_[k];
+    SchwarzSubdomain& s = subdomains_[k];
     const int size = static_cast<int>(s.dofs.size());
     for (int l = 0; l < size; ++l) position[s.dofs[l]] = l;
     s.pattern.size = size;
@@ -127,10 +127,7 @@ void DistributedCellSchwarz::build(DistributedSystem& system) {
       else if ((i - first[cell]) % 3 == 0) groups.vertex_first_dof.push_back(l);
     }
     for (int j : s.dofs) position[j] = -1;
-    s.values.resize(s.source.size());
-    s.rhs.resize(size);
-    s.solution.resize(size);
-    s.lu = std::make_unique<SparseLU>(s.pattern, nested_dissection_ordering(s.pattern, groups));
+    s.prepare(groups);
   }
 }
 
@@ -158,20 +155,15 @@ bool DistributedCellSchwarz::factor(DistributedSystem& system, const std::vector
   }
   if (at != values_.size()) throw std::logic_error("DistributedCellSchwarz: fewer row values than asked for");
   bool ok = true;
-  for (Subdomain& s : subdomains_) {
-    for (std::size_t e = 0; e < s.source.size(); ++e) s.values[e] = values_[s.source[e]];
-    if (s.lu->factor(s.values.data()) != 0) ok = false;
-  }
+  for (SchwarzSubdomain& s : subdomains_)
+    if (!s.factor(values_.data())) ok = false;
   return ok;
 }
 
 void DistributedCellSchwarz::solve(const double* r, double* z) const {
   system_->exchange_ghosts(r, r_local_);
-  for (const Subdomain& s : subdomains_) {
-    for (std::size_t l = 0; l < s.dofs.size(); ++l) s.rhs[l] = r_local_[s.dofs[l]];
-    s.lu->solve(s.rhs.data(), s.solution.data());
-    std::copy_n(s.solution.begin() + s.own_first, s.own_count, z + s.dofs[s.own_first]);
-  }
+  // Local dofs: the owned ones come first, so a cell's own unknowns index z directly.
+  for (const SchwarzSubdomain& s : subdomains_) s.solve(r_local_.data(), z);
 }
 
 }  // namespace activesurf

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "assembly/block_pattern.hpp"
-#include "assembly/sparse_lu.hpp"
+#include "assembly/schwarz_subdomain.hpp"
 #include "parallel/distributed_system.hpp"
 
 namespace activesurf {
@@ -30,15 +30,6 @@ class DistributedCellSchwarz {
   int subdomain_size(int k) const { return static_cast<int>(subdomains_.at(k).dofs.size()); }
 
  private:
-  struct Subdomain {
-    std::vector<int> dofs;  // local, ascending
-    int own_first = 0, own_count = 0;  // the cell's own unknowns: dofs[own_first ...]
-    SparsePattern pattern;
-    std::vector<std::size_t> source;  // per entry: its position in values_ (local values, then fetched)
-    std::vector<double> values;
-    std::unique_ptr<SparseLU> lu;
-    mutable std::vector<double> rhs, solution;
-  };
   void build(DistributedSystem& system);
 
   DistributedSystem* system_ = nullptr;
@@ -47,7 +38,7 @@ class DistributedCellSchwarz {
   // Per neighbour: the positions in our local values of the rows it asked for, in its order.
   std::vector<std::vector<sunindextype>> rows_sent_;
   std::vector<double> values_;  // this rank's local values followed by the fetched rows'
-  std::vector<Subdomain> subdomains_;
+  std::vector<SchwarzSubdomain> subdomains_;
   mutable std::vector<double> r_local_;
 };
 

@@ -113,9 +113,8 @@ CellSpec read_cell(ConfigSection& c, int default_points, const std::vector<Extra
     if (s.semi_axes.maxCoeff() != s.semi_axes.minCoeff())
       c.fail("sphere_fit", "fits a sphere: give radius (or equal semi_axes), not an ellipsoid");
     p.sphere_fit_scale = s.semi_axes[0];  // the cell is built on the unit sphere, then scaled
-    const bool uniform_tension =
-        p.tension_pattern.empty() || pattern_tension(uniform_part(p.tension_pattern), 1.0, Eigen::Vector3d::UnitZ()) != 0;
-    if (p.sphere_fit == SphereFit::equilibrium && !uniform_tension && p.kappa == 0)
+    const bool has_tension = p.tension_pattern.empty() || uniform_tension(p.tension_pattern, 1.0) != 0;
+    if (p.sphere_fit == SphereFit::equilibrium && !has_tension && p.kappa == 0)
       c.fail("sphere_fit", "equilibrium needs a uniform tension (a tension_pattern term with A = 0) or bending");
   }
   c.finish();

@@ -194,11 +194,13 @@ def interrupted(tmp):
     resumed = summary(cut)
     check([r["name"] for r in resumed] == [r["name"] for r in reference], "same rows as the uninterrupted sweep")
     for a, b in zip(resumed, reference):
-        # Positions to the solver's tolerance; the speed (a derivative, ~1e-5 here, 0.1 at the
-        # start) to that of the velocities.
+        # Positions to the solver's tolerance. The speed is a derivative: IDA controls the
+        # positions' local error (~1e-6 here), so the BDF velocities carry about that error
+        # over the step size, and near rest the steps are ~0.1 long: 1e-5 (against 0.1 at
+        # the start). A CI run saw 1.54e-5 against 1.65e-5.
         same = all(math.isclose(float(a[k]), float(b[k]), rel_tol=1e-5, abs_tol=1e-7)
                    for k in ("time", "pressure", "reduced_volume", "largest_centre_distance"))
-        same = same and math.isclose(float(a["mean_speed"]), float(b["mean_speed"]), abs_tol=1e-6)
+        same = same and math.isclose(float(a["mean_speed"]), float(b["mean_speed"]), abs_tol=1e-5)
         check(same and a["exit"] == b["exit"] == "0", f"{a['name']}: summary equals the uninterrupted one to solver tolerance "
               f"(P {a['pressure']} vs {b['pressure']}, speed {a['mean_speed']} vs {b['mean_speed']})")
     xdmf = open(os.path.join(cut, "tension=1.5.part1.xdmf")).read()

@@ -1,6 +1,9 @@
 #include "assembly/cell_factory.hpp"
 
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <utility>
 
 #include "assembly/sphere_energy_fit.hpp"
 #include "geometry/sphere_fit.hpp"
@@ -41,10 +44,39 @@ SphereEnergy sphere_energy(const CellParameters& p, double radius) {
   return {uniform_tension(p.tension_pattern, radius), kappa, c0};
 }
 
-}  // namespace
+// The icosphere of a level and its basis table for a quadrature rule, shared by every sphere
+// cell built from them while any of them lives. Both are immutable; without sharing a sheet
+// of 36 cells holds 36 copies of the same tables, and 36 more of the adhesion's interaction
+// table, which MechanicsSystem caches per mesh object.
+struct SharedIcosphere {
+  std::shared_ptr<const TriangleMesh> mesh;
+  std::shared_ptr<const BasisTable> table;
+  Eigen::Matrix3Xd positions;
+};
 
-CellModel make_cell_on_mesh(std::shared_ptr<const TriangleMesh> mesh, const CellParameters& p) {
-  auto table = std::make_shared<const BasisTable>(*mesh, triangle_rule(p.quadrature_points));
+SharedIcosphere shared_icosphere(int level, int quadrature_points) {
+  struct Entry {
+    std::weak_ptr<const TriangleMesh> mesh;
+    std::weak_ptr<const BasisTable> table;
+    Eigen::Matrix3Xd positions;
+  };
+  static std::mutex guard;
+  static std::map<std::pair<int, int>, Entry> cache;
+  const std::lock_guard<std::mutex> lock(guard);
+  Entry& entry = cache[{level, quadrature_points}];
+  SharedIcosphere out{entry.mesh.lock(), entry.table.lock(), entry.positions};
+  if (!out.mesh || !out.table) {
+    ControlMesh ico = make_icosphere(level);
+    out.mesh = std::make_shared<const TriangleMesh>(std::move(ico.mesh));
+    out.table = std::make_shared<const BasisTable>(*out.mesh, triangle_rule(quadrature_points));
+    out.positions = std::move(ico.positions);
+    entry = {out.mesh, out.table, out.positions};
+  }
+  return out;
+}
+
+CellModel make_cell_on_table(std::shared_ptr<const TriangleMesh> mesh, std::shared_ptr<const BasisTable> table,
+                             const CellParameters& p) {
   TensionTerm tension(*table, p.tension);
   std::vector<std::shared_ptr<const PointTerm>> extra;
   for (const ExtraTerm& term : p.extra_terms) extra.push_back(term.make(*table));
@@ -52,9 +84,16 @@ CellModel make_cell_on_mesh(std::shared_ptr<const TriangleMesh> mesh, const Cell
                    DissipationTerm(p.viscosity, p.friction), p.pressure, std::move(extra)};
 }
 
+}  // namespace
+
+CellModel make_cell_on_mesh(std::shared_ptr<const TriangleMesh> mesh, const CellParameters& p) {
+  auto table = std::make_shared<const BasisTable>(*mesh, triangle_rule(p.quadrature_points));
+  return make_cell_on_table(std::move(mesh), std::move(table), p);
+}
+
 SphereCell make_sphere_cell(int level, double radius, const Eigen::Vector3d& centre, const CellParameters& p) {
-  ControlMesh ico = make_icosphere(level);
-  CellModel model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(std::move(ico.mesh)), p);
+  SharedIcosphere ico = shared_icosphere(level, p.quadrature_points);
+  CellModel model = make_cell_on_table(std::move(ico.mesh), std::move(ico.table), p);
   Eigen::Matrix3Xd X = fit_sphere(*model.mesh, ico.positions, radius, centre);
   if (p.sphere_fit != SphereFit::limit_points)
     X = fit_sphere_to_energy(model.mesh, model.table, X, radius, centre, sphere_energy(p, radius)).positions;

@@ -159,3 +159,20 @@ TEST(MechanicsSystem, LaplaceLawWithBendingIncludesTheBendingPressure) {
   EXPECT_LT(err[1], 1e-4);
   EXPECT_LT(err[2], 1e-4);  // 7 % away if the bending pressure had the wrong sign
 }
+
+TEST(SphereCells, OfOneLevelAndRuleShareOneMeshAndBasisTable) {
+  // A sheet's cells are built at one level: their (immutable) mesh and basis table are one
+  // object, so that per-mesh caches (the adhesion's interaction table) hold one copy, not one
+  // per cell. The state that is the cell's own (positions, tension samples) stays hers.
+  CellParameters p;
+  SphereCell a = make_sphere_cell(2, 1.0, Eigen::Vector3d::Zero(), p);
+  const SphereCell b = make_sphere_cell(2, 2.0, Eigen::Vector3d(3, 0, 0), p);
+  EXPECT_EQ(a.model.mesh.get(), b.model.mesh.get());
+  EXPECT_EQ(a.model.table.get(), b.model.table.get());
+  EXPECT_NEAR((b.positions.colwise() - Eigen::Vector3d(3, 0, 0)).norm(), 2 * a.positions.norm(), 1e-12);
+  p.quadrature_points = 3;
+  const SphereCell c = make_sphere_cell(2, 1.0, Eigen::Vector3d::Zero(), p);
+  EXPECT_NE(c.model.table.get(), a.model.table.get());
+  EXPECT_EQ(c.model.table->num_points(), 3);
+  EXPECT_NE(make_sphere_cell(1, 1.0, Eigen::Vector3d::Zero(), p).model.mesh.get(), a.model.mesh.get());
+}

@@ -17,22 +17,38 @@ struct FlowSolve {
   DistributedSystem* system;
   const std::vector<double>* A;
   const OwnedPreconditioner* blocks;
+  std::string error;  // this rank's first failure in a callback
 };
 
+// Both callbacks communicate (ghost exchanges), so a failure on one rank is agreed by all
+// before GMRES goes on: a rank that stopped alone would leave the others waiting.
 int flow_times(void* data, N_Vector v, N_Vector z) {
   auto* f = static_cast<FlowSolve*>(data);
-  try {
+  return collective_callback(f->system->comm(), f->error, [&] {
     f->system->multiply(*f->A, nullptr, 0.0, N_VGetArrayPointer(v), N_VGetArrayPointer(z));
-    return 0;
-  } catch (const std::exception&) {
-    return -1;
-  }
+    return true;
+  });
 }
 
 int flow_preconditioner(void* data, N_Vector r, N_Vector z, double, int) {
   auto* f = static_cast<FlowSolve*>(data);
-  f->blocks->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
-  return 0;
+  return collective_callback(f->system->comm(), f->error, [&] {
+    f->blocks->solve(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
+    return true;
+  });
+}
+
+// Runs `work` on every rank and agrees on the outcome: true everywhere, or false everywhere
+// when it returned false or threw on some rank (this rank's message in `error`).
+template <typename Work>
+bool on_every_rank(MPI_Comm comm, std::string& error, Work&& work) {
+  bool ok = false;
+  try {
+    ok = work();
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  return !failed_on_any_rank(comm, ok);
 }
 
 }  // namespace
@@ -63,14 +79,22 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   std::vector<double> zero(n, 0.0), A;
   N_Vector b = new_owned_vector(system, ctx);
   N_Vector z = check_created(N_VClone(b), "N_VClone");
-  system.residual(t, y.data(), zero.data(), N_VGetArrayPointer(b));
-  N_VScale(-1.0, b, b);
-  system.matrix(t, y.data(), zero.data(), 0.0, 1.0, A);
-  const bool factored = !failed_on_any_rank(system.comm(), blocks.factor(system, A));
-  FlowSolve data{&system, &A, &blocks};
+  FlowSolve data{&system, &A, &blocks, {}};
+  // Three collective steps, each agreed before the next (the factorisation of overlapping
+  // blocks exchanges rows, so no rank may enter it while another failed in the assembly).
+  const bool assembled = on_every_rank(system.comm(), data.error, [&] {
+    system.residual(t, y.data(), zero.data(), N_VGetArrayPointer(b));
+    N_VScale(-1.0, b, b);
+    system.matrix(t, y.data(), zero.data(), 0.0, 1.0, A);
+    return true;
+  });
+  const bool factored = assembled && on_every_rank(system.comm(), data.error, [&] { return blocks.factor(system, A); });
   SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, krylov.krylov_dimension, ctx);
+  // Created on every rank or on none: SPGMR allocates locally, and a rank without it must not
+  // leave the others in the solve's reductions.
+  const bool created = !failed_on_any_rank(system.comm(), ls != nullptr);
   int status = -1;
-  if (ls && factored) {
+  if (created && factored) {
     // Each set-up call's code checked; the first that fails is the one reported.
     status = SUNLinSol_SPGMRSetMaxRestarts(ls, krylov.krylov_restarts);
     if (status == 0) status = SUNLinSolSetATimes(ls, &data, flow_times);
@@ -90,10 +114,14 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   if (ls) SUNLinSolFree(ls);
   N_VDestroy(z);
   N_VDestroy(b);
-  if (status != 0)
-    throw SolverError(!ls ? std::string("the instantaneous flow: SUNLinSol_SPGMR could not be created")
-                          : "the instantaneous flow (GMRES with the cell blocks) failed with return code " +
-                                std::to_string(status) + (factored ? "" : ": a cell's velocity block is singular"));
+  if (status != 0) {
+    const std::string here = data.error.empty() ? "" : " (on this rank: " + data.error + ")";
+    if (!assembled) throw SolverError("the instantaneous flow: the assembly failed on a rank" + here);
+    if (!factored) throw SolverError("the instantaneous flow: a velocity block is singular on a rank" + here);
+    if (!created) throw SolverError("the instantaneous flow: SUNLinSol_SPGMR could not be created on a rank");
+    throw SolverError("the instantaneous flow (GMRES with the velocity blocks) failed with return code " +
+                      std::to_string(status) + here);
+  }
 }
 
 }  // namespace activesurf

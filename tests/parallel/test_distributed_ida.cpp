@@ -46,6 +46,29 @@ TEST_P(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
   if (rank() == 0) std::printf("distributed: %s\nserial: %s\n", s.summary().c_str(), serial.statistics().summary().c_str());
 }
 
+// The consistent start's steps (assembly, factorisation, GMRES) communicate: a failure on one
+// rank must be every rank's error, not leave the others waiting in a collective call. The last
+// cell (alone on the last rank) is collapsed to a point: no area, so no dissipation, and her
+// velocity block is zero.
+TEST_P(DistributedIda, ASingularVelocityBlockOnOneRankIsAnErrorOnEveryRank) {
+  TestSystem t = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(5, 0, 0)}, 1, true);
+  const int last = t.system->num_cells() - 1;
+  for (int i = t.system->first_dof(last); i < t.system->first_dof(last) + 3 * t.system->cell(last).num_vertices(); ++i)
+    t.y[i] = i % 3 == 0 ? 5.0 : 0.0;
+  t.system->update_contacts(t.y.data(), true);
+  Distributed d = distribute(t);
+  IdaOptions o;
+  o.linear_solver.distributed_blocks = GetParam();
+  DistributedIdaIntegrator parallel(*d.system, o);
+  std::string message;
+  try {
+    parallel.initialize(0.0, d.y);
+  } catch (const SolverError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("singular"), std::string::npos) << "rank " << rank() << ": '" << message << "'";
+}
+
 INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedIda,
                          ::testing::Values(OwnedBlocks::rank, OwnedBlocks::cells, OwnedBlocks::overlap),
                          [](const auto& p) { return owned_blocks_name(p.param); });

@@ -28,6 +28,7 @@ std::string preconditioner_description(OwnedBlocks kind) {
     case OwnedBlocks::rank: return "each rank's block";
     case OwnedBlocks::cells: return "each cell's block";
     case OwnedBlocks::overlap: return "each cell's block with one layer of overlap";
+    case OwnedBlocks::petsc: return "PETSc's (PETSC_OPTIONS)";
   }
   return "?";
 }

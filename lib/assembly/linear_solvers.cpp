@@ -32,7 +32,8 @@ OwnedBlocks parse_owned_blocks(const std::string& name) {
   if (name == "rank") return OwnedBlocks::rank;
   if (name == "cells") return OwnedBlocks::cells;
   if (name == "overlap") return OwnedBlocks::overlap;
-  throw std::invalid_argument("expected 'rank', 'cells' or 'overlap', got '" + name + "'");
+  if (name == "petsc") return OwnedBlocks::petsc;
+  throw std::invalid_argument("expected 'rank', 'cells', 'overlap' or 'petsc', got '" + name + "'");
 }
 
 std::string owned_blocks_name(OwnedBlocks kind) {
@@ -40,6 +41,7 @@ std::string owned_blocks_name(OwnedBlocks kind) {
     case OwnedBlocks::rank: return "rank";
     case OwnedBlocks::cells: return "cells";
     case OwnedBlocks::overlap: return "overlap";
+    case OwnedBlocks::petsc: return "petsc";
   }
   return "?";
 }

@@ -31,8 +31,8 @@ enum class LinearSolverKind { automatic, klu, umfpack, krylov };
 //   overlap  each owned cell's block grown by one layer across her contacts, the neighbours'
 //            rows fetched from the ranks owning them (restricted additive Schwarz,
 //            DistributedCellSchwarz): the serial krylov_overlap 1, on any partition.
-enum class OwnedBlocks { rank, cells, overlap };
-// "rank", "cells" or "overlap"; throws std::invalid_argument naming the choices.
+enum class OwnedBlocks { rank, cells, overlap, petsc };
+// "rank", "cells", "overlap" or "petsc"; throws std::invalid_argument naming the choices.
 OwnedBlocks parse_owned_blocks(const std::string& name);
 std::string owned_blocks_name(OwnedBlocks kind);
 
@@ -45,6 +45,11 @@ struct LinearSolverOptions {
   int krylov_overlap = 0;
   // Distributed runs (lib/parallel): GMRES's preconditioner.
   OwnedBlocks distributed_blocks = OwnedBlocks::rank;
+  // OwnedBlocks::petsc: PETSc's options for its preconditioner (PETSc's own syntax; the
+  // environment's PETSC_OPTIONS are read after them and win). The default, measured best
+  // (docs/performance.md, PETSc): restricted additive Schwarz over the ranks' blocks, each
+  // grown by one layer of matrix neighbours, factorised by UMFPACK.
+  std::string petsc_options = "-pc_type gasm -pc_gasm_overlap 1 -sub_pc_type lu -sub_pc_factor_mat_solver_type umfpack";
 };
 
 // "auto", "klu", "umfpack" or "krylov"; throws std::invalid_argument naming the choices.

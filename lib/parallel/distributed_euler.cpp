@@ -16,7 +16,7 @@ DistributedEuler::DistributedEuler(DistributedSystem& system, EulerOptions optio
     : system_(system),
       options_(options),
       comm_(system.comm()),
-      blocks_(options.linear_solver.distributed_blocks) {
+      blocks_(options.linear_solver.distributed_blocks, options.linear_solver.petsc_options) {
   if (!(options.dt > 0)) throw SolverError("Euler time step dt must be positive");
   check_sundials(SUNContext_Create(&comm_, &ctx_), "SUNContext_Create");
 }

@@ -16,7 +16,7 @@ DistributedIdaIntegrator::DistributedIdaIntegrator(DistributedSystem& system, Id
     : system_(system),
       options_(options),
       comm_(system.comm()),
-      blocks_(options.linear_solver.distributed_blocks) {
+      blocks_(options.linear_solver.distributed_blocks, options.linear_solver.petsc_options) {
   check_sundials(SUNContext_Create(&comm_, &ctx_), "SUNContext_Create");
 }
 

@@ -86,6 +86,8 @@ class DistributedSystem {
   int local_dof(long global) const;
   // The cell a global dof belongs to.
   int cell_of_global_dof(long global) const;
+  // The first global dof of a cell (num_cells() gives the total).
+  long global_first_dof(int cell) const { return global_first_[cell]; }
   // The ranks this one exchanges ghosts with (increasing): those owning a ghost of ours, which
   // are those holding one of our cells as a ghost.
   std::vector<int> neighbour_ranks() const;

@@ -1,8 +1,32 @@
 #include "parallel/owned_preconditioner.hpp"
 
+#include <stdexcept>
+
 namespace activesurf {
 
+#ifdef ACTIVESURF_HAVE_PETSC
+bool petsc_built() { return true; }
+#else
+bool petsc_built() { return false; }
+#endif
+
+OwnedPreconditioner::OwnedPreconditioner(OwnedBlocks kind, const std::string& petsc_options) : kind_(kind) {
+#ifdef ACTIVESURF_HAVE_PETSC
+  if (kind_ == OwnedBlocks::petsc) petsc_ = std::make_unique<PetscPreconditioner>(petsc_options);
+#else
+  (void)petsc_options;
+  if (kind_ == OwnedBlocks::petsc)
+    throw std::invalid_argument("petsc: this build has no PETSc (install libpetsc-real-dev and configure again)");
+#endif
+}
+
+OwnedPreconditioner::~OwnedPreconditioner() = default;
+OwnedPreconditioner::OwnedPreconditioner(OwnedPreconditioner&&) noexcept = default;
+
+std::string OwnedPreconditioner::describe() const { return petsc_ ? petsc_->describe() : owned_blocks_name(kind_); }
+
 bool OwnedPreconditioner::factor(DistributedSystem& system, const std::vector<double>& values) {
+  if (petsc_) return petsc_->factor(system, values);
   if (kind_ == OwnedBlocks::overlap) return overlap_.factor(system, values);
   const MechanicsSystem& local = system.local();
   const int owned_cells = static_cast<int>(system.owned_cells().size());
@@ -39,7 +63,8 @@ bool OwnedPreconditioner::factor(DistributedSystem& system, const std::vector<do
 }
 
 void OwnedPreconditioner::solve(const double* r, double* z) const {
-  if (kind_ == OwnedBlocks::overlap) overlap_.solve(r, z);
+  if (petsc_) petsc_->solve(r, z);
+  else if (kind_ == OwnedBlocks::overlap) overlap_.solve(r, z);
   else if (kind_ == OwnedBlocks::cells) cells_.solve(r, z);
   else if (lu_) lu_->solve(r, z);
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "assembly/cell_block_factors.hpp"
@@ -7,6 +8,7 @@
 #include "assembly/linear_solvers.hpp"
 #include "parallel/distributed_cell_schwarz.hpp"
 #include "parallel/distributed_system.hpp"
+#include "parallel/petsc_preconditioner.hpp"
 
 namespace activesurf {
 
@@ -20,16 +22,25 @@ namespace activesurf {
 //            aggregates (docs/performance.md, Distributed cells); no communication;
 //   overlap  each owned cell's block grown by one layer across her contacts
 //            (DistributedCellSchwarz): the same preconditioner on every partition; its
-//            setup fetches rows from the neighbouring ranks, its solve exchanges ghosts.
+//            setup fetches rows from the neighbouring ranks, its solve exchanges ghosts;
+//   petsc    a PETSc preconditioner on the owned rows (PetscPreconditioner; builds with PETSc).
 // factor and solve are collective (every rank calls them), whichever the kind.
+// True when this build has PETSc (OwnedBlocks::petsc can be made).
+bool petsc_built();
+
 class OwnedPreconditioner {
  public:
-  explicit OwnedPreconditioner(OwnedBlocks kind) : kind_(kind) {}
+  // Throws std::invalid_argument for petsc in a build without PETSc (petsc_built()).
+  explicit OwnedPreconditioner(OwnedBlocks kind, const std::string& petsc_options = {});
+  ~OwnedPreconditioner();
+  OwnedPreconditioner(OwnedPreconditioner&&) noexcept;
   // Factorises from `values` (the local pattern of `system`); false when singular.
   bool factor(DistributedSystem& system, const std::vector<double>& values);
   // z = M^-1 r on owned vectors.
   void solve(const double* r, double* z) const;
   OwnedBlocks kind() const { return kind_; }
+  // What the PETSc preconditioner is (PCView), or the kind's name.
+  std::string describe() const;
 
  private:
   OwnedBlocks kind_;
@@ -41,6 +52,7 @@ class OwnedPreconditioner {
   std::vector<sunindextype> from_;
   std::vector<double> values_;
   std::unique_ptr<SparseLU> lu_;
+  std::unique_ptr<PetscPreconditioner> petsc_;
 };
 
 }  // namespace activesurf

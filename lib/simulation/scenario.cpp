@@ -7,6 +7,7 @@
 #include "geometry/surface_integrals.hpp"
 #include "io/text_parse.hpp"
 #include "events/cell_cycles.hpp"
+#include "parallel/owned_preconditioner.hpp"  // petsc_built
 #include "simulation/term_registry.hpp"
 
 namespace activesurf {
@@ -185,6 +186,11 @@ Scenario read_validated_scenario(const std::string& file, const std::vector<std:
     } catch (const std::invalid_argument& e) {
       in.fail("distributed_preconditioner", e.what());
     }
+    if (ls.distributed_blocks == OwnedBlocks::petsc && !petsc_built())
+      in.fail("distributed_preconditioner", "'petsc': this build has no PETSc (install libpetsc-real-dev, configure again)");
+    if (in.has("petsc_options") && ls.distributed_blocks != OwnedBlocks::petsc)
+      in.fail("petsc_options", "applies to distributed_preconditioner: petsc only");
+    ls.petsc_options = in.get<std::string>("petsc_options", ls.petsc_options);
     if (ls.krylov_dimension < 1 || ls.krylov_dimension > 500) in.fail("krylov_dimension", "must be in [1, 500]");
     ls.krylov_overlap = in.get<int>("krylov_overlap", 0);
     if (ls.krylov_overlap < 0 || ls.krylov_overlap > 3) in.fail("krylov_overlap", "must be in [0, 3]");

@@ -35,9 +35,12 @@ struct Newton {
   double cj;
   OwnedPreconditioner blocks;
   std::unique_ptr<OverlappingCellBlocks> overlapping;  // one rank only: OWNED_BLOCKS=overlap2, neighbours
+  bool factored = true;  // on every rank, at the last factorisation
   void factor(const std::vector<double>& J) {
-    if (overlapping) overlapping->factor(d->local().block_pattern(), J.data());
-    else blocks.factor(*d, J);
+    const bool ok = overlapping ? overlapping->factor(d->local().block_pattern(), J.data()) : blocks.factor(*d, J);
+    int failed = ok ? 0 : 1;
+    MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    factored = failed == 0;
   }
   void solve(const double* r, double* z) const {
     if (overlapping) overlapping->solve(r, z);
@@ -69,14 +72,14 @@ double timed(int calls, F&& f) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+// Everything between MPI_Init and MPI_Finalize: the preconditioners (PETSc's) free their
+// objects before MPI ends.
+int run(int argc, char** argv) {
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   if (argc < 2) {
     if (rank == 0) std::fprintf(stderr, "usage: bench_distributed SCENARIO.yaml [key.path=value ...]\n");
-    MPI_Finalize();
     return 2;
   }
   const Scenario scenario = read_scenario(argv[1], std::vector<std::string>(argv + 2, argv + argc));
@@ -95,7 +98,10 @@ int main(int argc, char** argv) {
   const bool serial_variant = blocks_kind == "overlap2" || blocks_kind == "neighbours";
   // BENCH_CJ: IDA's c_j (1 / step, about) of the Newton matrix dF/dy + c_j dF/dydot; 10 by default.
   const double cj = std::getenv("BENCH_CJ") ? std::stod(std::getenv("BENCH_CJ")) : 10.0;
-  Newton n{&d, {}, {}, cj, OwnedPreconditioner(serial_variant ? OwnedBlocks::cells : parse_owned_blocks(blocks_kind)),
+  // petsc: the product's default options, then PETSC_OPTIONS (exported: mpirun -x PETSC_OPTIONS).
+  Newton n{&d, {}, {}, cj,
+           OwnedPreconditioner(serial_variant ? OwnedBlocks::cells : parse_owned_blocks(blocks_kind),
+                               LinearSolverOptions{}.petsc_options),
            nullptr};
   if (serial_variant) {
     if (ranks != 1) throw std::runtime_error("OWNED_BLOCKS=" + blocks_kind + " is serial: run on one rank");
@@ -149,9 +155,13 @@ int main(int argc, char** argv) {
   std::vector<int> row = {owned_cells, static_cast<int>(d.ghost_cells().size()), d.owned_size(), ghost_dofs};
   std::vector<int> rows(4 * ranks);
   MPI_Gather(row.data(), 4, MPI_INT, rows.data(), 4, MPI_INT, 0, MPI_COMM_WORLD);
+  // BENCH_DESCRIBE: print the preconditioner (PETSc's PCView; collective).
+  const std::string description = std::getenv("BENCH_DESCRIBE") ? n.blocks.describe() : "";
   if (rank == 0) {
     std::printf("%s: %d cells, %ld unknowns, %d ranks\n", argv[1], s.num_cells(), d.global_size(), ranks);
-    std::printf("preconditioner: %s blocks, c_j = %g\n", blocks_kind.c_str(), cj);
+    std::printf("preconditioner: %s blocks, c_j = %g%s\n", blocks_kind.c_str(), cj,
+                n.factored ? "" : " (THE FACTORISATION FAILED on some rank: the figures below are meaningless)");
+    if (!description.empty()) std::printf("%s\n", description.c_str());
     std::printf("seconds (slowest rank): residual %.4f, setup (2 assemblies + block factors) %.4f, J v %.5f, "
                 "preconditioner solve %.5f\n", t_res, t_setup, t_mult, t_prec);
     std::printf("GMRES to 1e-2 / 1e-4 / 1e-6 of the scaled residual: %.4f / %.4f / %.4f s (%d / %d / %d iterations; "
@@ -165,6 +175,12 @@ int main(int argc, char** argv) {
   N_VDestroy(x);
   N_VDestroy(scale);
   SUNContext_Free(&ctx);
-  MPI_Finalize();
   return 0;
+}
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  const int code = run(argc, argv);
+  MPI_Finalize();
+  return code;
 }

@@ -194,6 +194,71 @@ TEST(DistributedCellSchwarz, IsTheSerialOverlappingPreconditionerOnEveryPartitio
   EXPECT_GT(owned_rows_difference(s, *d.system, z, z_owned), 1e-3 * max_abs(z)) << "the overlap changes nothing here";
 }
 
+// PETSc's preconditioner (builds with PETSc only). The owned rows reach PETSc in its own
+// numbering (each rank's unknowns contiguous, where the global layout interleaves ranks'
+// cells): block Jacobi with exact LU must then be our rank block, to round-off — on the
+// square of four and on two far-apart pairs, whose ranks own cells {0, 2} and {1, 3}. The
+// default, restricted additive Schwarz over the ranks' blocks grown by one layer of matrix
+// neighbours, is exact on one rank and nearer the inverse than the rank block on more.
+namespace {
+
+struct Applied {
+  std::vector<double> z;
+  double miss;  // the largest entry of r - A z over all ranks
+};
+
+Applied apply_preconditioner(OwnedPreconditioner& P, Distributed& d, const std::vector<double>& A) {
+  const int n = d.system->owned_size();
+  std::vector<double> r(n), w(n);
+  for (int i = 0; i < n; ++i) r[i] = std::sin(0.3 * i + 0.1 * rank());
+  EXPECT_FALSE(failed_on_any_rank(MPI_COMM_WORLD, P.factor(*d.system, A)));
+  Applied out{std::vector<double>(n, 0.0), 0.0};
+  P.solve(r.data(), out.z.data());
+  d.system->multiply(A, nullptr, 0.0, out.z.data(), w.data());
+  for (int i = 0; i < n; ++i) out.miss = std::max(out.miss, std::abs(r[i] - w[i]));
+  MPI_Allreduce(MPI_IN_PLACE, &out.miss, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return out;
+}
+
+}  // namespace
+
+TEST(PetscPreconditioner, BlockJacobiIsTheRankBlockAndTheDefaultOverlapDoesBetter) {
+  if (!petsc_built()) GTEST_SKIP() << "this build has no PETSc";
+  const std::vector<Eigen::Vector3d> pairs = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0),
+                                              Eigen::Vector3d(2.25, 0, 0), Eigen::Vector3d(12.25, 0, 0)};
+  for (const auto& centres : {square_of_four(), pairs}) {
+    const TestSystem t = make_test_system(centres, 1, true);
+    Distributed d = distribute(t);
+    std::vector<double> A;
+    d.system->matrix(0.3, d.y.data(), d.yp.data(), 1.0, 4.0, A);
+    OwnedPreconditioner rank_block(OwnedBlocks::rank);
+    // UMFPACK, as ours: PETSc's own LU does not pivot, and the pressure rows' diagonal is zero.
+    OwnedPreconditioner block_jacobi(OwnedBlocks::petsc,
+                                     "-pc_type bjacobi -sub_pc_type lu -sub_pc_factor_mat_solver_type umfpack");
+    OwnedPreconditioner schwarz(OwnedBlocks::petsc, LinearSolverOptions{}.petsc_options);
+    const Applied by_rank = apply_preconditioner(rank_block, d, A), by_jacobi = apply_preconditioner(block_jacobi, d, A),
+                  by_schwarz = apply_preconditioner(schwarz, d, A);
+    double diff = 0, size = 0;
+    for (std::size_t i = 0; i < by_rank.z.size(); ++i) {
+      diff = std::max(diff, std::abs(by_jacobi.z[i] - by_rank.z[i]));
+      size = std::max(size, std::abs(by_rank.z[i]));
+    }
+    MPI_Allreduce(MPI_IN_PLACE, &diff, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &size, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    EXPECT_LT(diff, 1e-9 * size);
+    if (centres == pairs) {
+      if (world_size() == 2) {
+        EXPECT_EQ(d.system->owned_cells()[1] - d.system->owned_cells()[0], 2) << "the ranks' cells interleave";
+      }
+    } else if (world_size() == 1) {
+      EXPECT_LT(by_schwarz.miss, 1e-9);
+    } else {
+      EXPECT_GT(by_rank.miss, 1e-3) << "no contact is cut: the partition leaves nothing to compare";
+      EXPECT_LT(by_schwarz.miss, 0.5 * by_rank.miss);
+    }
+  }
+}
+
 // A callback's verdict is the worst of any rank's, the same on all (so no rank goes on
 // while another stops): a throw anywhere is fatal (-1) with its message kept where it was
 // thrown; a false anywhere, without a throw, recoverable (1); true everywhere, 0.

@@ -1,0 +1,162 @@
+#include "parallel/petsc_preconditioner.hpp"
+
+#include <petscksp.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <utility>
+#include <string>
+
+#include "assembly/sundials_support.hpp"  // SolverError
+
+namespace activesurf {
+namespace {
+
+void check_petsc(PetscErrorCode code, const char* call) {
+  if (code != 0) throw SolverError(std::string("PETSc: ") + call + " failed with error code " + std::to_string(code));
+}
+
+// PETSc is initialised once per process, after MPI (then it leaves MPI_Finalize to us), and
+// reads its options from PETSC_OPTIONS. It is not finalised: its objects are freed by ours.
+void initialise_petsc() {
+  static const bool initialised = [] {
+    PetscBool done = PETSC_FALSE;
+    check_petsc(PetscInitialized(&done), "PetscInitialized");
+    if (!done) check_petsc(PetscInitializeNoArguments(), "PetscInitializeNoArguments");
+    return true;
+  }();
+  (void)initialised;
+}
+
+}  // namespace
+
+
+struct PetscPreconditioner::State {
+  std::shared_ptr<const BlockPattern> pattern_of;
+  PetscInt entries = 0;  // of the owned rows, the first entries of the local values
+  Mat A = nullptr;
+  PC pc = nullptr;
+  Vec r = nullptr, z = nullptr;
+  IS positions = nullptr, pressures = nullptr;
+
+  void clear() {
+    if (pc) PCDestroy(&pc);
+    if (A) MatDestroy(&A);
+    if (r) VecDestroy(&r);
+    if (z) VecDestroy(&z);
+    if (positions) ISDestroy(&positions);
+    if (pressures) ISDestroy(&pressures);
+  }
+  ~State() { clear(); }
+};
+
+PetscPreconditioner::PetscPreconditioner(std::string options)
+    : state_(std::make_unique<State>()), options_(std::move(options)) {
+  initialise_petsc();
+}
+PetscPreconditioner::~PetscPreconditioner() = default;
+
+bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<double>& values) {
+  State& s = *state_;
+  const MechanicsSystem& local = system.local();
+  const MPI_Comm comm = system.comm();
+  if (s.pattern_of != local.block_pattern()) {
+    s.clear();
+    s.pattern_of = local.block_pattern();
+    // PETSc's numbering: each rank's owned unknowns contiguous, ranks in order (the global
+    // layout interleaves the ranks' cells).
+    const int cells = system.num_cells();
+    std::vector<long> rank_start(system.ranks() + 1, 0), petsc_first(cells);
+    for (int c = 0; c < cells; ++c) rank_start[system.owner(c) + 1] += system.global_first_dof(c + 1) - system.global_first_dof(c);
+    for (int q = 0; q < system.ranks(); ++q) rank_start[q + 1] += rank_start[q];
+    std::vector<long> running(rank_start.begin(), rank_start.end() - 1);
+    for (int c = 0; c < cells; ++c) {
+      petsc_first[c] = running[system.owner(c)];
+      running[system.owner(c)] += system.global_first_dof(c + 1) - system.global_first_dof(c);
+    }
+    auto petsc_index = [&](int local_dof) {
+      const long g = system.global_dof(local_dof);
+      const int c = system.cell_of_global_dof(g);
+      return static_cast<PetscInt>(petsc_first[c] + (g - system.global_first_dof(c)));
+    };
+    const SparsePattern& p = local.pattern();
+    const int n = system.owned_size();
+    s.entries = static_cast<PetscInt>(p.row_ptr[n]);
+    std::vector<PetscInt> rows(s.entries), cols(s.entries);
+    for (int i = 0; i < n; ++i)
+      for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) {
+        rows[e] = petsc_index(i);
+        cols[e] = petsc_index(static_cast<int>(p.cols[e]));
+      }
+    check_petsc(MatCreate(comm, &s.A), "MatCreate");
+    check_petsc(MatSetSizes(s.A, n, n, PETSC_DETERMINE, PETSC_DETERMINE), "MatSetSizes");
+    check_petsc(MatSetType(s.A, MATAIJ), "MatSetType");
+    check_petsc(MatSetPreallocationCOO(s.A, s.entries, rows.data(), cols.data()), "MatSetPreallocationCOO");
+    check_petsc(VecCreateMPIWithArray(comm, 1, n, PETSC_DECIDE, nullptr, &s.r), "VecCreateMPIWithArray");
+    check_petsc(VecCreateMPIWithArray(comm, 1, n, PETSC_DECIDE, nullptr, &s.z), "VecCreateMPIWithArray");
+    // The two fields, for -pc_type fieldsplit (the pressures are the volume constraints'
+    // multipliers: their diagonal block is zero).
+    std::vector<PetscInt> x, pr;
+    const std::vector<int> pressure_dofs = system.owned_pressure_dofs();
+    for (int i = 0, k = 0; i < n; ++i) {
+      if (k < static_cast<int>(pressure_dofs.size()) && pressure_dofs[k] == i) {
+        pr.push_back(petsc_index(i));
+        ++k;
+      } else {
+        x.push_back(petsc_index(i));
+      }
+    }
+    check_petsc(ISCreateGeneral(comm, static_cast<PetscInt>(x.size()), x.data(), PETSC_COPY_VALUES, &s.positions), "ISCreateGeneral");
+    check_petsc(ISCreateGeneral(comm, static_cast<PetscInt>(pr.size()), pr.data(), PETSC_COPY_VALUES, &s.pressures), "ISCreateGeneral");
+    // PETSc keeps one options database per process: ours, then the environment's, so that
+    // two preconditioners of one process (tests) do not see each other's settings.
+    check_petsc(PetscOptionsClear(nullptr), "PetscOptionsClear");
+    check_petsc(PetscOptionsInsertString(nullptr, options_.c_str()), "PetscOptionsInsertString (the options)");
+    if (const char* env = std::getenv("PETSC_OPTIONS"))
+      check_petsc(PetscOptionsInsertString(nullptr, env), "PetscOptionsInsertString (PETSC_OPTIONS)");
+    check_petsc(PCCreate(comm, &s.pc), "PCCreate");
+    check_petsc(PCSetFromOptions(s.pc), "PCSetFromOptions");
+    PetscBool split = PETSC_FALSE;
+    check_petsc(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(s.pc), PCFIELDSPLIT, &split), "PetscObjectTypeCompare");
+    if (split) {
+      check_petsc(PCFieldSplitSetIS(s.pc, "x", s.positions), "PCFieldSplitSetIS");
+      check_petsc(PCFieldSplitSetIS(s.pc, "p", s.pressures), "PCFieldSplitSetIS");
+    }
+  }
+  check_petsc(MatSetValuesCOO(s.A, values.data(), INSERT_VALUES), "MatSetValuesCOO");
+  check_petsc(PCSetOperators(s.pc, s.A, s.A), "PCSetOperators");
+  // PCSetUpOnBlocks: the subdomain solvers (GASM's, block Jacobi's) factorise here, not at
+  // the first solve.
+  if (PCSetUp(s.pc) != 0 || PCSetUpOnBlocks(s.pc) != 0) return false;
+  PCFailedReason reason = PC_NOERROR;
+  check_petsc(PCGetFailedReasonRank(s.pc, &reason), "PCGetFailedReasonRank");
+  int failed = reason != PC_NOERROR ? 1 : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm);
+  return failed == 0;
+}
+
+void PetscPreconditioner::solve(const double* r, double* z) const {
+  State& s = *state_;
+  check_petsc(VecPlaceArray(s.r, r), "VecPlaceArray");
+  check_petsc(VecPlaceArray(s.z, z), "VecPlaceArray");
+  check_petsc(PCApply(s.pc, s.r, s.z), "PCApply");
+  check_petsc(VecResetArray(s.r), "VecResetArray");
+  check_petsc(VecResetArray(s.z), "VecResetArray");
+}
+
+std::string PetscPreconditioner::describe() const {
+  if (!state_->pc) return "(not set up)";
+  char* text = nullptr;
+  size_t size = 0;
+  FILE* f = open_memstream(&text, &size);
+  PetscViewer viewer = nullptr;
+  PetscViewerASCIIOpenWithFILE(PetscObjectComm(reinterpret_cast<PetscObject>(state_->pc)), f, &viewer);
+  PCView(state_->pc, viewer);
+  PetscViewerDestroy(&viewer);
+  std::fclose(f);
+  std::string out = text ? text : "";
+  std::free(text);
+  return out;
+}
+
+}  // namespace activesurf

@@ -64,10 +64,8 @@ int DistributedIdaIntegrator::roots(double, N_Vector y, N_Vector, double* g, voi
   return 0;
 }
 
-bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp, double cj) {
-  // Two verdicts: the factorisation may talk to the neighbours (the overlap's rows), so no
-  // rank enters it while another has failed in the assembly.
-  const bool assembled = collective_callback(comm_, callback_error_, [&] {
+bool DistributedIdaIntegrator::assemble(double t, const double* y, const double* yp) {
+  return collective_callback(comm_, callback_error_, [&] {
     system_.matrix(t, y, yp, 1.0, 0.0, dF_dy_);     // dF/dX + dF/dP
     system_.matrix(t, y, yp, 0.0, 1.0, dF_dydot_);  // dF/dXdot + dF/dP
     // dF/dP is in both: keep it only in dF/dy.
@@ -76,15 +74,22 @@ bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp
     for (int i = 0; i < system_.owned_size(); ++i)
       for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e)
         if (std::binary_search(pressures.begin(), pressures.end(), static_cast<int>(p.cols[e]))) dF_dydot_[e] = 0;
-    newton_.resize(dF_dy_.size());
-    for (std::size_t e = 0; e < newton_.size(); ++e) newton_[e] = dF_dy_[e] + cj * dF_dydot_[e];
     ++assemblies_;
-    setup_t_ = t;
-    setup_cj_ = cj;
     pattern_epoch_ = system_.pattern_epoch();
     return true;
   }) == 0;
-  return assembled && collective_callback(comm_, callback_error_, [&] { return blocks_.factor(system_, newton_); }) == 0;
+}
+
+bool DistributedIdaIntegrator::setup(double t, const double* y, const double* yp, double cj) {
+  // Two verdicts: the factorisation may talk to the neighbours (the overlap's rows), so no
+  // rank enters it while another has failed in the assembly.
+  if (!assemble(t, y, yp)) return false;
+  newton_.resize(dF_dy_.size());
+  for (std::size_t e = 0; e < newton_.size(); ++e) newton_[e] = dF_dy_[e] + cj * dF_dydot_[e];
+  setup_t_ = t;
+  setup_cj_ = cj;
+  ++factorisations_;
+  return collective_callback(comm_, callback_error_, [&] { return blocks_.factor(system_, newton_); }) == 0;
 }
 
 int DistributedIdaIntegrator::preconditioner_setup(double t, N_Vector y, N_Vector yp, N_Vector, double cj, void* self) {
@@ -159,9 +164,13 @@ void DistributedIdaIntegrator::initialize(double t0, const std::vector<double>& 
 bool DistributedIdaIntegrator::advance_to(double t_out) {
   if (!mem_) throw SolverError("DistributedIdaIntegrator::advance_to called before initialize");
   if (!(t_out > t_)) return false;
-  // A new contact pattern on any rank: every rank assembles again (the exchange is collective).
+  // A new contact pattern on any rank: every rank assembles again (the exchange is
+  // collective), since the products need the new pattern's matrix. The factorisation of the
+  // old one still preconditions (the owned unknowns are the same) and is kept until IDA's own
+  // next setup — except the overlap's, whose subdomains are made of the ghosts, which changed.
   if (pattern_epoch_ >= 0 && failed_on_any_rank(comm_, pattern_epoch_ == system_.pattern_epoch())) {
-    if (!setup(t_, y_.data(), yp_.data(), setup_cj_))
+    const bool kept = blocks_.kind() != OwnedBlocks::overlap;
+    if (!(kept ? assemble(t_, y_.data(), yp_.data()) : setup(t_, y_.data(), yp_.data(), setup_cj_)))
       throw SolverError("the preconditioner setup after a contact change failed at t = " + std::to_string(t_) + ": " +
                         callback_error_);
   }
@@ -187,6 +196,7 @@ SolverStatistics DistributedIdaIntegrator::statistics() const {
   if (!mem_) return {};
   SolverStatistics s = read_ida_counters(mem_);
   s.jacobian_evaluations = assemblies_;  // matrix-free for IDA: our preconditioner setups assemble
+  s.linear_setups = factorisations_;     // and those after a contact change, which may keep the factors
   return s;
 }
 

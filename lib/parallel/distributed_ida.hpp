@@ -23,7 +23,8 @@ namespace activesurf {
 //
 // The caller drives the contact list as in the serial runs: an event function with the
 // system's contact_margin, and DistributedSystem::update_contacts when it fires; the next
-// advance_to notices a changed pattern and assembles and factorises again.
+// advance_to notices a changed pattern and assembles again, keeping the preconditioner
+// (except the overlap's) until IDA asks for a new one.
 class DistributedIdaIntegrator : public DistributedIntegrator {
  public:
   DistributedIdaIntegrator(DistributedSystem& system, IdaOptions options);
@@ -53,8 +54,11 @@ class DistributedIdaIntegrator : public DistributedIntegrator {
                                   double delta, void* self);
   static int jacobian_times(double t, N_Vector y, N_Vector yp, N_Vector r, N_Vector v, N_Vector Jv, double cj,
                             void* self, N_Vector, N_Vector);
-  // Assembles dF/dy and dF/dydot at (t, y, yp) and factorises the owned blocks of
-  // dF/dy + cj dF/dydot; false when a block is singular on any rank.
+  // Assembles dF/dy and dF/dydot at (t, y, yp) for the products; false when that failed on
+  // any rank.
+  bool assemble(double t, const double* y, const double* yp);
+  // assemble, then factorise the preconditioner of dF/dy + cj dF/dydot; false when a block
+  // is singular on any rank.
   bool setup(double t, const double* y, const double* yp, double cj);
   void check(int code, const char* call, double t) const;
   void create(double t0);
@@ -71,7 +75,7 @@ class DistributedIdaIntegrator : public DistributedIntegrator {
   OwnedPreconditioner blocks_;
   double setup_t_ = 0, setup_cj_ = 1;
   long pattern_epoch_ = -1;
-  long assemblies_ = 0;
+  long assemblies_ = 0, factorisations_ = 0;
   std::vector<EventFunction> events_;
   bool events_changed_ = true;
   double t_ = 0;

@@ -4,8 +4,8 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <utility>
 #include <string>
+#include <utility>
 
 #include "assembly/sundials_support.hpp"  // SolverError
 
@@ -29,7 +29,6 @@ void initialise_petsc() {
 }
 
 }  // namespace
-
 
 struct PetscPreconditioner::State {
   std::shared_ptr<const BlockPattern> pattern_of;

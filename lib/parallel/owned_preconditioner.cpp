@@ -1,23 +1,9 @@
 #include "parallel/owned_preconditioner.hpp"
 
-#include <stdexcept>
-
 namespace activesurf {
 
-#ifdef ACTIVESURF_HAVE_PETSC
-bool petsc_built() { return true; }
-#else
-bool petsc_built() { return false; }
-#endif
-
 OwnedPreconditioner::OwnedPreconditioner(OwnedBlocks kind, const std::string& petsc_options) : kind_(kind) {
-#ifdef ACTIVESURF_HAVE_PETSC
   if (kind_ == OwnedBlocks::petsc) petsc_ = std::make_unique<PetscPreconditioner>(petsc_options);
-#else
-  (void)petsc_options;
-  if (kind_ == OwnedBlocks::petsc)
-    throw std::invalid_argument("petsc: this build has no PETSc (install libpetsc-real-dev and configure again)");
-#endif
 }
 
 OwnedPreconditioner::~OwnedPreconditioner() = default;

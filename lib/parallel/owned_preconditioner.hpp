@@ -25,9 +25,6 @@ namespace activesurf {
 //            setup fetches rows from the neighbouring ranks, its solve exchanges ghosts;
 //   petsc    a PETSc preconditioner on the owned rows (PetscPreconditioner; builds with PETSc).
 // factor and solve are collective (every rank calls them), whichever the kind.
-// True when this build has PETSc (OwnedBlocks::petsc can be made).
-bool petsc_built();
-
 class OwnedPreconditioner {
  public:
   // Throws std::invalid_argument for petsc in a build without PETSc (petsc_built()).

@@ -30,6 +30,8 @@ void initialise_petsc() {
 
 }  // namespace
 
+bool petsc_built() { return true; }
+
 struct PetscPreconditioner::State {
   std::shared_ptr<const BlockPattern> pattern_of;
   PetscInt entries = 0;  // of the owned rows, the first entries of the local values

@@ -3,7 +3,8 @@
 // copied into a PETSc parallel AIJ matrix, any PETSc PC chosen by PETSc's own options (e.g.
 // "-pc_type gasm -pc_gasm_overlap 1 -sub_pc_type lu", or "-pc_type fieldsplit" with the
 // fields "x" (positions) and "p" (pressures) set here). Built only when PETSc is found
-// (ACTIVESURF_HAVE_PETSC); measured against our own preconditioners in docs/performance.md.
+// (otherwise petsc_preconditioner_absent.cpp stands in); measured against our own
+// preconditioners in docs/performance.md.
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,10 @@
 #include "parallel/distributed_system.hpp"
 
 namespace activesurf {
+
+// True when this build has PETSc; without it, constructing a PetscPreconditioner throws
+// std::invalid_argument.
+bool petsc_built();
 
 class PetscPreconditioner {
  public:

@@ -7,7 +7,7 @@
 #include "geometry/surface_integrals.hpp"
 #include "io/text_parse.hpp"
 #include "events/cell_cycles.hpp"
-#include "parallel/owned_preconditioner.hpp"  // petsc_built
+#include "parallel/petsc_preconditioner.hpp"  // petsc_built
 #include "simulation/term_registry.hpp"
 
 namespace activesurf {

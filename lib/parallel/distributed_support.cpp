@@ -38,19 +38,6 @@ int flow_preconditioner(void* data, N_Vector r, N_Vector z, double, int) {
   });
 }
 
-// Runs `work` on every rank and agrees on the outcome: true everywhere, or false everywhere
-// when it returned false or threw on some rank (this rank's message in `error`).
-template <typename Work>
-bool on_every_rank(MPI_Comm comm, std::string& error, Work&& work) {
-  bool ok = false;
-  try {
-    ok = work();
-  } catch (const std::exception& e) {
-    error = e.what();
-  }
-  return !failed_on_any_rank(comm, ok);
-}
-
 }  // namespace
 
 N_Vector new_owned_vector(const DistributedSystem& system, SUNContext ctx) {
@@ -82,13 +69,14 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   FlowSolve data{&system, &A, &blocks, {}};
   // Three collective steps, each agreed before the next (the factorisation of overlapping
   // blocks exchanges rows, so no rank may enter it while another failed in the assembly).
-  const bool assembled = on_every_rank(system.comm(), data.error, [&] {
+  const bool assembled = collective_callback(system.comm(), data.error, [&] {
     system.residual(t, y.data(), zero.data(), N_VGetArrayPointer(b));
     N_VScale(-1.0, b, b);
     system.matrix(t, y.data(), zero.data(), 0.0, 1.0, A);
     return true;
-  });
-  const bool factored = assembled && on_every_rank(system.comm(), data.error, [&] { return blocks.factor(system, A); });
+  }) == 0;
+  const bool factored =
+      assembled && collective_callback(system.comm(), data.error, [&] { return blocks.factor(system, A); }) == 0;
   SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, krylov.krylov_dimension, ctx);
   // Created on every rank or on none: SPGMR allocates locally, and a rank without it must not
   // leave the others in the solve's reductions.

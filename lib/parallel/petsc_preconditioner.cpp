@@ -34,7 +34,6 @@ bool petsc_built() { return true; }
 
 struct PetscPreconditioner::State {
   std::shared_ptr<const BlockPattern> pattern_of;
-  PetscInt entries = 0;  // of the owned rows, the first entries of the local values
   Mat A = nullptr;
   PC pc = nullptr;
   Vec r = nullptr, z = nullptr;
@@ -82,8 +81,9 @@ bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<do
     };
     const SparsePattern& p = local.pattern();
     const int n = system.owned_size();
-    s.entries = static_cast<PetscInt>(p.row_ptr[n]);
-    std::vector<PetscInt> rows(s.entries), cols(s.entries);
+    // The owned rows' entries are the first of the local values.
+    const auto entries = static_cast<PetscInt>(p.row_ptr[n]);
+    std::vector<PetscInt> rows(entries), cols(entries);
     for (int i = 0; i < n; ++i)
       for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) {
         rows[e] = petsc_index(i);
@@ -92,7 +92,7 @@ bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<do
     check_petsc(MatCreate(comm, &s.A), "MatCreate");
     check_petsc(MatSetSizes(s.A, n, n, PETSC_DETERMINE, PETSC_DETERMINE), "MatSetSizes");
     check_petsc(MatSetType(s.A, MATAIJ), "MatSetType");
-    check_petsc(MatSetPreallocationCOO(s.A, s.entries, rows.data(), cols.data()), "MatSetPreallocationCOO");
+    check_petsc(MatSetPreallocationCOO(s.A, entries, rows.data(), cols.data()), "MatSetPreallocationCOO");
     check_petsc(VecCreateMPIWithArray(comm, 1, n, PETSC_DECIDE, nullptr, &s.r), "VecCreateMPIWithArray");
     check_petsc(VecCreateMPIWithArray(comm, 1, n, PETSC_DECIDE, nullptr, &s.z), "VecCreateMPIWithArray");
     // The two fields, for -pc_type fieldsplit (the pressures are the volume constraints'

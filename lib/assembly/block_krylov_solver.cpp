@@ -69,7 +69,7 @@ int block_setup(SUNLinearSolver S, SUNMatrix A) {
 
 int block_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {
   BlockKrylovContent* c = content(S);
-  if (!c->factored) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;  // swapped in mid-run: see umfpack_solve
+  if (!c->factored) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;  // a failed setup: see umfpack_solve
   c->A = A;
   const int status = SUNLinSolSolve(c->gmres, A, x, b, tol);
   c->last_flag = SUNLinSolLastFlag(c->gmres);
@@ -125,6 +125,10 @@ SUNLinearSolver make_block_krylov_solver(std::shared_ptr<const BlockPattern> blo
   S->ops->free = block_free;
   S->content = c.release();
   return S;
+}
+
+void set_block_krylov_pattern(SUNLinearSolver S, std::shared_ptr<const BlockPattern> blocks) {
+  content(S)->blocks = std::move(blocks);
 }
 
 }  // namespace activesurf

@@ -65,20 +65,42 @@ SUNLinearSolver make_linear_solver(const LinearSolverOptions& options, std::shar
 }
 
 bool LinearSolverSlot::update(const MechanicsSystem& system, N_Vector y_template) {
-  if (solver_.s && pattern_version_ == system.pattern_version()) return false;
+  if (solver_.s && layout_epoch_ == system.layout_epoch()) return false;  // contacts: prepare_jacobian
   if (N_VGetLength(y_template) != system.size())
     throw SolverError("linear solver: the state vector has " + std::to_string(N_VGetLength(y_template)) +
                       " entries, the system " + std::to_string(system.size()));
+  layout_epoch_ = system.layout_epoch();
   pattern_version_ = system.pattern_version();
   blocks_ = system.block_pattern();
   kind_ = resolve_linear_solver(options_, system.size());
   solver_ = LinearSolverHandle();
   matrix_ = MatrixHandle(make_sparse_matrix(system.pattern(), ctx_));
   solver_ = LinearSolverHandle(make_linear_solver(options_, blocks_, y_template, matrix_.m, ctx_));
-  // IDA and KINSOL initialise a linear solver only at their own (re)initialisation, not when
-  // one is swapped in mid-run (a new pattern): do it here, for every kind.
   check_sundials(SUNLinSolInitialize(solver_.s), "SUNLinSolInitialize");
   return true;
+}
+
+void LinearSolverSlot::prepare_jacobian(const MechanicsSystem& system, SUNMatrix J) {
+  if (J != matrix_.m) throw SolverError("linear solver: the Jacobian is not the slot's matrix");
+  if (layout_epoch_ != system.layout_epoch())
+    throw SolverError("linear solver: the system's cells changed since the matrix was made");
+  const SparsePattern& pattern = system.pattern();
+  if (pattern_version_ != system.pattern_version()) {
+    pattern_version_ = system.pattern_version();
+    blocks_ = system.block_pattern();
+    if (SUNSparseMatrix_NNZ(J) != pattern.nnz())
+      check_sundials(SUNSparseMatrix_Reallocate(J, pattern.nnz()), "SUNSparseMatrix_Reallocate");
+    // The next setup analyses the new structure (its ordering and symbolic factorisation).
+    switch (kind_) {
+      case LinearSolverKind::klu:
+        check_sundials(SUNLinSol_KLUReInit(solver_.s, J, pattern.nnz(), SUNKLU_REINIT_PARTIAL), "SUNLinSol_KLUReInit");
+        break;
+      case LinearSolverKind::umfpack: set_umfpack_pattern(solver_.s, blocks_); break;
+      case LinearSolverKind::krylov: set_block_krylov_pattern(solver_.s, blocks_); break;
+      case LinearSolverKind::automatic: throw std::logic_error("LinearSolverSlot: unresolved kind");
+    }
+  }
+  fill_pattern(pattern, J);  // IDA and KINSOL may zero the index arrays before each call
 }
 
 namespace {

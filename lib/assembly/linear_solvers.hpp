@@ -1,6 +1,6 @@
 #pragma once
+#include <cstdint>
 #include <exception>
-#include <string>
 #include <memory>
 #include <string>
 
@@ -63,9 +63,15 @@ LinearSolverKind resolve_linear_solver(const LinearSolverOptions& options, int u
 SUNLinearSolver make_linear_solver(const LinearSolverOptions& options, std::shared_ptr<const BlockPattern> blocks,
                                    N_Vector y_template, SUNMatrix A, SUNContext ctx);
 
-// The CSR matrix and linear solver an integrator owns for the system's current pattern:
-// update() recreates both whenever the pattern (cells or contacts) changed since the last
-// call, and says so, so the integrator re-attaches them.
+// The CSR matrix and linear solver an integrator owns. update() makes both for the system's
+// cells when there are none or the cells changed (a new layout epoch), and says so, so the
+// integrator attaches them. A new contact pattern alone keeps both, factorisation included:
+// the integrator's Newton iteration goes on with the Jacobian of the old pattern (a missing
+// or vanishing contact couples cells only at the potential's cut-off, where it is ~0), as it
+// does between its own setups, and prepare_jacobian, called where the integrator evaluates its
+// next Jacobian, moves matrix and solver to the new pattern. So a contact change costs no
+// Jacobian evaluation and factorisation of its own (docs/performance.md, Kept across contact
+// changes).
 // SUNDIALS passes only a flag up from a failed linear-solver setup or solve. Our solvers
 // (UMFPACK, cell-block Krylov) note why here (the exception's text; "out of memory" for
 // std::bad_alloc), and the integrators add it to their error message. Reading clears it.
@@ -76,6 +82,10 @@ class LinearSolverSlot {
  public:
   LinearSolverSlot(LinearSolverOptions options, SUNContext ctx) : options_(options), ctx_(ctx) {}
   bool update(const MechanicsSystem& system, N_Vector y_template);
+  // Before the Jacobian's values are written into J (the slot's matrix): J's structure is the
+  // system's current pattern, reallocated and the solver told to analyse it anew when the
+  // contacts changed it since the last call.
+  void prepare_jacobian(const MechanicsSystem& system, SUNMatrix J);
   SUNMatrix matrix() const { return matrix_.m; }
   SUNLinearSolver solver() const { return solver_.s; }
   LinearSolverKind kind() const { return kind_; }
@@ -83,6 +93,7 @@ class LinearSolverSlot {
  private:
   LinearSolverOptions options_;
   SUNContext ctx_;
+  std::uint64_t layout_epoch_ = 0;
   int pattern_version_ = -1;
   std::shared_ptr<const BlockPattern> blocks_;
   LinearSolverKind kind_ = LinearSolverKind::automatic;

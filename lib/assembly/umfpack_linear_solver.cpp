@@ -18,7 +18,8 @@ DofGroups dof_groups(const BlockPattern& blocks) {
 namespace {
 
 struct UmfpackContent {
-  std::shared_ptr<const BlockPattern> blocks;
+  std::shared_ptr<const BlockPattern> blocks;    // of the next setup
+  std::shared_ptr<const BlockPattern> analysed;  // of the current ordering and factors
   std::unique_ptr<SparseLU> lu;
   bool factored = false;
   sunindextype last_flag = 0;
@@ -35,9 +36,10 @@ int umfpack_setup(SUNLinearSolver S, SUNMatrix A) {
   try {
     if (SUNSparseMatrix_NNZ(A) < c->blocks->global().nnz() || SUNSparseMatrix_Rows(A) != c->blocks->global().size)
       return c->last_flag = SUNLS_ILL_INPUT;
-    if (!c->lu)
+    if (!c->lu || c->analysed != c->blocks)
       c->lu = std::make_unique<SparseLU>(c->blocks->global(),
                                          nested_dissection_ordering(c->blocks->global(), dof_groups(*c->blocks)));
+    c->analysed = c->blocks;
     const int status = c->lu->factor(SUNSparseMatrix_Data(A));
     c->factored = status == 0;
     return c->last_flag = status == 0 ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_REC;  // singular: IDA cuts the step
@@ -49,9 +51,8 @@ int umfpack_setup(SUNLinearSolver S, SUNMatrix A) {
 
 int umfpack_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype) {
   UmfpackContent* c = content(S);
-  // A solver swapped in mid-run (new pattern) is asked to solve before any setup: a
-  // recoverable failure makes IDA's Newton iteration set up a fresh Jacobian and retry, as
-  // SUNDIALS' KLU does.
+  // No factors (the last setup found the matrix singular): a recoverable failure makes IDA's
+  // Newton iteration set up a fresh Jacobian and retry, as SUNDIALS' KLU does.
   if (!c->lu || !c->factored) return c->last_flag = SUNLS_PACKAGE_FAIL_REC;
   try {
     c->lu->solve(N_VGetArrayPointer(b), N_VGetArrayPointer(x));
@@ -83,8 +84,12 @@ SUNLinearSolver make_umfpack_solver(std::shared_ptr<const BlockPattern> blocks, 
   S->ops->solve = umfpack_solve;
   S->ops->lastflag = umfpack_last_flag;
   S->ops->free = umfpack_free;
-  S->content = new UmfpackContent{std::move(blocks), nullptr, false, 0};
+  S->content = new UmfpackContent{std::move(blocks), nullptr, nullptr, false, 0};
   return S;
+}
+
+void set_umfpack_pattern(SUNLinearSolver S, std::shared_ptr<const BlockPattern> blocks) {
+  content(S)->blocks = std::move(blocks);
 }
 
 }  // namespace activesurf

@@ -8,7 +8,7 @@
 #include <exception>
 #include <new>
 
-#include "assembly/flow_solve.hpp"  // fill_pattern
+#include "assembly/flow_solve.hpp"  // solve_instantaneous_flow
 #include "integrators/sundials_messages.hpp"
 
 namespace activesurf {
@@ -137,29 +137,13 @@ int IdaIntegrator::jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vect
                             N_Vector, N_Vector, N_Vector) {
   auto* me = static_cast<IdaIntegrator*>(self);
   try {
-    fill_pattern(me->system_.pattern(), J);  // IDA zeroes the index arrays before each call
+    me->linear_.prepare_jacobian(me->system_, J);  // the current contacts' structure
     me->system_.matrix(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 1.0, cj, SUNSparseMatrix_Data(J));
     return 0;
   } catch (const std::exception& e) {
     me->callback_error_ = callback_error_text(e);
     return -1;
   }
-}
-
-// A new matrix and linear solver (new pattern) keep IDA's history; only the linear-solver
-// counters restart, so they are banked first.
-void IdaIntegrator::attach_linear_solver(double t) {
-  if (mem_) {
-    long nje = 0, nre = 0, nli = 0;
-    check(IDAGetNumJacEvals(mem_, &nje), "IDAGetNumJacEvals", t);
-    check(IDAGetNumLinResEvals(mem_, &nre), "IDAGetNumLinResEvals", t);
-    check(IDAGetNumLinIters(mem_, &nli), "IDAGetNumLinIters", t);
-    banked_.jacobian_evaluations += nje;
-    banked_.residual_evaluations += nre;
-    banked_.linear_iterations += nli;
-  }
-  check(IDASetLinearSolver(mem_, linear_.solver(), linear_.matrix()), "IDASetLinearSolver", t);
-  check(IDASetJacFn(mem_, jacobian), "IDASetJacFn", t);
 }
 
 void IdaIntegrator::create_memory(double t0) {
@@ -189,7 +173,7 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
     const auto id = system_.differential_mask();
     std::copy(id.begin(), id.end(), id_nv_->data());
   }
-  const bool new_solver = linear_.update(system_, y_nv_->v);
+  linear_.update(system_, y_nv_->v);  // new only with new cells (then IDA's memory is new too)
   // The consistent ydot and pressures, solved exactly: F is linear in them at fixed positions.
   // IDACalcIC alone is not enough: it returns without applying its first Newton step when
   // that step is small in IDA's weighted norm (a state near rest, as after a restart), and
@@ -202,10 +186,6 @@ void IdaIntegrator::initialize(double t0, const std::vector<double>& y0) {
   } else {
     banked_ += current_counters();  // IDAReInit restarts IDA's counters
     check(IDAReInit(mem_, t0, y_nv_->v, yp_nv_->v), "IDAReInit", t0);
-    if (new_solver) {
-      check(IDASetLinearSolver(mem_, linear_.solver(), linear_.matrix()), "IDASetLinearSolver", t0);
-      check(IDASetJacFn(mem_, jacobian), "IDASetJacFn", t0);
-    }
   }
   const IdaCheck checked = [this](int code, const char* call, double t) { check(code, call, t); };
   if (events_changed_) {
@@ -223,8 +203,8 @@ bool IdaIntegrator::advance_to(double t_out) {
   if (layout_epoch_ != system_.layout_epoch())
     throw SolverError("IdaIntegrator::advance_to: the system's cells changed since initialize; initialize with the new state");
   if (!(t_out > t_)) return false;
-  // A changed contact list: new matrix and linear solver, IDA's step history kept.
-  if (linear_.update(system_, y_nv_->v)) attach_linear_solver(t_);
+  // A changed contact list keeps the matrix and its factorisation until IDA's next Jacobian
+  // (LinearSolverSlot::prepare_jacobian).
   if (options_.stop_at_outputs) check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
   double t_reached = t_;
   const bool root = solve_until(mem_, t_out, y_nv_->v, yp_nv_->v, t_reached,

@@ -57,8 +57,8 @@ bool solve_until(void* ida_mem, double t_out, N_Vector y, N_Vector yp, double& t
 // (linear_solvers.hpp). IDA's modified Newton reuses that Jacobian across steps until
 // convergence degrades. When the system's cells change (a new layout epoch), initialize()
 // rebuilds vectors, matrix, linear solver and IDA's memory from scratch; when only the
-// contacts change the pattern, the matrix and linear solver are swapped and IDA keeps its
-// history. Every SUNDIALS return code is checked; failures throw SolverError naming the call
+// contacts change the pattern, IDA keeps its history and the factorisation of the old pattern
+// until its own next Jacobian evaluation, which is made on the new pattern (LinearSolverSlot). Every SUNDIALS return code is checked; failures throw SolverError naming the call
 // and the time.
 class IdaIntegrator : public Integrator {
  public:
@@ -79,7 +79,6 @@ class IdaIntegrator : public Integrator {
   static int jacobian(double t, double cj, N_Vector y, N_Vector yp, N_Vector r, SUNMatrix J, void* self,
                       N_Vector, N_Vector, N_Vector);
   void create_memory(double t0);
-  void attach_linear_solver(double t);
   void free_memory();
   void pull();
   void check(int code, const char* call, double t) const;

@@ -106,8 +106,6 @@ void SemiImplicitEuler::initialize(double t0, const std::vector<double>& y0) {
     check_kin(KINSetUserData(kin_, this), "KINSetUserData", t0);
     attach_linear_solver();
     apply_euler_newton_options(kin_, options_);
-  } else if (linear_.update(system_, u_->v)) {
-    attach_linear_solver();
   }
   // Start from the consistent pressures of the configuration (the instantaneous flow).
   const InstantaneousFlow flow = solve_instantaneous_flow(system_, t0, y0, ctx_, options_.linear_solver);
@@ -123,7 +121,6 @@ bool SemiImplicitEuler::advance_to(double t_out) {
 void SemiImplicitEuler::step(double dt) {
   if (layout_epoch_ != system_.layout_epoch())
     throw SolverError("SemiImplicitEuler: the system's cells changed since initialize; initialize with the new state");
-  if (linear_.update(system_, u_->v)) attach_linear_solver();  // the contact list changed the pattern
   t_next_ = t_ + dt;
   for (int c = 0; c < system_.num_cells(); ++c) {
     const auto& m = system_.cell(c);
@@ -172,7 +169,7 @@ int SemiImplicitEuler::kin_residual(N_Vector u, N_Vector G, void* self) {
 int SemiImplicitEuler::kin_jacobian(N_Vector u, N_Vector, SUNMatrix J, void* self, N_Vector, N_Vector) {
   auto* me = static_cast<SemiImplicitEuler*>(self);
   try {
-    fill_pattern(me->system_.pattern(), J);
+    me->linear_.prepare_jacobian(me->system_, J);  // the current contacts' structure
     me->step_jacobian(N_VGetArrayPointer(u), SUNSparseMatrix_Data(J));
     return 0;
   } catch (const std::exception& e) {

@@ -140,3 +140,64 @@ TEST(LinearSolvers, OneLayerOfOverlapTakesFewerIterationsThanBlockJacobiOnTheDou
   EXPECT_LT(schwarz.relative_residual, 1e-9);
   EXPECT_LT(schwarz.iterations, jacobi.iterations);
 }
+
+// A contact change keeps the slot's matrix and factorisation (IDA's Newton iteration goes on
+// with them) until the next Jacobian, where prepare_jacobian moves both to the new structure:
+// the solver must then analyse it anew. Cells coming into contact (couplings appear) and
+// moving apart (they vanish), with every solver. Apart, the cell blocks are the exact
+// inverse: one Krylov iteration shows the preconditioner was rebuilt for the new structure.
+TEST(LinearSolvers, TheSlotKeepsItsFactorsAcrossAContactChangeAndFollowsAtTheNextJacobian) {
+  struct Choice {
+    LinearSolverKind kind;
+    int overlap;
+  };
+  for (const Choice choice : {Choice{LinearSolverKind::klu, 0}, Choice{LinearSolverKind::umfpack, 0},
+                              Choice{LinearSolverKind::krylov, 0}, Choice{LinearSolverKind::krylov, 1}}) {
+    SCOPED_TRACE(linear_solver_name(choice.kind) + " overlap " + std::to_string(choice.overlap));
+    auto t = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(4, 0, 0)}, 1, true);
+    MechanicsSystem& sys = *t.system;
+    SundialsContext ctx;
+    VectorHandle x(sys.size(), ctx), b(sys.size(), ctx), r(sys.size(), ctx);
+    for (int i = 0; i < sys.size(); ++i) b.data()[i] = std::sin(0.3 * i + 0.1);
+    LinearSolverOptions options;
+    options.kind = choice.kind;
+    options.krylov_overlap = choice.overlap;
+    LinearSolverSlot slot(options, ctx);
+    ASSERT_TRUE(slot.update(sys, x.v));
+    const bool direct = choice.kind != LinearSolverKind::krylov;
+    const double tol = direct ? 0.0 : 1e-11 * std::sqrt(static_cast<double>(sys.size()));
+    const auto relative_residual = [&] {
+      SUNMatMatvec(slot.matrix(), x.v, r.v);
+      N_VLinearSum(1.0, r.v, -1.0, b.v, r.v);
+      return std::sqrt(N_VDotProd(r.v, r.v) / N_VDotProd(b.v, b.v));
+    };
+    const auto solve = [&] {
+      N_VConst(0.0, x.v);
+      EXPECT_EQ(SUNLinSolSolve(slot.solver(), slot.matrix(), x.v, b.v, tol), 0);
+      return relative_residual();
+    };
+    const auto new_jacobian_and_solve = [&] {
+      slot.prepare_jacobian(sys, slot.matrix());
+      EXPECT_EQ(SUNSparseMatrix_NNZ(slot.matrix()), sys.pattern().nnz());
+      sys.matrix(0.0, t.y.data(), t.yp.data(), 1.0, 4.0, SUNSparseMatrix_Data(slot.matrix()));
+      EXPECT_EQ(SUNLinSolSetup(slot.solver(), slot.matrix()), 0);
+      return solve();
+    };
+    EXPECT_LT(new_jacobian_and_solve(), direct ? 1e-12 : 1e-10);
+    // Moved into contact, then apart again: each time the pattern changes.
+    for (const double shift : {-1.75, 1.75}) {
+      const long nnz_before = sys.pattern().nnz();
+      const int version = sys.pattern_version();
+      for (int a = 0; a < sys.cell(1).num_vertices(); ++a) t.y[sys.first_dof(1) + 3 * a] += shift;
+      sys.update_contacts(t.y.data(), true);
+      ASSERT_NE(sys.pattern_version(), version);
+      ASSERT_NE(sys.pattern().nnz(), nnz_before);
+      EXPECT_FALSE(slot.update(sys, x.v));  // the same cells: matrix and solver kept
+      EXPECT_LT(solve(), direct ? 1e-12 : 1e-10) << "the kept factorisation solves the kept matrix";
+      EXPECT_LT(new_jacobian_and_solve(), direct ? 1e-12 : 1e-10) << (shift < 0 ? "in contact" : "apart");
+      if (!direct && shift > 0) {
+        EXPECT_EQ(SUNLinSolNumIters(slot.solver()), 1) << "the preconditioner of the old pattern";
+      }
+    }
+  }
+}

@@ -1,5 +1,6 @@
 // activesurf-run as a library function (app/run_program.hpp); drivers/run.cpp calls it.
 #include <mpi.h>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "app/run_program.hpp"
 #include "io/text_parse.hpp"
 #include "io/trajectory_file.hpp"
+#include "parallel/mpi_check.hpp"
 #include "simulation/simulation.hpp"
 #include "simulation/xdmf_writer.hpp"
 
@@ -60,14 +62,20 @@ bool launched_by_mpi() {
 struct MpiSession {
   bool active = false;
   int rank = 0, size = 1;
-  void start(int* argc, char*** argv) {
-    MPI_Init(argc, argv);
-    active = true;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  // A failure (only under MPI_ERRORS_RETURN: the default handler aborts) is one line, exit 1.
+  void start(int* argc, char*** argv, const std::string& program) {
+    try {
+      check_mpi(MPI_Init(argc, argv), "MPI_Init");
+      active = true;
+      check_mpi(MPI_Comm_rank(MPI_COMM_WORLD, &rank), "MPI_Comm_rank");
+      check_mpi(MPI_Comm_size(MPI_COMM_WORLD, &size), "MPI_Comm_size");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+      std::exit(1);
+    }
   }
   ~MpiSession() {
-    if (active) MPI_Finalize();
+    if (active) MPI_Finalize();  // on the way out: nothing left to report a failure to
   }
 };
 
@@ -96,7 +104,7 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
   std::signal(SIGXFSZ, SIG_IGN);
   add_version_flag(app);
   if (const auto code = parse_command_line(app, argc, argv)) return *code;
-  if (distributed && !mpi.active) mpi.start(&argc, &argv);
+  if (distributed && !mpi.active) mpi.start(&argc, &argv, program);
   // Only rank 0 speaks; the others' stdout and stderr would repeat it.
   if (mpi.rank != 0) {
     std::fclose(stdout);
@@ -187,7 +195,7 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
 int run_program(int argc, char** argv, const std::string& program, const std::function<void(Simulation&)>& prepare) {
   configure_blas_or_exit(program, argv);
   MpiSession mpi;
-  if (launched_by_mpi()) mpi.start(&argc, &argv);
+  if (launched_by_mpi()) mpi.start(&argc, &argv, program);
   return run(argc, argv, mpi, program, prepare);
 }
 

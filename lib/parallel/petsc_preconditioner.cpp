@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "assembly/sundials_support.hpp"  // SolverError
+#include "parallel/mpi_check.hpp"
 
 namespace activesurf {
 namespace {
@@ -132,7 +133,7 @@ bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<do
   PCFailedReason reason = PC_NOERROR;
   check_petsc(PCGetFailedReasonRank(s.pc, &reason), "PCGetFailedReasonRank");
   int failed = reason != PC_NOERROR ? 1 : 0;
-  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm);
+  check_mpi(MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, comm), "MPI_Allreduce (the PETSc setup's verdict)");
   return failed == 0;
 }
 

@@ -64,7 +64,8 @@ if(TARGET activesurf_opensubdiv)
 endif()
 
 activesurf_test(test_assembly unit/assembly/test_mechanics_system.cpp unit/assembly/test_adhesion_system.cpp
-  unit/assembly/test_linear_solvers.cpp unit/assembly/test_cell_layout.cpp unit/assembly/test_sphere_energy_fit.cpp)
+  unit/assembly/test_linear_solvers.cpp unit/assembly/test_cell_layout.cpp unit/assembly/test_sphere_energy_fit.cpp
+  unit/assembly/test_suitesparse_memory.cpp)
 target_link_libraries(test_assembly PRIVATE activesurf_assembly)
 activesurf_test(test_sphere_flow verification/test_sphere_flow.cpp)
 target_link_libraries(test_sphere_flow PRIVATE activesurf_studies)

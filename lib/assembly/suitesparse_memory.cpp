@@ -104,4 +104,18 @@ const bool installed = [] {
 
 bool reuse_suitesparse_memory() { return installed; }
 
+std::size_t suitesparse_cached_bytes() {
+  Cache& c = cache();
+  std::lock_guard lock(c.mutex);
+  return c.bytes;
+}
+
+void release_suitesparse_cache() {
+  Cache& c = cache();
+  std::lock_guard lock(c.mutex);
+  for (const auto& [capacity, user] : c.free_blocks) std::free(static_cast<char*>(user) - header);
+  c.free_blocks.clear();
+  c.bytes = 0;
+}
+
 }  // namespace activesurf

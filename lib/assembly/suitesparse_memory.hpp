@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 
 namespace activesurf {
 
@@ -14,5 +15,12 @@ namespace activesurf {
 // when the program starts (a static initialiser of this file, which SparseLU links in by
 // calling this); it returns true once they are.
 bool reuse_suitesparse_memory();
+
+// Gives the cached blocks back to malloc: where a new structure is analysed, the last
+// structure's blocks would sit in the cache beside the new factors' (sized anew, they do not
+// fit the requests).
+void release_suitesparse_cache();
+// The bytes of the blocks held in the cache now.
+std::size_t suitesparse_cached_bytes();
 
 }  // namespace activesurf

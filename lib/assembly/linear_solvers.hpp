@@ -70,8 +70,8 @@ SUNLinearSolver make_linear_solver(const LinearSolverOptions& options, std::shar
 // or vanishing contact couples cells only at the potential's cut-off, where it is ~0), as it
 // does between its own setups, and prepare_jacobian, called where the integrator evaluates its
 // next Jacobian, moves matrix and solver to the new pattern. So a contact change costs no
-// Jacobian evaluation and factorisation of its own (docs/performance.md, Kept across contact
-// changes).
+// Jacobian evaluation and factorisation of its own (docs/performance.md, The serial
+// factorisation kept across contact changes).
 // SUNDIALS passes only a flag up from a failed linear-solver setup or solve. Our solvers
 // (UMFPACK, cell-block Krylov) note why here (the exception's text; "out of memory" for
 // std::bad_alloc), and the integrators add it to their error message. Reading clears it.

@@ -1,7 +1,7 @@
 #include "assembly/umfpack_linear_solver.hpp"
 
-#include "assembly/suitesparse_memory.hpp"
 #include "assembly/linear_solvers.hpp"
+#include "assembly/suitesparse_memory.hpp"
 
 #include <exception>
 

@@ -58,8 +58,9 @@ bool solve_until(void* ida_mem, double t_out, N_Vector y, N_Vector yp, double& t
 // convergence degrades. When the system's cells change (a new layout epoch), initialize()
 // rebuilds vectors, matrix, linear solver and IDA's memory from scratch; when only the
 // contacts change the pattern, IDA keeps its history and the factorisation of the old pattern
-// until its own next Jacobian evaluation, which is made on the new pattern (LinearSolverSlot). Every SUNDIALS return code is checked; failures throw SolverError naming the call
-// and the time.
+// until its own next Jacobian evaluation, which is made on the new pattern (LinearSolverSlot).
+// Every SUNDIALS return code is checked; failures throw SolverError naming the call and the
+// time.
 class IdaIntegrator : public Integrator {
  public:
   IdaIntegrator(const MechanicsSystem& system, IdaOptions options);

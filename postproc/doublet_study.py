@@ -8,6 +8,9 @@ yaml/doublet.yaml or yaml/asymmetric_doublet.yaml with --set overrides, one run 
   convergence  Fig. 4F from a sweep folder (--sweep DIR, yaml/sweeps/doublet_convergence.yaml):
                pressure error vs mesh size h against the finest level and against the limit
                fitted without a reference, per D~
+  gap          Fig. 4E from a sweep folder (--sweep DIR, yaml/sweeps/doublet_gap.yaml): the
+               patch separation d and the centre distance per (l~, kappa~), beside the flat
+               patch's d at the run's pressure and d* = r_min - l ln 2
 
 Usage: /usr/bin/python3 postproc/doublet_study.py STUDY [--driver build/drivers/activesurf-run]
        [--dir study_runs] [--jobs 2] [--png FILE] [--quick] [--fine] [--equilibrium-speed 1e-4]
@@ -22,12 +25,13 @@ import subprocess
 import sys
 
 import numpy as np
+import yaml
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
 from activesurf.convergence import extrapolated_fit, observed_orders  # noqa: E402
 from activesurf.doublet import Doublet  # noqa: E402
-from activesurf.doublet_theory import beta, doublet_equilibrium  # noqa: E402
+from activesurf.doublet_theory import beta, doublet_equilibrium, patch_gap  # noqa: E402
 
 ROOT = os.path.dirname(here)
 
@@ -162,22 +166,52 @@ def study_asymmetry(args):
     print(f"wrote {args.png}")
 
 
-def study_convergence(args):
-    """Fig. 4F from the folder of `activesurf-sweep yaml/sweeps/doublet_convergence.yaml`: per
-    D~, each level's pressure error against the finest level and against the limit fitted
-    without a reference (P = P* + C h^p); per h, the spread over D~ (the paper's box plot)."""
+def read_summary(args, study, sweep_file, needed):
+    """The rows of DIR/summary.csv of the study's sweep, refusing a folder without the columns."""
     if not args.sweep:
-        sys.exit("doublet_study convergence: --sweep DIR, the output folder of "
-                 "activesurf-sweep yaml/sweeps/doublet_convergence.yaml")
+        sys.exit(f"doublet_study {study}: --sweep DIR, the output folder of activesurf-sweep {sweep_file}")
     summary = os.path.join(args.sweep, "summary.csv")
     try:
         with open(summary) as f:
             runs = list(csv.DictReader(f))
     except OSError as e:
-        sys.exit(f"doublet_study convergence: {summary}: {e.strerror}")
-    missing = {"pressure", "edge_length", "pressure_rate"} - set(runs[0] if runs else {})
+        sys.exit(f"doublet_study {study}: {summary}: {e.strerror}")
+    missing = set(needed) - set(runs[0] if runs else {})
     if missing:
-        sys.exit(f"doublet_study convergence: {summary}: no column {', '.join(sorted(missing))} (observables of the sweep)")
+        sys.exit(f"doublet_study {study}: {summary}: no column {', '.join(sorted(missing))} (observables of the sweep)")
+    return runs
+
+
+def study_gap(args):
+    """Fig. 4E from the folder of `activesurf-sweep yaml/sweeps/doublet_gap.yaml`: the patch
+    separation along the line of centres against the flat patch's at the run's pressure."""
+    runs = read_summary(args, "gap", "yaml/sweeps/doublet_gap.yaml",
+                        {"contact_gap", "pressure", "largest_centre_distance", "contact_fraction"})
+    rows = []
+    for r in runs:
+        if r["exit"] != "0" or not r["contact_gap"]:
+            print(f"{r['name']}: left out (exit {r['exit']} {r['message']})")
+            continue
+        d = Doublet(os.path.join(args.sweep, r["name"] + ".h5"))
+        kappa = float(yaml.safe_load(d.trajectory.configuration)["cells"][0]["bending_modulus"])
+        P = float(r["pressure"])
+        rows.append({"run": r["name"], "l_tilde": d.width, "kappa": kappa, "d_tilde": d.d_tilde, "time": float(r["time"]),
+                     "gap": float(r["contact_gap"]), "flat_patch_gap": patch_gap(P, d.depth, d.width, d.r_min),
+                     "d_star": d.r_min - d.width * np.log(2), "centre_distance": float(r["largest_centre_distance"]),
+                     "contact_fraction": float(r["contact_fraction"]), "pressure": P})
+    if not rows:
+        sys.exit(f"doublet_study gap: {args.sweep}: no run ended")
+    for r in rows:
+        r["gap_over_flat"] = r["gap"] / r["flat_patch_gap"]
+    write_table(rows, os.path.splitext(args.png)[0] + ".csv")
+
+
+def study_convergence(args):
+    """Fig. 4F from the folder of `activesurf-sweep yaml/sweeps/doublet_convergence.yaml`: per
+    D~, each level's pressure error against the finest level and against the limit fitted
+    without a reference (P = P* + C h^p); per h, the spread over D~ (the paper's box plot)."""
+    runs = read_summary(args, "convergence", "yaml/sweeps/doublet_convergence.yaml",
+                        {"pressure", "edge_length", "pressure_rate"})
     by_d = {}
     for r in runs:
         if r["exit"] != "0" or not r["pressure"]:
@@ -203,7 +237,7 @@ def study_convergence(args):
                 r["order_vs_finest"] = q
         rows += sel
     if not rows:
-        sys.exit(f"doublet_study convergence: {summary}: no run ended")
+        sys.exit(f"doublet_study convergence: {args.sweep}: no run ended")
     write_table(rows, os.path.splitext(args.png)[0] + ".csv")
     # The box plot: per mesh (the sweep's point), the spread of the error over D~.
     for mesh in dict.fromkeys(r["mesh"] for r in rows if "error_vs_finest" in r):
@@ -233,7 +267,8 @@ def study_convergence(args):
 
 
 def main():
-    studies = {"adhesion": study_adhesion, "asymmetry": study_asymmetry, "convergence": study_convergence}
+    studies = {"adhesion": study_adhesion, "asymmetry": study_asymmetry, "convergence": study_convergence,
+               "gap": study_gap}
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("study", choices=sorted(studies))
     p.add_argument("--driver", default=os.path.join(ROOT, "build", "drivers", "activesurf-run"))
@@ -242,13 +277,13 @@ def main():
     p.add_argument("--png", default=None)
     p.add_argument("--quick", action="store_true", help="fewer, coarser points")
     p.add_argument("--fine", action="store_true", help="adhesion: add l~ = 0.02 at level 4 (minutes per point)")
-    p.add_argument("--sweep", help="convergence: the output folder of its sweep")
+    p.add_argument("--sweep", help="convergence, gap: the output folder of its sweep")
     p.add_argument("--equilibrium-speed", type=float, default=1e-4,
                    help="stop a run once the shape moves slower (normal speed of the limit surfaces, rigid "
                         "motions removed; tangential creep does not count)")
     args = p.parse_args()
     args.png = args.png or f"doublet_{args.study}.png"
-    if args.study != "convergence" and not os.access(args.driver, os.X_OK):
+    if args.study not in ("convergence", "gap") and not os.access(args.driver, os.X_OK):
         sys.exit(f"doublet_study: {args.driver}: not an executable (build first, or pass --driver)")
     studies[args.study](args)
 

@@ -83,3 +83,23 @@ def free_energy(r_c, h_c, d_tilde, beta_value, gamma_bar=1.0):
     patch, 2 pi zeta(d*) = -beta D~ gamma_bar."""
     patch_tension = 2 * gamma_bar - beta_value * d_tilde * gamma_bar
     return 2 * gamma_bar * np.pi * (r_c**2 + h_c**2) + np.pi * r_c**2 * patch_tension
+
+
+def patch_gap(pressure, depth, width, r_min):
+    """The separation d of a flat adhesion patch held by the pressure P (Fig. 4E): two
+    parallel surfaces at distance d have the adhesion energy 2 pi zeta(d) per unit area, and
+    the pressure pushes them together, so d makes 2 pi zeta(d) + P d stationary:
+    2 pi d phi(d) = P. Without pressure that is d* = r_min - l ln 2 (phi(d*) = 0); the
+    pressure squeezes the patch into the repulsive part of phi, d < d*. Tension and bending
+    do not enter: the patch is flat. Bisection on (0, d*], where 2 pi d phi(d) - P falls
+    monotonically from +infinity to -P."""
+    if pressure < 0:
+        raise ValueError(f"patch_gap: pressure {pressure} < 0 (the patch would open)")
+    lo, hi = 0.0, r_min - width * np.log(2.0)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if 2 * np.pi * mid * potential(mid, depth, width, r_min) > pressure:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)

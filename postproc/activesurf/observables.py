@@ -96,6 +96,44 @@ def _contact_roughness(tr):
     return float(np.mean(values))
 
 
+def _ray_crossing(points, triangles, origin, direction):
+    """The smallest t > 0 at which origin + t direction crosses the triangulated surface
+    (Moller-Trumbore over all triangles); +inf where it does not."""
+    p0, p1, p2 = (points[triangles[:, k]] for k in range(3))
+    e1, e2 = p1 - p0, p2 - p0
+    h = np.cross(direction, e2)
+    a = np.einsum("ij,ij->i", e1, h)
+    ok = np.abs(a) > 1e-14
+    f = np.where(ok, 1.0 / np.where(ok, a, 1.0), 0.0)
+    s = origin - p0
+    u = f * np.einsum("ij,ij->i", s, h)
+    q = np.cross(s, e1)
+    v = f * (q @ direction)
+    t = f * np.einsum("ij,ij->i", e2, q)
+    hit = ok & (u >= -1e-12) & (v >= -1e-12) & (u + v <= 1 + 1e-12) & (t > 0)
+    return float(t[hit].min()) if hit.any() else np.inf
+
+
+def _contact_gap(tr):
+    width, r_min = sheet.adhesion_lengths(tr)
+    _contact_distance(tr)  # refuses a run without adhesion
+    living = {c["id"]: (c["surface_positions"][row], c["surface_triangles"]) for c, row in tr.living(tr.frames - 1)}
+    centres = cell_centres(tr, tr.frames - 1)
+    ids = sorted(living)
+    gaps = []
+    for k, i in enumerate(ids):
+        for j in ids[k + 1:]:
+            axis = centres[j] - centres[i]
+            distance = np.linalg.norm(axis)
+            u = axis / distance
+            gap = distance - _ray_crossing(*living[i], centres[i], u) - _ray_crossing(*living[j], centres[j], -u)
+            if gap < r_min + 3 * width:
+                gaps.append(gap)
+    if not gaps:
+        raise ValueError("no two cells within the potential's range along the line of their centres")
+    return float(np.mean(gaps))
+
+
 def _inner_sheet(tr, origin, name):
     obs = sheet.frame_observables(tr, tr.frames - 1, _contact_distance(tr), origin)
     inner = obs["inner"]
@@ -115,6 +153,7 @@ WHOLE_RUN = {
     "pressure_rate": lambda tr, origin: _pressure_rate(tr),
     "edge_length": lambda tr, origin: _edge_length(tr),
     "contact_roughness": lambda tr, origin: _contact_roughness(tr),
+    "contact_gap": lambda tr, origin: _contact_gap(tr),
     "sheet_ratio": lambda tr, origin: _inner_sheet(tr, origin, "sheet_ratio"),
     "sheet_polarity": lambda tr, origin: _inner_sheet(tr, origin, "sheet_polarity"),
 }

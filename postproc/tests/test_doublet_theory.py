@@ -59,3 +59,21 @@ def test_limits_touching_spheres_and_hemispheres_at_the_buckling_threshold():
     assert r_c == pytest.approx(h_c) and r_c == pytest.approx(R)
     with pytest.raises(ValueError, match="outside the range"):
         doublet_equilibrium(1.0, b)
+
+
+@pytest.mark.parametrize("width", [0.1, 0.04])
+def test_patch_gap_is_where_the_energy_per_area_is_stationary_under_the_pressure(width):
+    from activesurf.doublet_theory import patch_gap
+    r_min, depth = 3 * width, 0.14 / (3 * width * width)  # D~ = 0.14, as in Fig. 4E
+    d_star = r_min - width * np.log(2)
+    assert patch_gap(0.0, depth, width, r_min) == pytest.approx(d_star, rel=1e-9)
+    for P in (0.5, 1.75, 4.0):
+        d = patch_gap(P, depth, width, r_min)
+        assert 0 < d < d_star
+        # d (2 pi zeta + P d) / dd = 0, with zeta's derivative by central differences of the
+        # integral of Eq. 37 (not of the integrand the solver uses).
+        h = 1e-5 * width
+        slope = 2 * np.pi * (zeta(d + h, depth, width, r_min, 2000) - zeta(d - h, depth, width, r_min, 2000)) / (2 * h)
+        assert slope + P == pytest.approx(0.0, abs=1e-4 * P)
+    # More pressure, a narrower patch.
+    assert patch_gap(4.0, depth, width, r_min) < patch_gap(0.5, depth, width, r_min)

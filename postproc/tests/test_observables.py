@@ -120,3 +120,22 @@ def test_contact_roughness_zero_for_flat_contact_and_the_bulge_for_a_curved_one(
     # s/2 * std(u^2 + v^2) = s/2 * sqrt(2 * 4/45); the flat one 0: mean of the two.
     expected = (sag / 2 * np.sqrt(2 * 4 / 45)) / 2
     assert got == pytest.approx(expected, rel=0.05)
+
+
+def test_contact_gap_along_the_line_of_centres_over_the_pairs_in_range():
+    # Octahedra (circumradius 1) on the diagonal (1, 1, 1): from the centre the diagonal
+    # meets a face at its centroid, 1/sqrt(3) away. Centres s apart: gap s - 2/sqrt(3).
+    # A third cell far off is out of range (r_min + 3 l = 0.6 for l = 0.1) and not counted.
+    u = np.ones(3) / np.sqrt(3)
+    gap = 0.13
+    s = 2 / np.sqrt(3) + gap
+    v = 4 * np.pi / 3
+    tr = Frames([[tuple(0 * u)], [tuple(s * u)], [(10.0, 0, 0)]],
+                [{k: [1.0] for k in ("pressure", "area", "contact_area")} | {"volume": [v]}] * 3)
+    assert observables.last_frame(tr, ["contact_gap"])["contact_gap"] == pytest.approx(gap, rel=1e-12)
+    # Along the x axis the ray meets a vertex (three faces' corner): the same crossing.
+    tr = Frames([[(0, 0, 0)], [(2.3, 0, 0)]], [{k: [1.0] for k in ("pressure", "volume", "area", "contact_area")}] * 2)
+    assert observables.last_frame(tr, ["contact_gap"])["contact_gap"] == pytest.approx(0.3, rel=1e-12)
+    far = Frames([[(0, 0, 0)], [(2.7, 0, 0)]], [{k: [1.0] for k in ("pressure", "volume", "area", "contact_area")}] * 2)
+    with pytest.raises(ValueError, match="potential's range"):
+        observables.last_frame(far, ["contact_gap"])

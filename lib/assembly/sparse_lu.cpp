@@ -100,4 +100,12 @@ void SparseLU::solve(const double* b, double* x) const {
   if (status < 0) umfpack_failed("umfpack_dl_solve", status);
 }
 
+void reanalyse(std::unique_ptr<SparseLU>& lu, const SparsePattern& pattern, std::vector<std::int64_t> ordering) {
+  if (lu) {
+    lu.reset();
+    release_suitesparse_cache();
+  }
+  lu = std::make_unique<SparseLU>(pattern, std::move(ordering));
+}
+
 }  // namespace activesurf

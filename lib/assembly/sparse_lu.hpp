@@ -57,4 +57,10 @@ class SparseLU {
   std::vector<double> control_;
 };
 
+// Replaces `lu` by the analysis of a new structure (pattern, ordering). The old factors are
+// freed first and SuiteSparse's block cache emptied (suitesparse_memory.hpp): its blocks are
+// sized for the old structure, and the whole sheet's factors (~1 GB) must not be held beside
+// the new ones. `lu` may be empty (the first analysis: nothing to free).
+void reanalyse(std::unique_ptr<SparseLU>& lu, const SparsePattern& pattern, std::vector<std::int64_t> ordering);
+
 }  // namespace activesurf

@@ -1,7 +1,6 @@
 #include "assembly/umfpack_linear_solver.hpp"
 
 #include "assembly/linear_solvers.hpp"
-#include "assembly/suitesparse_memory.hpp"
 
 #include <exception>
 
@@ -39,13 +38,8 @@ int umfpack_setup(SUNLinearSolver S, SUNMatrix A) {
     if (SUNSparseMatrix_NNZ(A) < c->blocks->global().nnz() || SUNSparseMatrix_Rows(A) != c->blocks->global().size)
       return c->last_flag = SUNLS_ILL_INPUT;
     if (!c->lu || c->analysed != c->blocks) {
-      // The old structure's factors go first: the whole sheet's take ~1 GB, not to be held
-      // beside the new analysis.
-      c->lu.reset();
       c->factored = false;
-      if (c->analysed) release_suitesparse_cache();
-      c->lu = std::make_unique<SparseLU>(c->blocks->global(),
-                                         nested_dissection_ordering(c->blocks->global(), dof_groups(*c->blocks)));
+      reanalyse(c->lu, c->blocks->global(), nested_dissection_ordering(c->blocks->global(), dof_groups(*c->blocks)));
     }
     c->analysed = c->blocks;
     const int status = c->lu->factor(SUNSparseMatrix_Data(A));

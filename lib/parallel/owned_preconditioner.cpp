@@ -1,6 +1,5 @@
 #include "parallel/owned_preconditioner.hpp"
 
-#include "assembly/suitesparse_memory.hpp"
 
 namespace activesurf {
 
@@ -41,11 +40,11 @@ bool OwnedPreconditioner::factor(DistributedSystem& system, const std::vector<do
       for (int a = 0; a < local.cell(k).num_vertices(); ++a) groups.vertex_first_dof.push_back(local.first_dof(k) + 3 * a);
       if (local.pressure_dof(k) >= 0) groups.last.push_back(local.pressure_dof(k));
     }
-    if (lu_) {
+    if (n > 0) {
+      reanalyse(lu_, owned_, nested_dissection_ordering(owned_, groups));
+    } else {
       lu_.reset();
-      release_suitesparse_cache();  // the old structure's blocks would not fit the new factors
     }
-    if (n > 0) lu_ = std::make_unique<SparseLU>(owned_, nested_dissection_ordering(owned_, groups));
     values_.resize(from_.size());
   }
   if (!lu_) return true;  // a rank without cells

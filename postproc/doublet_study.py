@@ -10,7 +10,8 @@ yaml/doublet.yaml or yaml/asymmetric_doublet.yaml with --set overrides, one run 
                fitted without a reference, per D~
   gap          Fig. 4E from a sweep folder (--sweep DIR, yaml/sweeps/doublet_gap.yaml): the
                patch separation d and the centre distance per (l~, kappa~), beside the flat
-               patch's d at the run's pressure and d* = r_min - l ln 2
+               patch's d at the run's pressure, d* = r_min - l ln 2, and the cap theory's
+               centre distance with that d
 
 Usage: /usr/bin/python3 postproc/doublet_study.py STUDY [--driver build/drivers/activesurf-run]
        [--dir study_runs] [--jobs 2] [--png FILE] [--quick] [--fine] [--equilibrium-speed 1e-4]
@@ -31,7 +32,7 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, here)
 from activesurf.convergence import extrapolated_fit, observed_orders  # noqa: E402
 from activesurf.doublet import Doublet  # noqa: E402
-from activesurf.doublet_theory import beta, doublet_equilibrium, patch_gap  # noqa: E402
+from activesurf.doublet_theory import beta, doublet_centre_distance, doublet_equilibrium, patch_gap  # noqa: E402
 
 ROOT = os.path.dirname(here)
 
@@ -198,11 +199,13 @@ def study_gap(args):
         rows.append({"run": r["name"], "l_tilde": d.width, "kappa": kappa, "d_tilde": d.d_tilde, "time": float(r["time"]),
                      "gap": float(r["contact_gap"]), "flat_patch_gap": patch_gap(P, d.depth, d.width, d.r_min),
                      "d_star": d.r_min - d.width * np.log(2), "centre_distance": float(r["largest_centre_distance"]),
-                     "contact_fraction": float(r["contact_fraction"]), "pressure": P})
+                     "contact_fraction": float(r["contact_fraction"]), "pressure": P, "r_min_over_l": d.r_min / d.width})
     if not rows:
         sys.exit(f"doublet_study gap: {args.sweep}: no run ended")
     for r in rows:
         r["gap_over_flat"] = r["gap"] / r["flat_patch_gap"]
+        # The caps of the kappa~ -> 0 theory with the flat patch's gap between them.
+        r["cap_centre_distance"] = doublet_centre_distance(r["d_tilde"], beta(r.pop("r_min_over_l")), r["flat_patch_gap"])
     write_table(rows, os.path.splitext(args.png)[0] + ".csv")
 
 

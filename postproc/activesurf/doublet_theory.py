@@ -78,6 +78,22 @@ def doublet_equilibrium(d_tilde, beta_value, gamma_bar=1.0, volume=4 * np.pi / 3
     }
 
 
+def cap_centroid_height(R, h_c):
+    """Distance of the volume centroid of a spherical cap (sphere radius R, height h_c, any
+    h_c in [0, 2R]) from its base plane: with the sphere's centre at 0 and the cap over
+    z in [R - h_c, R], the centroid is at z = 3 (2R - h_c)^2 / (4 (3R - h_c))."""
+    return 3 * (2 * R - h_c) ** 2 / (4 * (3 * R - h_c)) - (R - h_c)
+
+
+def doublet_centre_distance(d_tilde, beta_value, gap, gamma_bar=1.0, volume=4 * np.pi / 3):
+    """The cap theory's distance between the cells' volume centroids when the patch's two
+    faces are `gap` apart (Fig. 4E): each cap's centroid height over its base, twice, plus
+    the gap."""
+    eq = doublet_equilibrium(d_tilde, beta_value, gamma_bar, volume)
+    R = 2 * gamma_bar / eq["pressure"]
+    return 2 * cap_centroid_height(R, eq["h_c"]) + gap
+
+
 def free_energy(r_c, h_c, d_tilde, beta_value, gamma_bar=1.0):
     """Eq. 36 at the optimal separation, without the constraint term: the caps and the
     patch, 2 pi zeta(d*) = -beta D~ gamma_bar."""

@@ -77,3 +77,20 @@ def test_patch_gap_is_where_the_energy_per_area_is_stationary_under_the_pressure
         assert slope + P == pytest.approx(0.0, abs=1e-4 * P)
     # More pressure, a narrower patch.
     assert patch_gap(4.0, depth, width, r_min) < patch_gap(0.5, depth, width, r_min)
+
+
+def test_cap_centroid_against_a_quadrature_of_the_cap_and_the_doublet_distance():
+    from activesurf.doublet_theory import cap_centroid_height, doublet_centre_distance
+    R = 1.3
+    assert cap_centroid_height(R, R) == pytest.approx(3 * R / 8)  # hemisphere
+    assert cap_centroid_height(R, 2 * R) == pytest.approx(R)  # the whole sphere, from its bottom
+    for h in (0.4, 1.7):  # below and above a hemisphere: slices pi (R^2 - z^2) dz over the cap
+        z = np.linspace(R - h, R, 20001)
+        area = np.pi * (R * R - z * z)
+        centroid = np.trapz(area * z, z) / np.trapz(area, z)
+        assert cap_centroid_height(R, h) == pytest.approx(centroid - (R - h), rel=1e-7)
+    b = beta(3.0)
+    eq = doublet_equilibrium(0.14, b)
+    R = 2 / eq["pressure"]
+    assert doublet_centre_distance(0.14, b, 0.1) - doublet_centre_distance(0.14, b, 0.0) == pytest.approx(0.1)
+    assert doublet_centre_distance(0.14, b, 0.0) == pytest.approx(2 * cap_centroid_height(R, eq["h_c"]))

@@ -94,6 +94,29 @@ def doublet_centre_distance(d_tilde, beta_value, gap, gamma_bar=1.0, volume=4 * 
     return 2 * cap_centroid_height(R, eq["h_c"]) + gap
 
 
+# The smallest buckling load of a clamped circular plate, N a^2 / B = j_{1,1}^2 (j_{1,1}: the
+# first zero of the Bessel function J_1), and of a simply supported one (Poisson ratio 0.3).
+CLAMPED_DISC = 3.831706**2
+SUPPORTED_DISC = 4.198
+
+
+def buckling_threshold(kappa_tilde, beta_value, disc_load=CLAMPED_DISC, gamma_bar=1.0):
+    """An estimate (ours, not the paper's) of how bending raises the buckling threshold D~ = 2 /
+    beta of Eq. 39. The patch is two cortices at a fixed gap: tension 2 gamma_bar + 2 pi
+    zeta(d*) = gamma_bar (2 - beta D~), bending rigidity 2 kappa. A disc of the cap theory's
+    radius r_c under that (negative) tension buckles once beta D~ - 2 > disc_load 2 kappa~ / r_c^2
+    (a plate's buckling load, the edge held as the disc_load says); r_c depends on D~, so the
+    threshold is the fixed point D~ = (2 + 2 disc_load kappa~ / r_c(D~)^2) / beta."""
+    d = 2 / beta_value
+    for _ in range(200):
+        r_c = doublet_equilibrium(min(d, 3.999 / beta_value), beta_value, gamma_bar)["r_c"]
+        d_next = (2 + 2 * disc_load * kappa_tilde / r_c**2) / beta_value
+        if abs(d_next - d) < 1e-13:
+            break
+        d = d_next
+    return d
+
+
 def free_energy(r_c, h_c, d_tilde, beta_value, gamma_bar=1.0):
     """Eq. 36 at the optimal separation, without the constraint term: the caps and the
     patch, 2 pi zeta(d*) = -beta D~ gamma_bar."""

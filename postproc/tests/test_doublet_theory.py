@@ -94,3 +94,15 @@ def test_cap_centroid_against_a_quadrature_of_the_cap_and_the_doublet_distance()
     R = 2 / eq["pressure"]
     assert doublet_centre_distance(0.14, b, 0.1) - doublet_centre_distance(0.14, b, 0.0) == pytest.approx(0.1)
     assert doublet_centre_distance(0.14, b, 0.0) == pytest.approx(2 * cap_centroid_height(R, eq["h_c"]))
+
+
+def test_buckling_threshold_is_two_over_beta_without_bending_and_solves_its_fixed_point():
+    from activesurf.doublet_theory import CLAMPED_DISC, SUPPORTED_DISC, buckling_threshold
+    b = beta(3.0)
+    assert buckling_threshold(0.0, b) == pytest.approx(2 / b, rel=1e-12)
+    for kappa in (1e-3, 1e-2):
+        d = buckling_threshold(kappa, b)
+        r_c = doublet_equilibrium(d, b)["r_c"]
+        assert b * d - 2 == pytest.approx(2 * CLAMPED_DISC * kappa / r_c**2, rel=1e-9)
+        # A simply supported edge buckles at a lower load than a clamped one.
+        assert 2 / b < buckling_threshold(kappa, b, SUPPORTED_DISC) < d

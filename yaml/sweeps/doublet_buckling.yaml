@@ -3,6 +3,8 @@
 #   activesurf-sweep yaml/sweeps/doublet_buckling.yaml --output doublet_buckling --jobs 2
 # A flat contact has contact_roughness ~ 0 (mesh scale); a buckled one the fold's size; the
 # paper finds that buckling ends in self-intersection (exit 4, the row's time says when).
+# Started exactly mirror-symmetric, as here, the face stays flat to 0.22 within 40 tau; with
+# the symmetry broken it gives way at 0.22 (doublet_buckling_perturbed.yaml).
 # Same discretisation as doublet_cap_theory.yaml (level 3, one quadrature subdivision).
 scenario: ../doublet.yaml
 set:

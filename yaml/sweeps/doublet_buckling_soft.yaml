@@ -1,7 +1,9 @@
 # Fig. 4A/4C: the buckling threshold with the smaller bending modulus kappa~ = 1e-3 (the paper:
 # the threshold 2 / beta ~ 0.187 is "well predicted by the simulation with smallest l and
-# kappa"; bending raises it, and at kappa~ = 1e-2 the contact stays flat to D~ = 0.20,
-# doublet_buckling.yaml). Otherwise the same runs as doublet_buckling.yaml.
+# kappa"; bending raises it: at kappa~ = 1e-2 the contact holds to D~ = 0.20,
+# doublet_buckling.yaml and doublet_buckling_perturbed.yaml). Otherwise the same runs as
+# doublet_buckling.yaml. Buckling shows as contact_roughness growing from the flat face's
+# ~0.01 (docs/validation.md, The buckling threshold).
 #   activesurf-sweep yaml/sweeps/doublet_buckling_soft.yaml --output doublet_buckling_soft --jobs 2
 scenario: ../doublet.yaml
 set:

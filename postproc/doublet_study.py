@@ -195,17 +195,16 @@ def study_gap(args):
             continue
         d = Doublet(os.path.join(args.sweep, r["name"] + ".h5"))
         kappa = float(yaml.safe_load(d.trajectory.configuration)["cells"][0]["bending_modulus"])
-        P = float(r["pressure"])
+        P, gap = float(r["pressure"]), float(r["contact_gap"])
+        flat = patch_gap(P, d.depth, d.width, d.r_min)
         rows.append({"run": r["name"], "l_tilde": d.width, "kappa": kappa, "d_tilde": d.d_tilde, "time": float(r["time"]),
-                     "gap": float(r["contact_gap"]), "flat_patch_gap": patch_gap(P, d.depth, d.width, d.r_min),
+                     "gap": gap, "flat_patch_gap": flat, "gap_over_flat": gap / flat,
                      "d_star": d.r_min - d.width * np.log(2), "centre_distance": float(r["largest_centre_distance"]),
-                     "contact_fraction": float(r["contact_fraction"]), "pressure": P, "r_min_over_l": d.r_min / d.width})
+                     # The caps of the kappa~ -> 0 theory with the flat patch's gap between them.
+                     "cap_centre_distance": doublet_centre_distance(d.d_tilde, beta(d.r_min / d.width), flat),
+                     "contact_fraction": float(r["contact_fraction"]), "pressure": P})
     if not rows:
         sys.exit(f"doublet_study gap: {args.sweep}: no run ended")
-    for r in rows:
-        r["gap_over_flat"] = r["gap"] / r["flat_patch_gap"]
-        # The caps of the kappa~ -> 0 theory with the flat patch's gap between them.
-        r["cap_centre_distance"] = doublet_centre_distance(r["d_tilde"], beta(r.pop("r_min_over_l")), r["flat_patch_gap"])
     write_table(rows, os.path.splitext(args.png)[0] + ".csv")
 
 

@@ -1,6 +1,5 @@
 #include "parallel/owned_preconditioner.hpp"
 
-
 namespace activesurf {
 
 OwnedPreconditioner::OwnedPreconditioner(OwnedBlocks kind, const std::string& petsc_options) : kind_(kind) {

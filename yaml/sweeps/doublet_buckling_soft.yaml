@@ -20,6 +20,6 @@ set:
   time.end: 40
   time.equilibrium_speed: 1.0e-4
 vary:
-  # D = D~ / 0.0048 for D~ = 0.16, 0.17, ..., 0.22
-  adhesion.depth: [33.333333, 35.416667, 37.5, 39.583333, 41.666667, 43.75, 45.833333]
+  # D = D~ / 0.0048 for D~ = 0.16, 0.17, 0.175, 0.18, ..., 0.22
+  adhesion.depth: [33.333333, 35.416667, 36.458333, 37.5, 39.583333, 41.666667, 43.75, 45.833333]
 observables: [time, contact_fraction, contact_roughness, pressure, reduced_volume, mean_speed]

@@ -73,11 +73,16 @@ def _edge_length(tr):
     return float(np.concatenate(lengths).mean())
 
 
-def _contact_distance(tr):
-    """r_min + l of the run's adhesion (activesurf.sheet: where the potential keeps 60 % of its depth)."""
+def _adhesion_lengths(tr):
+    """(l, r_min) of the run's adhesion; refuses a run without one."""
     if not (yaml.safe_load(tr.configuration) or {}).get("adhesion"):
         raise ValueError("the sheet observables need a scenario with adhesion")
-    width, r_min = sheet.adhesion_lengths(tr)
+    return sheet.adhesion_lengths(tr)
+
+
+def _contact_distance(tr):
+    """r_min + l of the run's adhesion (activesurf.sheet: where the potential keeps 60 % of its depth)."""
+    width, r_min = _adhesion_lengths(tr)
     return r_min + width
 
 
@@ -115,19 +120,24 @@ def _ray_crossing(points, triangles, origin, direction):
 
 
 def _contact_gap(tr):
-    width, r_min = sheet.adhesion_lengths(tr)
-    _contact_distance(tr)  # refuses a run without adhesion
+    width, r_min = _adhesion_lengths(tr)
+    reach = r_min + 3 * width
     living = {c["id"]: (c["surface_positions"][row], c["surface_triangles"]) for c, row in tr.living(tr.frames - 1)}
     centres = cell_centres(tr, tr.frames - 1)
+    # Each surface lies within its largest distance from its centroid: pairs farther apart
+    # than the two radii and the potential's range cannot be in contact (no ray casting).
+    radius = {i: np.linalg.norm(p - centres[i], axis=1).max() for i, (p, _) in living.items()}
     ids = sorted(living)
     gaps = []
     for k, i in enumerate(ids):
         for j in ids[k + 1:]:
             axis = centres[j] - centres[i]
             distance = np.linalg.norm(axis)
+            if distance > radius[i] + radius[j] + reach:
+                continue
             u = axis / distance
             gap = distance - _ray_crossing(*living[i], centres[i], u) - _ray_crossing(*living[j], centres[j], -u)
-            if gap < r_min + 3 * width:
+            if gap < reach:
                 gaps.append(gap)
     if not gaps:
         raise ValueError("no two cells within the potential's range along the line of their centres")

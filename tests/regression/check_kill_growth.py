@@ -91,10 +91,14 @@ with tempfile.TemporaryDirectory() as tmp:
     while len(targets) < 10 or len([x for x in targets if x not in {int(round(t / INTERVAL)) for t, _ in events}]) < 4:
         targets.add(rng.randrange(2, ref.frames - 1))
     targets = [("frame", x) for x in sorted(targets) if 1 <= x < ref.frames]
-    # And a few at random wall-clock moments of the run, wherever the writer is then.
-    targets += [("second", rng.uniform(0.05, 0.9) * wall) for _ in range(3)]
+    # And a few at random wall-clock moments of the run, wherever the writer is then. The
+    # uninterrupted run's wall time is only a guide (CI runs other tests beside it), so the
+    # moments stay in its first 60 %, and a run that still ends by itself first is a missed
+    # kill, not a failure, as long as it exits 0 with every frame written.
+    targets += [("second", rng.uniform(0.05, 0.6) * wall) for _ in range(3)]
     per_frame = wall / ref.frames
     results = []
+    landed = 0
     for n, (unit, target) in enumerate(targets):
         killed = os.path.join(tmp, f"killed{n}.h5")
         p = subprocess.Popen([driver, scenario, "--output", killed], stdout=subprocess.DEVNULL,
@@ -129,11 +133,14 @@ with tempfile.TemporaryDirectory() as tmp:
         aim = f"frame {target}" if unit == "frame" else f"{target:.2f} s"
         print(f"kill {n}: at frame {tr.frames} (aimed at {aim}), readable {ok}, restart exit {rr.returncode}, "
               f"end differs from the uninterrupted run by {gap:.2e}" + ("" if rr.returncode == 0 else ": " + rr.stderr.strip()))
-        results.append((ok and ended_early is None, rr.returncode, same))
+        clean_end = ended_early == 0 and tr.frames == ref.frames
+        results.append((ok and (ended_early is None or clean_end), rr.returncode, same))
+        landed += ended_early is None
         if ended_early is not None:
-            print(f"kill {n}: the run ended by itself (exit {ended_early}) while a reader polled its file")
-    checks[f"{len(results)} kills: every run alive until killed (a polling reader never stops it), "
-           "every completed frame readable"] = len(results) >= 10 and all(ok for ok, _, _ in results)
+            print(f"kill {n}: the run ended by itself (exit {ended_early}, {tr.frames} of {ref.frames} frames) "
+                  "while a reader polled its file")
+    checks[f"{landed} of {len(results)} kills landed (>= 10); no run stopped early by a polling reader, "
+           "every completed frame readable"] = landed >= 10 and all(ok for ok, _, _ in results)
     checks[f"{len(results)} kills: every restart from the last frame exits 0"] = all(code == 0 for _, code, _ in results)
     checks[f"{len(results)} kills: every continued run ends as the uninterrupted one (same cells, 1e-4)"] = all(
         same for _, _, same in results)

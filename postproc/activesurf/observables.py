@@ -1,7 +1,8 @@
-"""Named observables of a trajectory's last frame: the columns of activesurf-sweep's
-summary.csv (docs/user-guide.md, Sweeps). Each is a number computed from the file alone.
+"""Named observables of one frame of a trajectory: the columns of activesurf-sweep's
+summary.csv (of the last frame, docs/user-guide.md, Sweeps) and of `activesurf-plot series`
+(of every frame). Each is a number computed from the file alone.
 
-  time                     the last frame's time [tau]
+  time                     the frame's time [tau]
   cells                    cells living in it
   steps                    integrator steps to it (the /statistics row)
   contact_fraction         A_contact / A (energy-equivalent contact area, docs/output-format.md)
@@ -10,7 +11,7 @@ summary.csv (docs/user-guide.md, Sweeps). Each is a number computed from the fil
   largest_centre_distance  the largest distance between the volume centroids of two living
                            cells, over r0 = the mean volume-equivalent radius of frame 0's cells
   mean_speed               area-weighted mean |velocity| over the limit surfaces [ell / tau]
-  pressure_rate            dP/dt over the last output interval, mean over the cells living in
+  pressure_rate            dP/dt over the output interval before the frame, mean over the cells living in
                            both frames [gamma_bar / (ell tau)]: how far from rest P still is
   edge_length              mean control-net edge length h of the living cells [ell] (the mesh
                            size of a convergence study)
@@ -39,17 +40,17 @@ PER_CELL = {
 }
 
 
-def _largest_centre_distance(tr, origin):
-    x = np.array(list(cell_centres(tr, tr.frames - 1).values()))
+def _largest_centre_distance(tr, f, origin):
+    x = np.array(list(cell_centres(tr, f).values()))
     if len(x) < 2:
         return 0.0
     r0 = np.mean([(3 * c["volume"][row] / (4 * np.pi)) ** (1 / 3) for c, row in origin.living(0)])
     return float(np.linalg.norm(x[:, None] - x[None], axis=-1).max() / r0)
 
 
-def _mean_speed(tr):
+def _mean_speed(tr, f):
     speed = area = 0.0
-    for c, row in tr.living(tr.frames - 1):
+    for c, row in tr.living(f):
         x, v, t = c["surface_positions"][row], c["surface_velocities"][row], c["surface_triangles"]
         a = sheet.triangle_areas(x, t)
         speed += float((a * np.linalg.norm(v[t].mean(axis=1), axis=1)).sum())
@@ -57,19 +58,19 @@ def _mean_speed(tr):
     return speed / area
 
 
-def _pressure_rate(tr):
-    if tr.frames < 2:
-        raise ValueError("pressure_rate needs two frames")
-    dt = float(tr.time[-1] - tr.time[-2])
-    before = {c["id"]: c["pressure"][r] for c, r in tr.living(tr.frames - 2)}
-    rates = [(c["pressure"][r] - before[c["id"]]) / dt for c, r in tr.living(tr.frames - 1) if c["id"] in before]
+def _pressure_rate(tr, f):
+    if f < 1:
+        raise ValueError("pressure_rate needs the frame before")
+    dt = float(tr.time[f] - tr.time[f - 1])
+    before = {c["id"]: c["pressure"][r] for c, r in tr.living(f - 1)}
+    rates = [(c["pressure"][r] - before[c["id"]]) / dt for c, r in tr.living(f) if c["id"] in before]
     if not rates:
-        raise ValueError("pressure_rate: no cell lives in both of the last two frames")
+        raise ValueError(f"pressure_rate: no cell lives in both frames {f - 1} and {f}")
     return float(np.mean(rates))
 
 
-def _edge_length(tr):
-    lengths = [edge_lengths(c["triangles"], c["positions"][row]) for c, row in tr.living(tr.frames - 1)]
+def _edge_length(tr, f):
+    lengths = [edge_lengths(c["triangles"], c["positions"][row]) for c, row in tr.living(f)]
     return float(np.concatenate(lengths).mean())
 
 
@@ -86,8 +87,8 @@ def _contact_distance(tr):
     return r_min + width
 
 
-def _contact_roughness(tr):
-    surfaces = [(c["surface_positions"][row], c["surface_triangles"]) for c, row in tr.living(tr.frames - 1)]
+def _contact_roughness(tr, f):
+    surfaces = [(c["surface_positions"][row], c["surface_triangles"]) for c, row in tr.living(f)]
     values = []
     for (p, t), near in zip(surfaces, sheet.contact_masks(surfaces, _contact_distance(tr))):
         if near.sum() < 3:
@@ -119,11 +120,11 @@ def _ray_crossing(points, triangles, origin, direction):
     return float(t[hit].min()) if hit.any() else np.inf
 
 
-def _contact_gap(tr):
+def _contact_gap(tr, f):
     width, r_min = _adhesion_lengths(tr)
     reach = r_min + 3 * width
-    living = {c["id"]: (c["surface_positions"][row], c["surface_triangles"]) for c, row in tr.living(tr.frames - 1)}
-    centres = cell_centres(tr, tr.frames - 1)
+    living = {c["id"]: (c["surface_positions"][row], c["surface_triangles"]) for c, row in tr.living(f)}
+    centres = cell_centres(tr, f)
     # Each surface lies within its largest distance from its centroid: pairs farther apart
     # than the two radii and the potential's range cannot be in contact (no ray casting).
     radius = {i: np.linalg.norm(p - centres[i], axis=1).max() for i, (p, _) in living.items()}
@@ -144,8 +145,8 @@ def _contact_gap(tr):
     return float(np.mean(gaps))
 
 
-def _inner_sheet(tr, origin, name):
-    obs = sheet.frame_observables(tr, tr.frames - 1, _contact_distance(tr), origin)
+def _inner_sheet(tr, f, origin, name):
+    obs = sheet.frame_observables(tr, f, _contact_distance(tr), origin)
     inner = obs["inner"]
     if not inner.any():
         raise ValueError("no inner cells (six lattice neighbours in frame 0): not a sheet")
@@ -153,19 +154,19 @@ def _inner_sheet(tr, origin, name):
     return float(values[inner].mean())
 
 
-# f(trajectory, origin): origin is the trajectory whose frame 0 is the run's start.
+# g(trajectory, frame, origin): origin is the trajectory whose frame 0 is the run's start.
 WHOLE_RUN = {
-    "time": lambda tr, origin: float(tr.time[-1]),
-    "cells": lambda tr, origin: len(tr.living(tr.frames - 1)),
-    "steps": lambda tr, origin: int(tr.statistics[-1][0]),
+    "time": lambda tr, f, origin: float(tr.time[f]),
+    "cells": lambda tr, f, origin: len(tr.living(f)),
+    "steps": lambda tr, f, origin: int(tr.statistics[f][0]),
     "largest_centre_distance": _largest_centre_distance,
-    "mean_speed": lambda tr, origin: _mean_speed(tr),
-    "pressure_rate": lambda tr, origin: _pressure_rate(tr),
-    "edge_length": lambda tr, origin: _edge_length(tr),
-    "contact_roughness": lambda tr, origin: _contact_roughness(tr),
-    "contact_gap": lambda tr, origin: _contact_gap(tr),
-    "sheet_ratio": lambda tr, origin: _inner_sheet(tr, origin, "sheet_ratio"),
-    "sheet_polarity": lambda tr, origin: _inner_sheet(tr, origin, "sheet_polarity"),
+    "mean_speed": lambda tr, f, origin: _mean_speed(tr, f),
+    "pressure_rate": lambda tr, f, origin: _pressure_rate(tr, f),
+    "edge_length": lambda tr, f, origin: _edge_length(tr, f),
+    "contact_roughness": lambda tr, f, origin: _contact_roughness(tr, f),
+    "contact_gap": lambda tr, f, origin: _contact_gap(tr, f),
+    "sheet_ratio": lambda tr, f, origin: _inner_sheet(tr, f, origin, "sheet_ratio"),
+    "sheet_polarity": lambda tr, f, origin: _inner_sheet(tr, f, origin, "sheet_polarity"),
 }
 
 NAMES = list(WHOLE_RUN) + list(PER_CELL)
@@ -181,19 +182,26 @@ def check_name(name):
     return None
 
 
-def last_frame(tr, names, origin=None):
-    """{name: value} of the last frame of Trajectory `tr`; frame 0 (the start, for r0 and the
+def at_frame(tr, names, frame, origin=None):
+    """{name: value} of frame `frame` of Trajectory `tr`; frame 0 (the start, for r0 and the
     sheet's lattice) is `origin`'s when given: the first file of a run continued in `tr`."""
+    if not 0 <= frame < tr.frames:
+        raise ValueError(f"frame {frame} is not in [0, {tr.frames})")
     origin = origin or tr
     out = {}
-    living = tr.living(tr.frames - 1)
+    living = tr.living(frame)
     for name in names:
         base, _, cell = name.partition(":")
         if base in WHOLE_RUN:
-            out[name] = WHOLE_RUN[base](tr, origin)
+            out[name] = WHOLE_RUN[base](tr, frame, origin)
             continue
         rows = [(c, r) for c, r in living if not cell or c["id"] == int(cell)]
         if not rows:
-            raise ValueError(f"observable {name}: no cell {cell} in the last frame")
+            raise ValueError(f"observable {name}: no cell {cell} in frame {frame}")
         out[name] = float(np.mean([PER_CELL[base](c, r) for c, r in rows]))
     return out
+
+
+def last_frame(tr, names, origin=None):
+    """at_frame of the last frame (the sweep summary's row)."""
+    return at_frame(tr, names, tr.frames - 1, origin)

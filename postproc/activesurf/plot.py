@@ -4,6 +4,7 @@
   sheet          the epithelial sheet's volume, areas and polarity against D~
   aggregate      a growing aggregate: largest centre distance, mean reduced volume, snapshots
   snapshot       a 3D picture of one frame of any trajectory (cells coloured, optional field)
+  series         the summary's observables at every frame of one or more runs (table, CSV, plot)
   sphere-flow    the sphere-flow study's errors against the mesh size (activesurf-flow output)
   work-precision the work-precision study (activesurf-workprecision output)
 
@@ -18,6 +19,7 @@ COMMANDS = {
     "sheet": "activesurf.commands.sheet",
     "aggregate": "activesurf.commands.aggregate",
     "snapshot": "activesurf.commands.snapshot",
+    "series": "activesurf.commands.series",
     "sphere-flow": "activesurf.sphere_flow",
     "work-precision": "activesurf.work_precision",
 }

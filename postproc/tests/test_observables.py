@@ -65,9 +65,25 @@ def test_pressure_rate_over_the_last_interval_and_the_control_edge_length():
     assert got["pressure_rate"] == pytest.approx((2.0 - 4.0) / 2)
     # The control net's edges (an octahedron of circumradius 0.3), not the limit surface's.
     assert got["edge_length"] == pytest.approx(0.3 * np.sqrt(2))
-    with pytest.raises(ValueError, match="two frames"):
+    with pytest.raises(ValueError, match="the frame before"):
         observables.last_frame(Frames([[(0, 0, 0)]], [{"pressure": [1], "volume": [v], "area": [1],
                                                          "contact_area": [0]}]), ["pressure_rate"])
+
+
+def test_at_frame_is_that_frame_and_the_last_frame_the_last():
+    v = 4 * np.pi / 3
+    tr = Frames([[(0, 0, 0)] * 3, [(5, 0, 0), (7, 0, 0), (9, 0, 0)]],
+                [{"pressure": [9, 2, 2.5], "volume": [v] * 3, "area": [1] * 3, "contact_area": [0] * 3},
+                 {"pressure": [9, 4, 3.0], "volume": [v] * 3, "area": [1] * 3, "contact_area": [0] * 3}],
+                times=[0.0, 1.0, 1.25])
+    names = ["time", "pressure_rate", "largest_centre_distance", "pressure:1"]
+    middle = observables.at_frame(tr, names, 1)
+    # Frame 1's own values, its rate over the interval before it (0 -> 1), not the last one's.
+    assert middle == pytest.approx({"time": 1.0, "pressure_rate": (-7.0 - 5.0) / 2, "largest_centre_distance": 7.0,
+                                    "pressure:1": 4.0})
+    assert observables.at_frame(tr, names, 2) == observables.last_frame(tr, names)
+    with pytest.raises(ValueError, match="frame 3 is not in"):
+        observables.at_frame(tr, names, 3)
 
 
 def test_frame_zero_from_the_origin_file():

@@ -3,10 +3,12 @@
 `activesurf-plot snapshot` run from there (and as `python3 -m activesurf` from the source
 folder) on a file the C++ writer wrote (tests/support/reference_trajectory.hpp). What was
 drawn is checked against that file's formulas: the cells living in the frame (one of them on
-its second mesh), their triangles' corners, one colour per cell, and a field's values.
+its second mesh), their triangles' corners, one colour per cell, and a field's values; and
+`activesurf-plot series`' CSV read back column by column against the same formulas.
 
 Usage: check_plot_command.py REFERENCE.h5 POSTPROC_DIR
 """
+import csv
 import glob
 import os
 import re
@@ -42,8 +44,24 @@ def speeds(c):
     return np.linalg.norm(v, axis=1)[SURFACE[c]].mean(axis=1)
 
 
-def pressure(c):
-    return 1 + 0.125 * FRAME + c / 64.0
+def pressure(c, k=FRAME):
+    return 1 + 0.125 * k + c / 64.0
+
+
+def contact_fraction(k, c):
+    # contact_area / area: scalar columns 5 and 2 (1 + s + 0.125 k + c / 64).
+    return (6 + 0.125 * k + c / 64.0) / (3 + 0.125 * k + c / 64.0)
+
+
+def series_rows(k):
+    """The series CSV's row of frame k, from the formulas (None: undefined there)."""
+    living = [0, 1] if k < 2 else [0, 2, 3]
+    return {"time": 0.5 * k, "cells": len(living), "steps": k, "pressure:0": pressure(0, k),
+            "pressure:1": pressure(1, k) if 1 in living else None,
+            "contact_fraction": np.mean([contact_fraction(k, c) for c in living]),
+            # Over the interval before frame k, cells living at both ends (0, and 1 before
+            # the division): every pressure rises 0.125 per 0.5.
+            "pressure_rate": None if k == 0 else 0.25}
 
 
 def printed_cells(stdout):
@@ -116,6 +134,28 @@ with tempfile.TemporaryDirectory() as tmp:
     colours = [tuple(drawn[f"rgba{c}"][0]) for c in SURFACE] if probe_run.returncode == 0 else []
     checks["without a field every cell has one colour of its own"] = probe_run.returncode == 0 and all(
         np.all(drawn[f"rgba{c}"] == drawn[f"rgba{c}"][0]) for c in SURFACE) and len(set(colours)) == len(SURFACE)
+
+    # Time series: frames 0, 2, 4 (every second, and the last), each column read back.
+    names = ["time", "cells", "steps", "pressure:0", "pressure:1", "contact_fraction", "pressure_rate"]
+    listed = subprocess.run([command, "series", ",".join(names), reference, "--every", "2", "--csv", "s.csv"],
+                            capture_output=True, text=True, env=env, cwd=elsewhere)
+    rows = []
+    if listed.returncode == 0:
+        with open(os.path.join(elsewhere, "s.csv")) as f:
+            rows = list(csv.DictReader(f))
+    checks["series writes one CSV row per frame asked (0, 2, 4) with run, frame and the observables"] = (
+        [r.get("frame") for r in rows] == ["0", "2", "4"] and all(r["run"] == reference for r in rows))
+
+    def matches(row, k):
+        want = series_rows(k)
+        return all((row[n] == "") if want[n] is None else (row[n] != "" and abs(float(row[n]) - want[n]) < 1e-12)
+                   for n in names)
+    checks["series' values are the file's at each frame (undefined ones empty)"] = len(rows) == 3 and all(
+        matches(r, int(r["frame"])) for r in rows)
+    unknown = subprocess.run([command, "series", "presure", reference], capture_output=True, text=True, env=env,
+                             cwd=elsewhere)
+    checks["series refuses an unknown observable in one line, exit 1"] = (
+        unknown.returncode == 1 and "unknown observable 'presure'" in unknown.stderr)
 
     # Without installing: the source folder on PYTHONPATH.
     plain = subprocess.run([sys.executable, "-m", "activesurf", "snapshot", reference, "--frame", str(FRAME),

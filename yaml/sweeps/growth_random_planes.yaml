@@ -4,7 +4,7 @@
 # At l~ = 0.1 the round-2 wedge daughters fold through themselves without two things the
 # paper does not have, self-repulsion and remeshing (docs/performance.md), so both are on; a
 # run that still folds ends with exit 4 and its row says when. Level 2, l~ = 0.1 (the
-# paper's 0.04 needs level 3).
+# paper's 0.04 needs level 3: growth_random_planes_fine.yaml).
 scenario: ../aggregate_growth.yaml
 set:
   growth.division_plane: random

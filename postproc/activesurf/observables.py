@@ -11,8 +11,9 @@ summary.csv (of the last frame, docs/user-guide.md, Sweeps) and of `activesurf-p
   largest_centre_distance  the largest distance between the volume centroids of two living
                            cells, over r0 = the mean volume-equivalent radius of frame 0's cells
   mean_speed               area-weighted mean |velocity| over the limit surfaces [ell / tau]
-  pressure_rate            dP/dt over the output interval before the frame, mean over the cells living in
-                           both frames [gamma_bar / (ell tau)]: how far from rest P still is
+  pressure_rate            dP/dt over the output interval before the frame, mean over the
+                           cells living at both ends [gamma_bar / (ell tau)]: how far from
+                           rest P still is
   edge_length              mean control-net edge length h of the living cells [ell] (the mesh
                            size of a convergence study)
   contact_roughness        RMS distance of each cell's contact region (its limit-surface triangles

@@ -94,6 +94,13 @@ def test_frame_zero_from_the_origin_file():
         c["volume"] = c["volume"] * 8  # r0 would be 4 from this file
     assert observables.last_frame(later, ["largest_centre_distance"])["largest_centre_distance"] == pytest.approx(1.5)
     assert observables.last_frame(later, ["largest_centre_distance"], start)["largest_centre_distance"] == pytest.approx(3.0)
+    # The series command's frames, every one of them normalised by the origin's r0; frame 0's
+    # undefined pressure_rate is None, not an error.
+    from activesurf.commands.series import series
+    rows = series(later, ["largest_centre_distance", "pressure_rate"], origin=start)
+    assert [f for f, _ in rows] == [0, 1]
+    assert [v["largest_centre_distance"] for _, v in rows] == pytest.approx([2.5, 3.0])
+    assert rows[0][1]["pressure_rate"] is None and rows[1][1]["pressure_rate"] == pytest.approx(1.0)
 
 
 def test_names():

@@ -4,7 +4,11 @@ The names are those of activesurf-sweep's summary (activesurf/observables.py), N
 one cell's value of a per-cell one. A frame where an observable is undefined (no contact yet,
 no frame before it) gets an empty CSV field and 'nan' in the table.
 
-Usage: activesurf-plot series NAME[,NAME...] RUN.h5 [RUN.h5 ...] [--every K] [--csv FILE] [--png FILE]
+For a run continued with --restart into another file, --origin names its first file, whose
+frame 0 gives r0 (largest_centre_distance) and the sheet's lattice.
+
+Usage: activesurf-plot series NAME[,NAME...] RUN.h5 [RUN.h5 ...] [--every K] [--origin FIRST.h5]
+                              [--csv FILE] [--png FILE]
 """
 import argparse
 import csv
@@ -18,8 +22,9 @@ from activesurf.figures import save_and_report
 from activesurf.trajectory import Trajectory
 
 
-def series(tr, names, every=1):
-    """[(frame, {name: value or None})] over frames 0, every, 2 every, ... and always the last."""
+def series(tr, names, every=1, origin=None):
+    """[(frame, {name: value or None})] over frames 0, every, 2 every, ... and always the last;
+    `origin`: the trajectory whose frame 0 is the run's start (default `tr`)."""
     frames = list(range(0, tr.frames, every))
     if frames[-1] != tr.frames - 1:
         frames.append(tr.frames - 1)
@@ -28,7 +33,7 @@ def series(tr, names, every=1):
         values = {}
         for name in names:
             try:
-                values[name] = observables.at_frame(tr, [name], f)[name]
+                values[name] = observables.at_frame(tr, [name], f, origin)[name]
             except ValueError:  # undefined in this frame (e.g. no contact region yet)
                 values[name] = None
         rows.append((f, values))
@@ -40,6 +45,7 @@ def main(argv=None):
     parser.add_argument("names", help="observables, comma-separated (e.g. contact_roughness,pressure:1)")
     parser.add_argument("runs", nargs="+", help="trajectories (.h5)")
     parser.add_argument("--every", type=int, default=1, help="every K-th frame (and the last); default 1")
+    parser.add_argument("--origin", help="the first file of a run continued with --restart (its frame 0 is the start)")
     parser.add_argument("--csv", help="also write the table as CSV")
     parser.add_argument("--png", help="also plot each observable against time")
     args = parser.parse_args(argv)
@@ -52,10 +58,11 @@ def main(argv=None):
     if args.every < 1:
         sys.exit(f"activesurf-plot series: --every must be >= 1, not {args.every}")
 
+    origin = open_or_exit("series", args.origin, Trajectory) if args.origin else None
     table = []  # (run, frame, time, {name: value})
     for path in args.runs:
         tr = open_or_exit("series", path, Trajectory)
-        table += [(path, f, float(tr.time[f]), v) for f, v in series(tr, names, args.every)]
+        table += [(path, f, float(tr.time[f]), v) for f, v in series(tr, names, args.every, origin)]
 
     print(f"{'run':<30} {'frame':>5} {'time':>10} " + " ".join(f"{n:>16}" for n in names))
     for path, f, t, v in table:

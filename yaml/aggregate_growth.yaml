@@ -19,7 +19,7 @@
 # intersection guard then stops the run at t = 4.5 (seeds 1, 2, 3). With the optional
 # adhesion.self_repulsion and remeshing seed 1 reaches 32 cells, seeds 2 and 3 still fold;
 # at the paper's l~ = 0.04 (level 3, sweeps/growth_random_planes_fine.yaml) seeds 2 and 3
-# pass that round (docs/performance.md).
+# pass that round and reach 16 cells (docs/performance.md).
 time:
   end: 8.0                  # 4 cycles: the run ends as the fourth round is born (16 cells);
                             # later, a plate-like daughter folds (docs/performance.md)

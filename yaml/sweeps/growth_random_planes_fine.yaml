@@ -5,8 +5,9 @@
 # Self-repulsion and remeshing on as in growth_random_planes.yaml (not in the paper). No
 # subdivision of the interaction quadrature: at level 3 its points lie ~0.026 apart, closer
 # than l, and a doublet's rest state at l~ = 0.04 is that of one subdivision to 2e-4
-# (docs/user-guide.md, Adhesion: choosing the mesh) at 2.6x less time. Hours per run on this
-# VM (docs/performance.md, The paper's random planes).
+# (docs/user-guide.md, Adhesion: choosing the mesh) at 2.6x less time. Seeds 2 and 3 reached
+# 16 cells in ~80 min each, two at once on this VM (docs/performance.md, The paper's random
+# planes).
 scenario: ../aggregate_growth.yaml
 set:
   cells.0.level: 3

@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import SANITIZED, SLOWDOWN, report  # noqa: E402
+from checks import SLOWDOWN, report  # noqa: E402
 
 driver, postproc = sys.argv[1:3]
 sys.path.insert(0, postproc)

@@ -48,7 +48,7 @@ def pressure(c, k=FRAME):
     return 1 + 0.125 * k + c / 64.0
 
 
-def contact_fraction(k, c):
+def contact_fraction(c, k):
     # contact_area / area: scalar columns 5 and 2 (1 + s + 0.125 k + c / 64).
     return (6 + 0.125 * k + c / 64.0) / (3 + 0.125 * k + c / 64.0)
 
@@ -58,7 +58,7 @@ def series_rows(k):
     living = [0, 1] if k < 2 else [0, 2, 3]
     return {"time": 0.5 * k, "cells": len(living), "steps": k, "pressure:0": pressure(0, k),
             "pressure:1": pressure(1, k) if 1 in living else None,
-            "contact_fraction": np.mean([contact_fraction(k, c) for c in living]),
+            "contact_fraction": np.mean([contact_fraction(c, k) for c in living]),
             # Over the interval before frame k, cells living at both ends (0, and 1 before
             # the division): every pressure rises 0.125 per 0.5.
             "pressure_rate": None if k == 0 else 0.25}

@@ -15,8 +15,11 @@ using namespace activesurf;
 namespace {
 
 std::string scenario_file(const std::string& extra) {
+  // Named by the test too: ctest runs each test in its own process, several at once, and a
+  // counter alone gave two of them the same file.
   static int n = 0;
-  const std::string path = ::testing::TempDir() + "perturbation_" + std::to_string(n++) + ".yaml";
+  const std::string path = ::testing::TempDir() + "perturbation_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" + std::to_string(n++) + ".yaml";
   std::ofstream(path) << "time: {end: 1, output_interval: 0.5}\nintegrator: {method: ida}\n" << extra
                       << "cells:\n"
                       << "  - {radius: 1, level: 2, tension: 1, viscosity: 1, friction: 0.3}\n"

@@ -103,6 +103,8 @@ def frame_observables(tr, frame, contact_distance, origin=None):
     # The sheet's plane: the initial centres' best-fit plane normal (z for a flat lattice).
     first = [volume_centroid(c["surface_positions"][row], c["surface_triangles"]) for c, row in (origin or tr).living(0)]
     x0 = np.asarray(first)
+    if len(x0) < 3:
+        raise ValueError(f"frame 0 has {len(x0)} cell(s): not a sheet (its plane and lattice need three or more)")
     normal = np.linalg.svd(x0 - x0.mean(axis=0))[2][-1]
     normal *= np.sign(normal[2]) if normal[2] != 0 else 1.0
     P = np.array([polarity(p, t) for p, t in surfaces])

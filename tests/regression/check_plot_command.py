@@ -152,6 +152,12 @@ with tempfile.TemporaryDirectory() as tmp:
                    for n in names)
     checks["series' values are the file's at each frame (undefined ones empty)"] = len(rows) == 3 and all(
         matches(r, int(r["frame"])) for r in rows)
+    header = open(os.path.join(elsewhere, "s.csv")).readline().strip().split(",") if listed.returncode == 0 else []
+    checks["series' CSV has one time column, though time was also named"] = header.count("time") == 1
+    nowhere = subprocess.run([command, "series", "sheet_ratio", reference], capture_output=True, text=True, env=env,
+                             cwd=elsewhere)
+    checks["series names an observable undefined in every frame, with the reason, on stderr"] = (
+        nowhere.returncode == 0 and "sheet_ratio is undefined in every frame: the sheet observables need a scenario with adhesion" in nowhere.stderr)
     unknown = subprocess.run([command, "series", "presure", reference], capture_output=True, text=True, env=env,
                              cwd=elsewhere)
     checks["series refuses an unknown observable in one line, exit 1"] = (

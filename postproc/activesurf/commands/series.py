@@ -1,8 +1,9 @@
 """Observables of every frame of one or more runs, as time series: a table on stdout (one row
 per frame: run, frame, time, the observables), optionally as CSV and as a plot against time.
 The names are those of activesurf-sweep's summary (activesurf/observables.py), NAME:ID for
-one cell's value of a per-cell one. A frame where an observable is undefined (no contact yet,
-no frame before it) gets an empty CSV field and 'nan' in the table.
+one cell's value of a per-cell one; time is always the third column. A frame where an
+observable is undefined (no contact yet, no frame before it) gets an empty CSV field and 'nan'
+in the table; one undefined in every frame of every run is named on stderr with the reason.
 
 For a run continued with --restart into another file, --origin names its first file, whose
 frame 0 gives r0 (largest_centre_distance) and the sheet's lattice.
@@ -22,9 +23,10 @@ from activesurf.figures import save_and_report
 from activesurf.trajectory import Trajectory
 
 
-def series(tr, names, every=1, origin=None):
+def series(tr, names, every=1, origin=None, reasons=None):
     """[(frame, {name: value or None})] over frames 0, every, 2 every, ... and always the last;
-    `origin`: the trajectory whose frame 0 is the run's start (default `tr`)."""
+    `origin`: the trajectory whose frame 0 is the run's start (default `tr`); `reasons`, a
+    dict, gets each undefined name's first reason."""
     frames = list(range(0, tr.frames, every))
     if frames[-1] != tr.frames - 1:
         frames.append(tr.frames - 1)
@@ -34,8 +36,10 @@ def series(tr, names, every=1, origin=None):
         for name in names:
             try:
                 values[name] = observables.at_frame(tr, [name], f, origin)[name]
-            except ValueError:  # undefined in this frame (e.g. no contact region yet)
+            except ValueError as why:  # undefined in this frame (e.g. no contact region yet)
                 values[name] = None
+                if reasons is not None:
+                    reasons.setdefault(name, str(why))
         rows.append((f, values))
     return rows
 
@@ -49,20 +53,24 @@ def main(argv=None):
     parser.add_argument("--csv", help="also write the table as CSV")
     parser.add_argument("--png", help="also plot each observable against time")
     args = parser.parse_args(argv)
-    names = [n for n in args.names.split(",") if n]
+    names = [n for n in args.names.split(",") if n and n != "time"]  # time: a column anyway
     for name in names:
         if (why := observables.check_name(name)) is not None:
             sys.exit(f"activesurf-plot series: {why}")
-    if not names:
+    if not names and "time" not in args.names.split(","):
         sys.exit("activesurf-plot series: no observable named")
     if args.every < 1:
         sys.exit(f"activesurf-plot series: --every must be >= 1, not {args.every}")
 
     origin = open_or_exit("series", args.origin, Trajectory) if args.origin else None
     table = []  # (run, frame, time, {name: value})
+    reasons = {}
     for path in args.runs:
         tr = open_or_exit("series", path, Trajectory)
-        table += [(path, f, float(tr.time[f]), v) for f, v in series(tr, names, args.every, origin)]
+        table += [(path, f, float(tr.time[f]), v) for f, v in series(tr, names, args.every, origin, reasons)]
+    for name in names:
+        if all(v[name] is None for *_, v in table):
+            print(f"activesurf-plot series: {name} is undefined in every frame: {reasons[name]}", file=sys.stderr)
 
     print(f"{'run':<30} {'frame':>5} {'time':>10} " + " ".join(f"{n:>16}" for n in names))
     for path, f, t, v in table:

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "geometry/net_relaxation.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/star_refit.hpp"
 #include "geometry/tessellation_queries.hpp"
@@ -93,7 +94,10 @@ DivisionShapes divide_shape(const Tessellation& surface, const Eigen::Vector3d& 
     // nearly parallel to her mother's contact face 46.5 -> 11.5; a sphere's halves 7.8 -> 10.5
     // (the price: the smoothing knows nothing of the subdivision limit).
     targets = smooth_along_rays(daughter.mesh, std::move(targets), inside, boundary, kSmoothingSweeps);
-    out.daughters[side] = fit_limit_points(daughter.mesh, targets);
+    // Where the half is far from convex (a mother indented by her neighbours), rays from one
+    // point still meet parts of it at grazing angles, and the net has triangles of aspect
+    // ratio 5-13: relaxed along its own limit surface (relax_control_net, to 2.5 at most).
+    out.daughters[side] = relax_control_net(daughter.mesh, fit_limit_points(daughter.mesh, targets)).control.positions;
   }
   return out;
 }

@@ -18,7 +18,9 @@ namespace activesurf {
 // (its tessellation) or the flat cut, where the points are spread by equal area rather than
 // where the rays hit (which would crowd the middle), the points then smoothed along their
 // rays — and the control points are solved so that their limit points interpolate those
-// points (fit_limit_points). The half must be star-shaped from that point (true for the
+// points (fit_limit_points); where that net is worse than aspect ratio 2.5, it is relaxed
+// along its own limit surface (relax_control_net), which evens out the triangles where rays
+// met the half at grazing angles. The half must be star-shaped from that point (true for the
 // convex-ish shapes of dividing cells).
 struct DivisionShapes {
   Eigen::Vector3d centroid;                  // of the mother's volume

@@ -1,9 +1,11 @@
 #include "events/remeshing_event.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "events/material_points.hpp"
+#include "geometry/net_relaxation.hpp"
 #include "geometry/remesh.hpp"
 #include "geometry/star_refit.hpp"
 #include "geometry/surface_integrals.hpp"
@@ -34,7 +36,7 @@ std::string RemeshRecord::describe() const {
     char buf[200];
     std::snprintf(buf, sizeof buf, " cell %ld aspect ratio %.2f -> %.2f, %d -> %d vertices (%s, volume %+.1e)",
                   static_cast<long>(c.id), c.aspect_before, c.aspect_after, c.vertices_before, c.vertices_after,
-                  c.on_icosphere ? "icosphere refit" : "CGAL", c.volume_change);
+                  c.method.c_str(), c.volume_change);
     out += buf;
   }
   return out;
@@ -54,15 +56,20 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
   const CellModel& old = cells.system->cell(c);
   const CellId id = cells.system->cell_id(c);
   const CellSpec& spec = cells.specs.at(id);
-  CellOnMesh out{old, {}, {}, 0, false};
-  std::optional<Remeshed> refit;
-  if (on_icosphere_) refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level));
-  if (refit) {
-    // The founder's own model: its mesh (so the cell shares patterns and tables again) and
-    // parameters, on the refitted points.
-    out.model = cells.founder_template(cells.lineage.at(id).founder).model;
-    out.positions = std::move(refit->control.positions);
-    out.on_icosphere = true;
+  CellOnMesh out{old, {}, {}, 0, "CGAL"};
+  if (on_icosphere_) {
+    const double well_shaped = std::min(threshold_, kWellShapedAspectRatio);
+    if (std::optional<Remeshed> refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level))) {
+      // The founder's own model: its mesh (so the cell shares patterns and tables again) and
+      // parameters, on the refitted points.
+      out.model = cells.founder_template(cells.lineage.at(id).founder).model;
+      Remeshed relaxed = relax_control_net(*out.model.mesh, refit->control.positions, well_shaped);
+      out.positions = std::move(relaxed.control.positions);
+      out.method = relaxed.sweeps > 0 ? "icosphere refit, relaxed" : "icosphere refit";
+    } else {
+      out.positions = relax_control_net(*old.mesh, X, well_shaped).control.positions;
+      out.method = "relaxed";
+    }
   } else {
     const double area = measure_surface(*old.table, X).area;
     Remeshed r = remesh_limit_surface(*old.mesh, X, target_edge(area, spec.level));
@@ -109,7 +116,7 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
     const double before = measure_surface(*m.table, X).volume;
     const double after = measure_surface(*fresh.model.table, fresh.positions).volume;
     record.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect, fresh.aspect_ratio,
-                            after / before - 1, fresh.on_icosphere});
+                            after / before - 1, fresh.method});
     next.insert(next.end(), fresh.positions.data(), fresh.positions.data() + fresh.positions.size());
     // The pressure as it was: a first guess, which the consistent start re-solves.
     if (m.has_pressure_dof()) next.push_back(y[sys.pressure_dof(c)]);

@@ -12,7 +12,7 @@ struct RemeshRecord {
     int vertices_before, vertices_after;
     double aspect_before, aspect_after;  // worst control-triangle aspect ratio (1 = equilateral)
     double volume_change;                // relative, of the limit surface
-    bool on_icosphere;                   // refit on the cell's icosphere, or CGAL's remeshing
+    std::string method;                  // how (RemeshingEvent::remeshed_cell)
   };
   std::vector<Cell> cells;
   std::string describe() const;  // one line
@@ -22,9 +22,12 @@ struct RemeshRecord {
 double worst_aspect_ratio_of_cells(const MechanicsSystem& system, const double* y);
 
 // Remeshing: a cell whose worst control triangle's aspect ratio exceeds `threshold` (a root
-// function; also checked at every stop) gets a new control mesh of its own limit surface,
-// the volume kept: its founder's icosphere refitted (refit_star_shaped) when `on_icosphere`
-// and the cell is star-shaped from its centroid, else CGAL's mesh (remesh_limit_surface).
+// function; also checked at every stop) gets a new control net of its own limit surface,
+// the volume kept. When `on_icosphere`: her founder's icosphere refitted (refit_star_shaped:
+// the points placed along rays from her centroid) where she is star-shaped from it, that net
+// relaxed along the surface (relax_control_net) where it is worse than the threshold or 2.5,
+// which evens out the triangles the rays stretch at grazing angles; where she is not
+// star-shaped, her own net relaxed so. Otherwise CGAL's mesh (remesh_limit_surface).
 // The pressure is carried over as the consistent start's first guess; a patterned cell's
 // material coordinates come from the nearest old limit point.
 class RemeshingEvent : public Event {
@@ -41,7 +44,7 @@ class RemeshingEvent : public Event {
     CellModel model;
     Eigen::Matrix3Xd positions, material;
     double aspect_ratio = 0;
-    bool on_icosphere = false;  // the founder's icosphere refitted (else CGAL's new mesh)
+    std::string method;  // as in the record
   };
   CellOnMesh remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X) const;
 

@@ -1,8 +1,5 @@
 #include "geometry/remesh.hpp"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -12,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "geometry/limit_positions.hpp"
+#include "geometry/dense_limit_surface.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_integrals.hpp"
 #include "mesh/loop_subdivision.hpp"
@@ -24,13 +21,6 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>>>;
-
-double longest_edge(const TriangleMesh& mesh, const Eigen::Matrix3Xd& X) {
-  double h = 0;
-  for (const Edge& e : mesh.edges()) h = std::max(h, (X.col(e.v0) - X.col(e.v1)).norm());
-  return h;
-}
 
 SurfaceMesh to_cgal(const TriangleMesh& mesh, const Eigen::Matrix3Xd& points) {
   SurfaceMesh out;
@@ -129,16 +119,9 @@ double enclosed_volume(const TriangleMesh& mesh, const Positions& X) {
 Remeshed remesh_limit_surface(const TriangleMesh& mesh, const Positions& X, double target_edge) {
   if (!(target_edge > 0)) throw std::invalid_argument("remesh: the target edge length must be positive");
   // 1. Dense sample of the old limit surface.
-  ControlMesh fine{mesh, X};
-  int subdivisions = 0;
-  for (; longest_edge(fine.mesh, fine.positions) > 0.25 * target_edge && subdivisions < 6; ++subdivisions)
-    fine = loop_subdivide(fine);
-  const SurfaceMesh sample = to_cgal(fine.mesh, limit_positions(fine.mesh, fine.positions));
-  const Tree tree(faces(sample).first, faces(sample).second, sample);
-  auto on_old_surface = [&](const Eigen::Vector3d& x) {
-    const Point p = tree.closest_point(Point(x.x(), x.y(), x.z()));
-    return Eigen::Vector3d(p.x(), p.y(), p.z());
-  };
+  const DenseLimitSurface fine(mesh, X, 0.25 * target_edge, DenseLimitSurface::EdgeMeasure::longest);
+  const SurfaceMesh sample = to_cgal(fine.sample().mesh, fine.sample().positions);
+  auto on_old_surface = [&](const Eigen::Vector3d& x) { return fine.closest_point(x); };
 
   // 2. Isotropic remeshing onto that surface, at twice the target: step 4 halves the edges.
   SurfaceMesh surface = sample;
@@ -170,7 +153,7 @@ Remeshed remesh_limit_surface(const TriangleMesh& mesh, const Positions& X, doub
 
   // 5. At the old volume.
   const double scale = scale_to_volume(refined.mesh, Y, enclosed_volume(mesh, X));
-  return {std::move(refined), scale, flips, subdivisions};
+  return {std::move(refined), scale, flips, fine.subdivisions()};
 }
 
 double scale_to_volume(const TriangleMesh& mesh, Eigen::Matrix3Xd& Y, double volume) {

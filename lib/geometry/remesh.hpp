@@ -34,6 +34,7 @@ struct Remeshed {
   double volume_scale = 1;  // the linear scale of step 5 (1 + O(h^4))
   int flips = 0;            // of step 3
   int subdivisions = 0;     // Loop steps of the dense sample (step 1)
+  int sweeps = 0;           // of relax_control_net (net_relaxation.hpp), when it made the net
 };
 
 Remeshed remesh_limit_surface(const TriangleMesh& mesh, const Positions& X, double target_edge);

@@ -17,3 +17,8 @@ target_link_libraries(bench_distributed PRIVATE activesurf_simulation activesurf
 
 add_executable(bench_remesh bench_remesh.cpp)
 target_link_libraries(bench_remesh PRIVATE activesurf_geometry activesurf_warnings)
+
+# The remeshing event's nets (and a division's) for the cells of a run's frame:
+#   bench_remesh_frame RUN.h5 FRAME LEVEL [CELL NX NY NZ SEPARATION]
+add_executable(bench_remesh_frame bench_remesh_frame.cpp)
+target_link_libraries(bench_remesh_frame PRIVATE activesurf_events activesurf_warnings)

@@ -11,6 +11,7 @@
 #include "events/division.hpp"
 #include "geometry/limit_tessellation.hpp"
 #include "geometry/remesh.hpp"
+#include "geometry/net_relaxation.hpp"
 #include "geometry/star_refit.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/surface_integrals.hpp"
@@ -132,20 +133,48 @@ TEST(Division, RemeshedDaughterKeepsTheQualityBoundsAndItsVolume) {
   EXPECT_NEAR(activesurf::testing::enclosed_volume(r.control.mesh, r.control.positions), old_volume, 1e-12 * old_volume);
 }
 
-TEST(Division, AWedgeDaughterRefittedOnHerIcosphereKeepsTheBoundsAndHerVolume) {
+TEST(Division, AWedgeDaughterRemeshedOnHerIcosphereKeepsTheBoundsAndHerVolume) {
   // The daughter of a mother flattened by a contact, cut at 17 degrees to it: a wedge with a
-  // sharp edge. Refitting her own icosphere (as the remeshing event does for a star-shaped
-  // cell) keeps the bounds of issue 19. Measured: aspect 2.59 -> 2.41 (level 2), 2.35 -> 2.46
-  // (level 3): for a shape just born, the division's own fit is as good.
+  // sharp edge. The remeshing event's rule for a star-shaped cell (her own icosphere refitted,
+  // then relaxed where it is worse than 2.5) keeps the bounds of issue 19. Measured (as
+  // divided, refit, relaxed): level 2: 1.61, 2.33, 2.33; level 3: 2.35, 2.46, 2.46.
   for (int level : {2, 3}) {
     const ControlMesh ico = make_icosphere(level);
     const Eigen::Matrix3Xd flat = Eigen::Vector3d(1.2, 1.2, 0.7).asDiagonal() * fit_sphere(ico.mesh, ico.positions, 1.0);
     const DivisionShapes s =
         divide_shape(LimitTessellator(ico.mesh).tessellate(flat), Eigen::Vector3d(0.3, 0, 1).normalized(), 0.23, ico);
+    EXPECT_LE(worst_aspect_ratio(ico.mesh, s.daughters[0]), 2.5) << "level " << level;
     const auto r = refit_star_shaped(ico.mesh, s.daughters[0], ico);
     ASSERT_TRUE(r.has_value()) << "level " << level;
-    EXPECT_LE(worst_aspect_ratio(ico.mesh, r->control.positions), 2.5) << "level " << level;
+    const Remeshed relaxed = relax_control_net(ico.mesh, r->control.positions);
+    std::printf("level %d: aspect %.2f as divided, %.2f refit, %.2f relaxed\n", level, worst_aspect_ratio(ico.mesh, s.daughters[0]),
+                worst_aspect_ratio(ico.mesh, r->control.positions), worst_aspect_ratio(ico.mesh, relaxed.control.positions));
+    EXPECT_LE(worst_aspect_ratio(ico.mesh, relaxed.control.positions), 2.5) << "level " << level;
     const double old_volume = activesurf::testing::enclosed_volume(ico.mesh, s.daughters[0]);
-    EXPECT_NEAR(activesurf::testing::enclosed_volume(ico.mesh, r->control.positions), old_volume, 1e-12 * old_volume);
+    EXPECT_NEAR(activesurf::testing::enclosed_volume(ico.mesh, relaxed.control.positions), old_volume, 1e-12 * old_volume);
+  }
+}
+
+TEST(Division, DaughtersOfAMotherIndentedByHerNeighboursAreWellShaped) {
+  // A mother dented by three neighbouring balls (unit radius, centres 1.6 from hers): the
+  // halves are not convex, and rays from one inner point meet the dents' walls at grazing
+  // angles. Relaxed along their own surfaces the daughters' nets keep the bound of issue 19.
+  // Measured (the rays' nets -> relaxed): level 2: 4.16 -> 1.51, 3.58 -> 1.69; level 3: 5.68 ->
+  // 2.12, 7.39 -> 1.75.
+  for (int level : {2, 3}) {
+    const ControlMesh ico = make_icosphere(level);
+    Eigen::Matrix3Xd points = ico.positions.colwise().normalized();
+    const Eigen::Vector3d neighbours[] = {{1.6, 0, 0}, {0, 1.6, 0}, {-0.8, -0.8, 1.1}};
+    for (Eigen::Index a = 0; a < points.cols(); ++a)
+      for (const Eigen::Vector3d& c : neighbours)
+        if ((points.col(a) - c).norm() < 1) points.col(a) = c + (points.col(a) - c).normalized();
+    const Eigen::Matrix3Xd mother = fit_limit_points(ico.mesh, points);
+    const Tessellation surface = LimitTessellator(ico.mesh).tessellate(mother);
+    const Eigen::Vector3d normal = Eigen::Vector3d(1, 1, 0.3).normalized();
+    const DivisionShapes s = divide_shape(surface, normal, 0.1, ico);
+    for (int k = 0; k < 2; ++k) {
+      std::printf("level %d daughter %d: aspect %.2f\n", level, k, worst_aspect_ratio(ico.mesh, s.daughters[k]));
+      EXPECT_LE(worst_aspect_ratio(ico.mesh, s.daughters[k]), kWellShapedAspectRatio) << "level " << level;
+    }
   }
 }

@@ -6,6 +6,7 @@
 
 #include "geometry/limit_positions.hpp"
 #include "geometry/limit_tessellation.hpp"
+#include "geometry/net_relaxation.hpp"
 #include "geometry/remesh.hpp"
 #include "studies/sphere_convergence.hpp"
 #include "geometry/sphere_fit.hpp"
@@ -139,4 +140,93 @@ TEST(StarRefit, RefusesACellThatIsNotStarShapedFromItsCentroid) {
   for (int a = 0; a < c.positions.cols(); ++a)
     if (c.positions(2, a) > 0.5) c.positions(2, a) = 1.0 - c.positions(2, a);
   EXPECT_FALSE(refit_star_shaped(c.mesh, c.positions, make_icosphere(2)).has_value());
+}
+
+TEST(NetRelaxation, RefitStretchedCellsKeepTheirConnectivityAndVolumeAndGetBetterShaped) {
+  // The icosphere refit, then relaxed (always here; the remeshing event relaxes a refit only
+  // where it is worse than 2.5): the relaxation improves on the rays' placement. Measured (refit -> relaxed): level 2: 2.27 -> 2.26, 1.64 -> 1.21, 1.80 -> 1.37; level 3:
+  // 2.08 -> 1.87, 1.41 -> 1.22, 1.52 -> 1.29.
+  for (int level : {2, 3}) {
+    const ControlMesh ico = make_icosphere(level);
+    const std::vector<ControlMesh> cells = {ellipsoid(level, {2.6, 0.62, 0.62}), ellipsoid(level, {1.3, 1.3, 0.45}),
+                                            ellipsoid(level, {1.6, 1.0, 0.5})};
+    for (const ControlMesh& c : cells) {
+      const auto refit = refit_star_shaped(c.mesh, c.positions, ico);
+      ASSERT_TRUE(refit.has_value());
+      const Remeshed r = relax_control_net(refit->control.mesh, refit->control.positions, 0);
+      std::printf("level %d: aspect %.2f, refit %.2f -> relaxed %.2f, volume scale - 1 %.1e\n", level,
+                  worst_aspect_ratio(c.mesh, c.positions), worst_aspect_ratio(ico.mesh, refit->control.positions),
+                  worst_aspect_ratio(r.control.mesh, r.control.positions), r.volume_scale - 1);
+      EXPECT_EQ(r.control.mesh.triangles(), ico.mesh.triangles());
+      EXPECT_LE(worst_aspect_ratio(r.control.mesh, r.control.positions), 2.5) << "level " << level;
+      EXPECT_LE(worst_aspect_ratio(r.control.mesh, r.control.positions), worst_aspect_ratio(ico.mesh, refit->control.positions) + 0.01);
+      EXPECT_NEAR(volume(r.control) / volume(c), 1.0, 1e-12);
+    }
+  }
+}
+
+TEST(NetRelaxation, LeavesAWellShapedNetAsItIs) {
+  const ControlMesh c = ellipsoid(2, {1.3, 1.0, 0.8});
+  ASSERT_LE(worst_aspect_ratio(c.mesh, c.positions), kWellShapedAspectRatio);
+  const Remeshed r = relax_control_net(c.mesh, c.positions);
+  EXPECT_EQ(r.sweeps, 0);
+  EXPECT_EQ(r.control.positions, c.positions);
+  EXPECT_GT(relax_control_net(c.mesh, c.positions, 1.0).sweeps, 0);  // not good enough for 1.0
+}
+
+TEST(NetRelaxation, ASphereNetCrowdedTowardsAPoleIsEvenedOutOnTheSphere) {
+  // The limit points slid along the unit sphere towards +z (direction u -> u + 0.6 e_z): the
+  // surface stays the sphere, the net does not. Relaxed, the net is as good as a fresh
+  // icosphere's nearly (measured 1.44 -> 1.24 at level 2, 1.36 -> 1.29 at level 3), and the
+  // surface as close to the sphere as the crowded net's (6.6e-3 -> 5.5e-3, 4.0e-4 -> 3.9e-4).
+  for (int level : {2, 3}) {
+    ControlMesh c = make_icosphere(level);
+    Eigen::Matrix3Xd crowded = c.positions;
+    for (Eigen::Index a = 0; a < crowded.cols(); ++a) crowded.col(a) = (crowded.col(a).normalized() + Eigen::Vector3d(0, 0, 0.6)).normalized();
+    c.positions = fit_sphere(c.mesh, crowded, 1.0);
+    const Remeshed r = relax_control_net(c.mesh, c.positions, 0);  // always relaxed, 20 sweeps
+    std::printf("level %d: aspect %.2f -> %.2f, distance to the sphere %.2e -> %.2e\n", level,
+                worst_aspect_ratio(c.mesh, c.positions), worst_aspect_ratio(r.control.mesh, r.control.positions),
+                distance_to_unit_sphere(c), distance_to_unit_sphere(r.control));
+    EXPECT_LE(worst_aspect_ratio(r.control.mesh, r.control.positions), 1.3);
+    EXPECT_LE(distance_to_unit_sphere(r.control), 1.05 * distance_to_unit_sphere(c));
+    EXPECT_NEAR(volume(r.control) / volume(c), 1.0, 1e-12);
+  }
+}
+
+TEST(NetRelaxation, ConvergesToTheSurface) {
+  // The relaxed net of an ellipsoid's Loop fit (itself ~1e-5 from the exact one at level 3),
+  // distance to the exact ellipsoid: 1.1e-2, 4.1e-4, 7.1e-6 at levels 2, 3, 4 (the vertices
+  // evenly spread, so fewer at the rim of curvature radius 0.16 than the stretched net has).
+  const Eigen::Vector3d axes(1.6, 1.0, 0.5);
+  std::vector<double> distance;
+  for (int level : {2, 3, 4}) {
+    const ControlMesh c = ellipsoid(level, axes);
+    const Remeshed r = relax_control_net(c.mesh, c.positions, 0);  // always relaxed, 20 sweeps
+    double d = 0;
+    for (const auto& x : LimitTessellator(r.control.mesh).tessellate(r.control.positions).vertices)
+      d = std::max(d, std::abs(x.cwiseQuotient(axes).norm() - 1) * axes.minCoeff());
+    distance.push_back(d);
+  }
+  std::printf("relaxed net's distance to the ellipsoid: %.2e (level 2), %.2e (level 3), %.2e (level 4)\n", distance[0], distance[1], distance[2]);
+  EXPECT_GT(distance[0] / distance[1], 4.0);
+  EXPECT_GT(distance[1] / distance[2], 4.0);
+  EXPECT_LT(distance[1], 1e-3);
+}
+
+TEST(NetRelaxation, WorksWhereRaysFromTheCentroidDoNot) {
+  // The crowded sphere net above with its cap pushed through to a dent: not star-shaped from its
+  // centroid; relaxed 1.67 -> 1.30.
+  ControlMesh c = make_icosphere(3);
+  Eigen::Matrix3Xd crowded = c.positions;
+  for (Eigen::Index a = 0; a < crowded.cols(); ++a) crowded.col(a) = (crowded.col(a).normalized() + Eigen::Vector3d(0, 0, 0.6)).normalized();
+  c.positions = fit_sphere(c.mesh, crowded, 1.0);
+  for (int a = 0; a < c.positions.cols(); ++a)
+    if (c.positions(2, a) > 0.5) c.positions(2, a) = 1.0 - c.positions(2, a);
+  ASSERT_FALSE(refit_star_shaped(c.mesh, c.positions, make_icosphere(3)).has_value());
+  const Remeshed r = relax_control_net(c.mesh, c.positions, 0);  // always relaxed, 20 sweeps
+  std::printf("dented: aspect %.2f -> %.2f, volume scale - 1 %.1e\n", worst_aspect_ratio(c.mesh, c.positions),
+              worst_aspect_ratio(r.control.mesh, r.control.positions), r.volume_scale - 1);
+  EXPECT_LE(worst_aspect_ratio(r.control.mesh, r.control.positions), 1.35);
+  EXPECT_NEAR(volume(r.control) / volume(c), 1.0, 1e-12);
 }

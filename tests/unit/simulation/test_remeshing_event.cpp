@@ -50,7 +50,7 @@ TEST_P(RemeshingMethod, ASpheroidRemeshedMidRelaxationContinuesLikeTheRunWithout
   std::printf("%s\n", e.describe().c_str());
   EXPECT_DOUBLE_EQ(e.time, 0.25);
   ASSERT_EQ(e.cells.size(), 1u);
-  EXPECT_EQ(e.cells[0].on_icosphere, method == "icosphere");  // the spheroid is star-shaped
+  EXPECT_EQ(e.cells[0].method, method == "icosphere" ? "icosphere refit" : "CGAL");  // star-shaped, refit well
   EXPECT_GT(e.cells[0].aspect_before, 2.5);
   EXPECT_LE(e.cells[0].aspect_after, 2.5);
   EXPECT_LT(std::abs(e.cells[0].volume_change), 1e-9);  // the volume row's target is unchanged

@@ -16,6 +16,9 @@ summary.csv (of the last frame, docs/user-guide.md, Sweeps) and of `activesurf-p
                            rest P still is
   edge_length              mean control-net edge length h of the living cells [ell] (the mesh
                            size of a convergence study)
+  aspect_ratio             the worst control-triangle aspect ratio over the living cells
+                           (longest edge / (2 sqrt(3) inradius), 1 = equilateral): the
+                           remeshing criterion
   contact_roughness        RMS distance of each cell's contact region (its limit-surface triangles
                            within r_min + l of another cell) from the region's best-fit plane,
                            area-weighted, mean over the cells with contact [ell]: ~0 for the
@@ -32,7 +35,7 @@ import yaml
 
 from activesurf import sheet
 from activesurf.aggregate import cell_centres
-from activesurf.trajectory import edge_lengths, reduced_volume
+from activesurf.trajectory import edge_lengths, reduced_volume, worst_aspect_ratio
 
 PER_CELL = {
     "contact_fraction": lambda c, r: c["contact_area"][r] / c["area"][r],
@@ -164,6 +167,8 @@ WHOLE_RUN = {
     "mean_speed": lambda tr, f, origin: _mean_speed(tr, f),
     "pressure_rate": lambda tr, f, origin: _pressure_rate(tr, f),
     "edge_length": lambda tr, f, origin: _edge_length(tr, f),
+    "aspect_ratio": lambda tr, f, origin: max(worst_aspect_ratio(c["triangles"], c["positions"][row])
+                                              for c, row in tr.living(f)),
     "contact_roughness": lambda tr, f, origin: _contact_roughness(tr, f),
     "contact_gap": lambda tr, f, origin: _contact_gap(tr, f),
     "sheet_ratio": lambda tr, f, origin: _inner_sheet(tr, f, origin, "sheet_ratio"),

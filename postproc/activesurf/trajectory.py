@@ -108,5 +108,16 @@ def edge_lengths(triangles, positions):
     return np.linalg.norm(positions[edges[:, 0]] - positions[edges[:, 1]], axis=1)
 
 
+def worst_aspect_ratio(triangles, positions):
+    """Largest aspect ratio of a mesh's triangles: longest edge / (2 sqrt(3) inradius), 1 for an
+    equilateral triangle (the remeshing event's criterion, docs/user-guide.md, Remeshing)."""
+    p = positions[np.asarray(triangles)]
+    a, b, c = (np.linalg.norm(p[:, (k + 1) % 3] - p[:, (k + 2) % 3], axis=1) for k in range(3))
+    s = (a + b + c) / 2
+    area = np.sqrt(np.maximum(s * (s - a) * (s - b) * (s - c), 0))
+    with np.errstate(divide="ignore"):
+        return float(np.max(np.maximum(np.maximum(a, b), c) * s / (2 * np.sqrt(3) * area)))
+
+
 def _text(value):
     return value.decode() if isinstance(value, bytes) else str(value)

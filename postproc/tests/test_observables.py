@@ -70,6 +70,17 @@ def test_pressure_rate_over_the_last_interval_and_the_control_edge_length():
                                                          "contact_area": [0]}]), ["pressure_rate"])
 
 
+def test_aspect_ratio_is_the_worst_control_triangle_of_the_living_cells():
+    v = 4 * np.pi / 3
+    tr = Frames([[(0, 0, 0)], [(5, 0, 0)]], [{"pressure": [1], "volume": [v], "area": [1], "contact_area": [0]}] * 2)
+    assert observables.last_frame(tr, ["aspect_ratio"])["aspect_ratio"] == pytest.approx(1.0)  # equilateral faces
+    tr.cells[1]["positions"] = tr.cells[1]["positions"] * np.array([1.0, 1.0, 3.0])
+    # Every face of the stretched octahedron: base sqrt 2, legs sqrt 10, height sqrt 9.5.
+    base, leg = np.sqrt(2), np.sqrt(10)
+    inradius = base * np.sqrt(9.5) / 2 / ((base + 2 * leg) / 2)
+    assert observables.last_frame(tr, ["aspect_ratio"])["aspect_ratio"] == pytest.approx(leg / (2 * np.sqrt(3) * inradius))
+
+
 def test_at_frame_is_that_frame_and_the_last_frame_the_last():
     v = 4 * np.pi / 3
     tr = Frames([[(0, 0, 0)] * 3, [(5, 0, 0), (7, 0, 0), (9, 0, 0)]],

@@ -67,8 +67,9 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
       out.positions = std::move(relaxed.control.positions);
       out.method = relaxed.sweeps > 0 ? "icosphere refit, relaxed" : "icosphere refit";
     } else {
-      out.positions = relax_control_net(*old.mesh, X, well_shaped).control.positions;
-      out.method = "relaxed";
+      Remeshed relaxed = relax_control_net(*old.mesh, X, well_shaped);
+      out.positions = std::move(relaxed.control.positions);
+      out.method = relaxed.sweeps > 0 ? "relaxed" : "relaxation found no better net";
     }
   } else {
     const double area = measure_surface(*old.table, X).area;

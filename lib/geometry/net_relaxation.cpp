@@ -9,6 +9,7 @@
 namespace activesurf {
 namespace {
 
+using Measure = DenseLimitSurface::EdgeMeasure;
 constexpr int kSweepsPerRound = 5;
 
 // One sweep: every point half-way to its ring's mean along the surface, then back onto it.
@@ -35,22 +36,27 @@ Eigen::Matrix3Xd slide(const TriangleMesh& mesh, const Eigen::Matrix3Xd& P, cons
 }  // namespace
 
 Remeshed relax_control_net(const TriangleMesh& mesh, const Positions& X, double good_enough, int max_sweeps) {
-  Remeshed out{{mesh, X}, 1, 0, 0};
-  if (worst_aspect_ratio(mesh, X) <= good_enough) return out;
-  using Measure = DenseLimitSurface::EdgeMeasure;
+  Remeshed best{{mesh, X}, 1, 0, 0};
+  double best_aspect = worst_aspect_ratio(mesh, X);
+  if (best_aspect <= good_enough) return best;
   const DenseLimitSurface surface(mesh, X, DenseLimitSurface::edge_of(mesh, X, Measure::mean) / 6, Measure::mean);
-  out.subdivisions = surface.subdivisions();
   Eigen::Matrix3Xd P = limit_positions(mesh, X);
-  for (int sweep = 1; sweep <= max_sweeps; ++sweep) {
+  // The best net of the rounds, or the old one: on a wedge's sharp edge the points crowd again
+  // after a few rounds (seen 1.87 -> 2.05 after 5 sweeps -> 31 after 20).
+  for (int sweep = 1; sweep <= max_sweeps && best_aspect > good_enough; ++sweep) {
     P = slide(mesh, P, surface);
-    out.sweeps = sweep;
     if (sweep % kSweepsPerRound != 0 && sweep != max_sweeps) continue;
-    out.control.positions = fit_limit_points(mesh, P);
-    if (worst_aspect_ratio(mesh, out.control.positions) <= good_enough) break;
+    Eigen::Matrix3Xd Y = fit_limit_points(mesh, P);
+    if (const double aspect = worst_aspect_ratio(mesh, Y); aspect < best_aspect) {
+      best = {{mesh, std::move(Y)}, 1, 0, surface.subdivisions(), sweep};
+      best_aspect = aspect;
+    }
   }
-  const double volume = measure_surface(BasisTable(mesh, triangle_rule(6)), X).volume;
-  out.volume_scale = scale_to_volume(mesh, out.control.positions, volume);
-  return out;
+  if (best.sweeps > 0) {
+    const double volume = measure_surface(BasisTable(mesh, triangle_rule(6)), X).volume;
+    best.volume_scale = scale_to_volume(mesh, best.control.positions, volume);
+  }
+  return best;
 }
 
 }  // namespace activesurf

@@ -19,9 +19,11 @@ constexpr double kWellShapedAspectRatio = 2.5;
 // well than points crowded there, so the surface changes more than the sample's chords
 // (distance to an exact ellipsoid 1.1e-2, 4.1e-4, 7.1e-6 at levels 2, 3, 4): the net is
 // relaxed only as far as needed. A net no worse than `good_enough` is returned as it is;
-// otherwise it is relaxed in rounds of 5 sweeps until it is, or for `max_sweeps` (measured on
+// otherwise it is relaxed in rounds of 5 sweeps until it is, or for `max_sweeps`, and the best
+// net of the rounds is returned, or the old one where none is better (`sweeps` 0). Measured on
 // daughters of an 8-cell aggregate at level 3: 13.1 -> 2.7 in 5 sweeps, 1.7 in 20; more sweeps
-// crowd the points where the surface is most curved again, 2.1 after 200).
+// crowd the points where the surface is most curved again (2.1 after 200), on a thin wedge's
+// sharp edge after 10 (1.87 -> 2.05 in 5 sweeps, 31 in 20).
 Remeshed relax_control_net(const TriangleMesh& mesh, const Positions& X, double good_enough = kWellShapedAspectRatio,
                            int max_sweeps = 20);
 

@@ -2,7 +2,8 @@
 // daughters of one of them: the worst control-triangle aspect ratio (1 = equilateral) of each
 // cell's net as written, of her icosphere refitted along rays from her centroid (refit_star_shaped;
 // "-" where she is not star-shaped), of that refit relaxed along the surface
-// (relax_control_net; the event's rule), and of her own net relaxed; the relaxation's time.
+// (relax_control_net; the event's rule), and of her own net relaxed (the best of four rounds of
+// 5 sweeps, or the net as written where none is better); the relaxation's time.
 // Usage: bench_remesh_frame RUN.h5 FRAME LEVEL [CELL NX NY NZ SEPARATION]
 //   with CELL..: that cell divided by the plane through her centroid with normal (NX, NY, NZ),
 //   the daughters SEPARATION apart (the division's d*), and their nets' aspect ratios.
@@ -49,7 +50,7 @@ int main(int argc, char** argv) try {
       const Remeshed r = relax_control_net(ico.mesh, refit->control.positions);
       std::snprintf(relaxed_text, sizeof relaxed_text, "%.2f", worst_aspect_ratio(ico.mesh, r.control.positions));
     }
-    const Remeshed own = relax_control_net(net.mesh, net.positions, 0);  // always relaxed, 20 sweeps
+    const Remeshed own = relax_control_net(net.mesh, net.positions, 0);  // all 20 sweeps
     const double seconds = bench::time_per_call([&] { relax_control_net(net.mesh, net.positions, 0); }, 0.5);
     std::printf("%6lld %8.2f %8s %10s %10.2f %12.3f\n", static_cast<long long>(c.id), worst_aspect_ratio(net.mesh, net.positions),
                 refit_text, relaxed_text, worst_aspect_ratio(net.mesh, own.control.positions), seconds);

@@ -106,9 +106,12 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
     // At a located root the worst ratio equals the threshold to IDA's root tolerance. A cell
     // whose remeshed net came out above the threshold (a sharp rim the target edge does not
     // resolve) is remeshed again only once its ratio has grown by a quarter since: remeshing it
-    // at every stop would give the same net again and restart the integrator each time.
+    // at every stop would give the same net again and restart the integrator each time. One
+    // whose net came out below the threshold is remeshed at the threshold again (a level-3
+    // cell remeshed to 2.24 reached 2.73 before 1.25 x 2.24 when this applied to every cell).
     const auto last = cells.remeshed_aspect.find(id);
-    const double due = std::max(threshold_ * (1 - 1e-6), last == cells.remeshed_aspect.end() ? 0.0 : 1.25 * last->second);
+    const bool came_out_above = last != cells.remeshed_aspect.end() && last->second > threshold_;
+    const double due = came_out_above ? 1.25 * last->second : threshold_ * (1 - 1e-6);
     if (aspect <= due) {
       next.insert(next.end(), own, own + m.num_dofs());
       continue;

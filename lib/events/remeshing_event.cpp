@@ -57,6 +57,7 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
   const CellId id = cells.system->cell_id(c);
   const CellSpec& spec = cells.specs.at(id);
   CellOnMesh out{old, {}, {}, 0, "CGAL"};
+  bool done = false;
   if (on_icosphere_) {
     const double well_shaped = std::min(threshold_, kWellShapedAspectRatio);
     if (std::optional<Remeshed> refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level))) {
@@ -66,12 +67,20 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
       Remeshed relaxed = relax_control_net(*out.model.mesh, refit->control.positions, well_shaped);
       out.positions = std::move(relaxed.control.positions);
       out.method = relaxed.sweeps > 0 ? "icosphere refit, relaxed" : "icosphere refit";
-    } else {
-      Remeshed relaxed = relax_control_net(*old.mesh, X, well_shaped);
+      done = true;
+    } else if (Remeshed relaxed = relax_control_net(*old.mesh, X, well_shaped);
+               worst_aspect_ratio(*old.mesh, relaxed.control.positions) < worst_aspect_ratio(*old.mesh, X)) {
       out.positions = std::move(relaxed.control.positions);
-      out.method = relaxed.sweeps > 0 ? "relaxed" : "relaxation found no better net";
+      out.method = "relaxed";
+      done = true;
+    } else {
+      // On a thin wedge's sharp edge the relaxation can find no better net; CGAL's mesh (with
+      // ~4x the vertices) is the way out there (growth seed 2 at l~ = 0.1 kept her net at 2.60
+      // and folded at t = 5).
+      out.method = "CGAL, as relaxation found no better net";
     }
-  } else {
+  }
+  if (!done) {
     const double area = measure_surface(*old.table, X).area;
     Remeshed r = remesh_limit_surface(*old.mesh, X, target_edge(area, spec.level));
     out.model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(r.control.mesh), spec.parameters);

@@ -27,7 +27,8 @@ double worst_aspect_ratio_of_cells(const MechanicsSystem& system, const double* 
 // the points placed along rays from her centroid) where she is star-shaped from it, that net
 // relaxed along the surface (relax_control_net) where it is worse than the threshold or 2.5,
 // which evens out the triangles the rays stretch at grazing angles; where she is not
-// star-shaped, her own net relaxed so. Otherwise CGAL's mesh (remesh_limit_surface).
+// star-shaped, her own net relaxed so, or CGAL's mesh (remesh_limit_surface) where that finds
+// no better net. Otherwise CGAL's mesh.
 // The pressure is carried over as the consistent start's first guess; a patterned cell's
 // material coordinates come from the nearest old limit point.
 class RemeshingEvent : public Event {

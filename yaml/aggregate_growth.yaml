@@ -17,7 +17,7 @@
 # a cell cut within ~50 degrees of her contact face leaves a thin wedge daughter, which
 # collapses through itself within 0.5 tau (the paper's model has no self-repulsion); the
 # intersection guard then stops the run at t = 4.5 (seeds 1, 2, 3). With the optional
-# adhesion.self_repulsion and remeshing seed 1 reaches 32 cells, seeds 2 and 3 still fold;
+# adhesion.self_repulsion and remeshing seeds 1 and 2 pass that round, seed 3 still folds;
 # at the paper's l~ = 0.04 (level 3, sweeps/growth_random_planes_fine.yaml) seeds 2 and 3
 # pass that round and reach 16 cells (docs/performance.md).
 time:

@@ -68,8 +68,7 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
       out.positions = std::move(relaxed.control.positions);
       out.method = relaxed.sweeps > 0 ? "icosphere refit, relaxed" : "icosphere refit";
       done = true;
-    } else if (Remeshed relaxed = relax_control_net(*old.mesh, X, well_shaped);
-               worst_aspect_ratio(*old.mesh, relaxed.control.positions) < worst_aspect_ratio(*old.mesh, X)) {
+    } else if (Remeshed relaxed = relax_control_net(*old.mesh, X, well_shaped); relaxed.sweeps > 0) {  // a better net
       out.positions = std::move(relaxed.control.positions);
       out.method = "relaxed";
       done = true;

@@ -3,8 +3,6 @@
 #include "geometry/dense_limit_surface.hpp"
 #include "geometry/limit_positions.hpp"
 #include "geometry/sphere_fit.hpp"
-#include "geometry/surface_integrals.hpp"
-#include "subdivision/quadrature.hpp"
 
 namespace activesurf {
 namespace {
@@ -53,7 +51,7 @@ Remeshed relax_control_net(const TriangleMesh& mesh, const Positions& X, double 
     }
   }
   if (best.sweeps > 0) {
-    const double volume = measure_surface(BasisTable(mesh, triangle_rule(6)), X).volume;
+    const double volume = enclosed_volume(mesh, X);
     best.volume_scale = scale_to_volume(mesh, best.control.positions, volume);
   }
   return best;

@@ -110,11 +110,11 @@ int even_out_valences(ControlMesh& c) {
   return flips;
 }
 
+}  // namespace
+
 double enclosed_volume(const TriangleMesh& mesh, const Positions& X) {
   return measure_surface(BasisTable(mesh, triangle_rule(6)), X).volume;
 }
-
-}  // namespace
 
 Remeshed remesh_limit_surface(const TriangleMesh& mesh, const Positions& X, double target_edge) {
   if (!(target_edge > 0)) throw std::invalid_argument("remesh: the target edge length must be positive");

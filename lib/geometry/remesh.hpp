@@ -39,6 +39,10 @@ struct Remeshed {
 
 Remeshed remesh_limit_surface(const TriangleMesh& mesh, const Positions& X, double target_edge);
 
+// The volume the limit surface of (mesh, X) encloses, by the 6-point rule on every element:
+// what a new net of a cell is matched to, whatever quadrature her model uses.
+double enclosed_volume(const TriangleMesh& mesh, const Positions& X);
+
 // Scales the control points Y about their centroid so that the limit surface encloses
 // `volume` (Loop surfaces are affine-invariant: matched to round-off); returns the scale.
 double scale_to_volume(const TriangleMesh& mesh, Eigen::Matrix3Xd& Y, double volume);

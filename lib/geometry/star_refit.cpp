@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "geometry/sphere_fit.hpp"
-#include "geometry/surface_integrals.hpp"
 #include "geometry/tessellation_queries.hpp"
 
 namespace activesurf {
@@ -48,7 +47,7 @@ std::optional<Remeshed> refit_star_shaped(const TriangleMesh& mesh, const Positi
   targets = smooth_along_rays(sphere.mesh, std::move(targets), inside, boundary, kSmoothingSweeps);
   if (missed) return std::nullopt;
   Remeshed out{{sphere.mesh, fit_limit_points(sphere.mesh, targets)}, 1, 0, 0};
-  const double volume = measure_surface(BasisTable(mesh, triangle_rule(6)), X).volume;
+  const double volume = enclosed_volume(mesh, X);
   out.volume_scale = scale_to_volume(sphere.mesh, out.control.positions, volume);
   return out;
 }

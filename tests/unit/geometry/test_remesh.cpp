@@ -96,14 +96,19 @@ TEST(Remesh, EllipsoidKeepsItsVolumeAndShape) {
   EXPECT_NEAR(r.volume_scale, 1.0, 1e-3);
 }
 
+namespace {
+// A cigar, a lens and a flattened egg: shapes of stretched and indented cells.
+std::vector<ControlMesh> stretched_ellipsoids(int level) {
+  return {ellipsoid(level, {2.6, 0.62, 0.62}), ellipsoid(level, {1.3, 1.3, 0.45}), ellipsoid(level, {1.6, 1.0, 0.5})};
+}
+}  // namespace
+
 TEST(StarRefit, StretchedCellsGetTheirIcosphereBackWellShapedAtTheirVolume) {
   // Measured (aspect ratio before -> after): level 2: 3.58 -> 2.27, 2.27 -> 1.64, 2.35 -> 1.80;
   // level 3: 3.61 -> 2.08, 2.35 -> 1.41, 2.39 -> 1.52.
   for (int level : {2, 3}) {
     const ControlMesh ico = make_icosphere(level);
-    const std::vector<ControlMesh> cells = {ellipsoid(level, {2.6, 0.62, 0.62}), ellipsoid(level, {1.3, 1.3, 0.45}),
-                                            ellipsoid(level, {1.6, 1.0, 0.5})};
-    for (const ControlMesh& c : cells) {
+    for (const ControlMesh& c : stretched_ellipsoids(level)) {
       const auto r = refit_star_shaped(c.mesh, c.positions, ico);
       ASSERT_TRUE(r.has_value()) << "level " << level;
       EXPECT_EQ(r->control.mesh.triangles(), ico.mesh.triangles());
@@ -148,9 +153,7 @@ TEST(NetRelaxation, RefitStretchedCellsKeepTheirConnectivityAndVolumeAndGetBette
   // 2.08 -> 1.87, 1.41 -> 1.22, 1.52 -> 1.29.
   for (int level : {2, 3}) {
     const ControlMesh ico = make_icosphere(level);
-    const std::vector<ControlMesh> cells = {ellipsoid(level, {2.6, 0.62, 0.62}), ellipsoid(level, {1.3, 1.3, 0.45}),
-                                            ellipsoid(level, {1.6, 1.0, 0.5})};
-    for (const ControlMesh& c : cells) {
+    for (const ControlMesh& c : stretched_ellipsoids(level)) {
       const auto refit = refit_star_shaped(c.mesh, c.positions, ico);
       ASSERT_TRUE(refit.has_value());
       const Remeshed r = relax_control_net(refit->control.mesh, refit->control.positions, 0);

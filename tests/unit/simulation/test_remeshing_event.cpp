@@ -1,13 +1,21 @@
 // The remeshing event in a run: a spheroid relaxing to a sphere from a mesh stretched past the
 // aspect-ratio threshold gets a new control mesh at the first output (by either method: its
 // icosphere refitted, or CGAL's new mesh), goes on as the run on its old mesh does, and a
-// restart from a frame after the remesh continues the run exactly.
+// restart from a frame after the remesh continues the run exactly. A cell that is not
+// star-shaped has her own net relaxed.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 
+#include "events/cell_population.hpp"
+#include "events/remeshing_event.hpp"
+#include "geometry/remesh.hpp"
+#include "geometry/sphere_fit.hpp"
+#include "geometry/star_refit.hpp"
 #include "io/trajectory_file.hpp"
+#include "mesh/icosphere.hpp"
+#include "simulation/scenario.hpp"
 #include "simulation/simulation.hpp"
 #include "support/run_checks.hpp"
 
@@ -150,5 +158,62 @@ TEST(RemeshingEvent, ThresholdIsLocatedByRootFinding) {
   for (int k = 0; k < trajectory_frame_count(s.output); ++k) {
     const TrajectoryFrame f = read_trajectory_frame(s.output, k);
     EXPECT_EQ(f.cells[0].positions.size(), 3u * (f.time < e.time ? 42 : e.cells[0].vertices_after)) << "frame " << k;
+  }
+}
+
+namespace {
+
+// One cell of `level` (a unit sphere) as a population, its control points then replaced by
+// the net of a sphere crowded towards one pole with the cap pushed through to a dent: not
+// star-shaped from its centroid (the refit refuses it), so the remeshing event must take the
+// other path.
+CellPopulation dented_cell(int level) {
+  const std::string path = ::testing::TempDir() + "remesh_dented.yaml";
+  std::ofstream(path) << "time: {end: 1.0, output_interval: 0.5}\n"
+                      << "integrator: {method: ida}\n"
+                      << "cells:\n  - {radius: 1.0, level: " << level << ", tension: 1.0, viscosity: 1.0, friction: 0.5}\n";
+  const Scenario s = read_scenario(path);
+  BuiltSystem built = build_system(s);
+  CellPopulation cells(s.cells, std::move(built.system), std::move(built.y0), std::move(built.specs), std::move(built.material));
+  const ControlMesh ico = make_icosphere(level);
+  Eigen::Matrix3Xd crowded = ico.positions;
+  for (Eigen::Index a = 0; a < crowded.cols(); ++a)
+    crowded.col(a) = (crowded.col(a).normalized() + Eigen::Vector3d(0, 0, 0.6)).normalized();
+  Eigen::Matrix3Xd X = fit_sphere(ico.mesh, crowded, 1.0);
+  for (Eigen::Index a = 0; a < X.cols(); ++a)
+    if (X(2, a) > 0.5) X(2, a) = 1.0 - X(2, a);
+  std::copy(X.data(), X.data() + X.size(), cells.y.begin() + cells.system->first_dof(0));
+  return cells;
+}
+
+Eigen::Matrix3Xd positions_of(const CellPopulation& cells, int c) {
+  return Eigen::Map<const Eigen::Matrix3Xd>(cells.y.data() + cells.system->first_dof(c), 3, cells.system->cell(c).num_vertices());
+}
+
+}  // namespace
+
+TEST(RemeshingEvent, ACellThatIsNotStarShapedHasHerOwnNetRelaxedAlongHerSurface) {
+  // Measured: level 2: 1.56 -> 1.34, level 3: 1.67 -> 1.34, volume to 1e-15. (The fallback to
+  // CGAL's mesh, where the relaxation finds no better net, is met on thin wedges in growth
+  // runs; on this shape a second relaxation improves the net again, so it is not reached.)
+  for (int level : {2, 3}) {
+    CellPopulation cells = dented_cell(level);
+    const Eigen::Matrix3Xd X = positions_of(cells, 0);
+    const TriangleMesh mesh = *cells.system->cell(0).mesh;
+    ASSERT_FALSE(refit_star_shaped(mesh, X, make_icosphere(level)).has_value());
+    const double before = worst_aspect_ratio(mesh, X);
+    RemeshingEvent event(0.9 * before, true);
+    ASSERT_TRUE(event.apply(0.0, cells).has_value()) << "level " << level;
+    const RemeshRecord::Cell& r = event.records().at(0).cells.at(0);
+    std::printf("level %d: %s\n", level, event.records()[0].describe().c_str());
+    EXPECT_EQ(r.method, "relaxed");
+    EXPECT_EQ(cells.system->cell(0).mesh->triangles(), mesh.triangles());  // her own connectivity
+    const Eigen::Matrix3Xd Y = positions_of(cells, 0);
+    EXPECT_DOUBLE_EQ(r.aspect_before, before);
+    EXPECT_DOUBLE_EQ(r.aspect_after, worst_aspect_ratio(mesh, Y));
+    EXPECT_LE(r.aspect_after, 0.9 * before);
+    EXPECT_NEAR(enclosed_volume(mesh, Y) / enclosed_volume(mesh, X), 1.0, 1e-12);
+    EXPECT_GT((Y - X).cwiseAbs().maxCoeff(), 1e-2);  // the points did move
+    EXPECT_DOUBLE_EQ(cells.remeshed_aspect.at(0), r.aspect_after);
   }
 }

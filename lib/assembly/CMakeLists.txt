@@ -1,4 +1,5 @@
 add_library(activesurf_assembly
+  cell_event_function.cpp
   sparse_pattern.cpp
   layout.cpp
   cell_pattern.cpp

@@ -166,16 +166,22 @@ std::vector<double> MechanicsSystem::differential_mask() const {
   return id;
 }
 
+double MechanicsSystem::contact_allowance() const { return adhesion_ ? 0.45 * adhesion_->skin : 1.0; }
+
+double MechanicsSystem::moved_since_contacts(int c, const double* x) const {
+  if (!adhesion_ || y_at_contacts_.empty()) return 0;
+  const double* before = y_at_contacts_.data() + first_dof(c);
+  double moved = 0;
+  for (int i = 0; i < 3 * cell(c).num_vertices(); i += 3)
+    moved = std::max(moved, std::hypot(x[i] - before[i], x[i + 1] - before[i + 1], x[i + 2] - before[i + 2]));
+  return moved;
+}
+
 double MechanicsSystem::contact_margin(const double* y) const {
   if (!adhesion_ || y_at_contacts_.empty()) return 1.0;
   double moved = 0;
-  for (int c = 0; c < num_cells(); ++c)
-    for (int a = 0; a < cell(c).num_vertices(); ++a) {
-      const int i = first_dof(c) + 3 * a;
-      moved = std::max(moved, std::hypot(y[i] - y_at_contacts_[i], y[i + 1] - y_at_contacts_[i + 1],
-                                         y[i + 2] - y_at_contacts_[i + 2]));
-    }
-  return 0.45 * adhesion_->skin - moved;
+  for (int c = 0; c < num_cells(); ++c) moved = std::max(moved, moved_since_contacts(c, y + first_dof(c)));
+  return contact_allowance() - moved;
 }
 
 bool MechanicsSystem::update_contacts(const double* y, bool force) {

@@ -2,6 +2,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -57,6 +58,14 @@ struct CellPopulation {
   std::map<CellId, LimitTessellator> tessellators_;
   std::map<CellId, Eigen::SparseMatrix<double>> limit_matrices_;
 };
+
+// f(cell's mesh, its control points x) as the measure of a CellEventFunction (cell_event_function.hpp).
+template <class PerCell>
+std::function<double(int, const double*)> cell_measure(const MechanicsSystem* s, PerCell f) {
+  return [s, f](int c, const double* x) {
+    return f(*s->cell(c).mesh, Eigen::Map<const Eigen::Matrix3Xd>(x, 3, s->cell(c).num_vertices()));
+  };
+}
 
 // The largest of f(cell's mesh, its control points at state y) over the system's cells.
 template <class PerCell>

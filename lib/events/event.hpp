@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "assembly/cell_event_function.hpp"
 #include "events/cell_population.hpp"
 
 namespace activesurf {
@@ -29,10 +30,10 @@ struct EventOutcome {
 class Event {
  public:
   virtual ~Event() = default;
-  using RootFunction = std::function<double(const double* y)>;
-  // Functions of the state (laid out as the population's system is at the time of the call:
-  // they must read the current cells, whatever they are) whose zero crossing may make the
-  // event due.
+  using RootFunction = CellEventFunction;
+  // Functions of the cells' states (bound - the largest of a measure of each cell: the cell
+  // index is the population's system's at the time of the call, so they must read the
+  // current cells, whatever they are) whose zero crossing may make the event due.
   virtual std::vector<RootFunction> root_functions(const CellPopulation&) { return {}; }
   // The next time at which the integrator must stop for this event (+infinity: none).
   virtual double next_stop(const CellPopulation&) const { return std::numeric_limits<double>::infinity(); }

@@ -42,14 +42,10 @@ std::string RemeshRecord::describe() const {
   return out;
 }
 
-double worst_aspect_ratio_of_cells(const MechanicsSystem& s, const double* y) {
-  return max_over_cells(s, y, [](const TriangleMesh& mesh, const auto& X) { return worst_aspect_ratio(mesh, X); });
-}
-
 std::vector<Event::RootFunction> RemeshingEvent::root_functions(const CellPopulation& cells) {
   if (threshold_ <= 0) return {};
   const MechanicsSystem* system = cells.system.get();
-  return {[system, threshold = threshold_](const double* y) { return threshold - worst_aspect_ratio_of_cells(*system, y); }};
+  return {{threshold_, cell_measure(system, [](const TriangleMesh& mesh, const auto& X) { return worst_aspect_ratio(mesh, X); })}};
 }
 
 RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X) const {

@@ -18,9 +18,6 @@ struct RemeshRecord {
   std::string describe() const;  // one line
 };
 
-// Largest aspect ratio over every cell's control triangles at state y (the remeshing criterion).
-double worst_aspect_ratio_of_cells(const MechanicsSystem& system, const double* y);
-
 // Remeshing: a cell whose worst control triangle's aspect ratio exceeds `threshold` (a root
 // function; also checked at every stop) gets a new control net of its own limit surface,
 // the volume kept. When `on_icosphere`: her founder's icosphere refitted (refit_star_shaped:

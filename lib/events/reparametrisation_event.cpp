@@ -27,7 +27,7 @@ double worst_mesh_quality(const MechanicsSystem& s, const double* y) {
 std::vector<Event::RootFunction> ReparametrisationEvent::root_functions(const CellPopulation& cells) {
   if (threshold_ <= 0) return {};
   const MechanicsSystem* system = cells.system.get();
-  return {[system, threshold = threshold_](const double* y) { return threshold - worst_mesh_quality(*system, y); }};
+  return {{threshold_, cell_measure(system, [](const TriangleMesh& mesh, const auto& X) { return mesh_quality(mesh, X).max_I; })}};
 }
 
 std::optional<EventOutcome> ReparametrisationEvent::apply(double t, CellPopulation& cells) {

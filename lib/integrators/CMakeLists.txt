@@ -1,4 +1,5 @@
 add_library(activesurf_integrators
+  integrator.cpp
   ida_integrator.cpp
   semi_implicit_euler.cpp)
 target_link_libraries(activesurf_integrators

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "assembly/cell_event_function.hpp"
+
 namespace activesurf {
 
 // Counters every integrator reports; not every field applies to every method (zero then).
@@ -34,8 +36,13 @@ class Integrator {
   virtual bool advance_to(double t_out) = 0;
   // Event functions g_k(y): an event fires when one of them goes from positive to negative
   // (IDA root finding; the Euler scheme checks after each step).
-  using EventFunction = std::function<double(const double* y)>;
+  using EventFunction = StateFunction;
   virtual void set_event_functions(std::vector<EventFunction> g) = 0;
+  // Event functions of the cells of `system` (the state is laid out as it is), in place of
+  // set_event_functions: by default each evaluated over the whole state (on_whole_state); a
+  // distributed integrator evaluates each over its rank's own cells and reduces the maximum,
+  // without gathering the state.
+  virtual void set_cell_event_functions(const MechanicsSystem& system, const std::vector<CellEventFunction>& g);
   virtual double time() const = 0;
   virtual const std::vector<double>& state() const = 0;
   virtual const std::vector<double>& state_derivative() const = 0;

@@ -1,6 +1,7 @@
 #include "parallel/replicated_state_integrator.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "assembly/sundials_support.hpp"  // SolverError
 #include "parallel/cell_partition.hpp"
@@ -29,6 +30,28 @@ void ReplicatedStateIntegrator::gather(const double* owned, std::vector<double>&
     std::copy(by_rank.begin() + from, by_rank.begin() + from + n, whole.begin() + system_.first_dof(c));
     from += n;
   }
+}
+
+void ReplicatedStateIntegrator::set_event_functions(std::vector<EventFunction> g) {
+  events_ = std::move(g);
+  cell_events_.clear();
+}
+
+void ReplicatedStateIntegrator::set_cell_event_functions(const MechanicsSystem& system,
+                                                         const std::vector<CellEventFunction>& g) {
+  if (&system != &system_)
+    throw SolverError("ReplicatedStateIntegrator: cell event functions of another system than the one integrated");
+  cell_events_ = g;
+  events_.clear();
+}
+
+double ReplicatedStateIntegrator::on_owned_cells(const CellEventFunction& f, const double* owned) const {
+  const DistributedSystem& d = *distributed_;
+  double largest = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < d.owned_cells().size(); ++k)
+    largest = std::max(largest, f.measure(d.owned_cells()[k], owned + d.owned_offset(static_cast<int>(k))));
+  check_mpi(MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce (an event function)");
+  return f.bound - largest;
 }
 
 void ReplicatedStateIntegrator::pull() {
@@ -61,6 +84,8 @@ void ReplicatedStateIntegrator::start(double t0, const std::vector<double>& y0, 
   // Event 0: the distributed contact list's margin; then the caller's, on the whole state.
   std::vector<EventFunction> g;
   if (system_.has_adhesion()) g.push_back([this](const double* y) { return distributed_->contact_margin(y); });
+  for (std::size_t k = 0; k < cell_events_.size(); ++k)
+    g.push_back([this, k](const double* y) { return on_owned_cells(cell_events_[k], y); });
   for (std::size_t k = 0; k < events_.size(); ++k)
     g.push_back([this, k](const double* y) {
       gather(y, scratch_);

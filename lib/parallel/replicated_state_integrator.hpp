@@ -16,15 +16,15 @@ namespace activesurf {
 // system's current cells over the ranks (partition_cells, along the system's contact list)
 // and starts a distributed integrator (IDA or the Euler reference); after each advance the owned parts are gathered into
 // the whole state on every rank. The distributed contact list has its own event (its margin),
-// handled inside advance_to; the caller's event functions see the whole state.
+// handled inside advance_to; the caller's event functions are evaluated on each rank's own
+// cells (cell event functions) or on the gathered whole state.
 // Rebalancing: when the caller's contact list (the whole system's) has changed, advance_to
 // first asks better_partition whether the cells should move — the contact graph drifted away
 // from the partition — and if so restarts the integration at the current state with the new
 // owners (a fresh consistent start, as after a reparametrisation).
 // Why replicated: output and restart then are those of a serial run whatever the rank count,
-// and the run loop stays one; the price is a gather per output and per event evaluation
-// (O(unknowns) per rank), acceptable for tens to hundreds of cells, not for thousands
-// (docs/performance.md).
+// and the run loop stays one; the price is a gather after each advance (O(unknowns) per
+// rank), acceptable for tens to hundreds of cells, not for thousands (docs/performance.md).
 class ReplicatedStateIntegrator : public Integrator {
  public:
   // The integrator started on each distribution (DistributedIdaIntegrator, DistributedEuler).
@@ -34,7 +34,11 @@ class ReplicatedStateIntegrator : public Integrator {
 
   void initialize(double t0, const std::vector<double>& y0) override;
   bool advance_to(double t_out) override;
-  void set_event_functions(std::vector<EventFunction> g) override { events_ = std::move(g); }
+  // Whole-state event functions: each evaluation gathers the state first.
+  void set_event_functions(std::vector<EventFunction> g) override;
+  // Cell event functions (of `system`, the one this integrates): each rank evaluates them on
+  // her own cells, and one reduction per function takes the maximum; no gather.
+  void set_cell_event_functions(const MechanicsSystem& system, const std::vector<CellEventFunction>& g) override;
   double time() const override { return t_; }
   const std::vector<double>& state() const override { return y_; }
   const std::vector<double>& state_derivative() const override { return yp_; }
@@ -48,6 +52,8 @@ class ReplicatedStateIntegrator : public Integrator {
   // The whole vector from every rank's owned part.
   void gather(const double* owned, std::vector<double>& whole) const;
   void pull();
+  // f on this rank's owned cells (owned: the owned vector), the maximum over all ranks.
+  double on_owned_cells(const CellEventFunction& f, const double* owned) const;
   // Distributes the system's cells with these owners and starts integrating at (t0, y0).
   void start(double t0, const std::vector<double>& y0, std::vector<int> owners);
   // Moves cells (start) when better_partition finds the contact graph drifted; true then.
@@ -59,6 +65,7 @@ class ReplicatedStateIntegrator : public Integrator {
   std::unique_ptr<DistributedSystem> distributed_;
   std::unique_ptr<DistributedIntegrator> inner_;
   std::vector<EventFunction> events_;
+  std::vector<CellEventFunction> cell_events_;
   std::vector<double> y_, yp_, scratch_;
   // Allgatherv's layout of the owned parts (per rank, in rank order), fixed per partition.
   std::vector<int> counts_, displacements_;

@@ -116,10 +116,10 @@ bool Simulation::failed_anywhere(bool ok) const {
 
 // The events' root functions read the current cells of the system, whatever they are.
 void Simulation::set_event_functions() {
-  std::vector<Integrator::EventFunction> g;
+  std::vector<CellEventFunction> g;
   for (const auto& e : events_)
     for (auto& f : e->root_functions(cells_)) g.push_back(std::move(f));
-  integrator_->set_event_functions(std::move(g));
+  integrator_->set_cell_event_functions(*cells_.system, g);
 }
 
 double Simulation::next_event_stop() const {

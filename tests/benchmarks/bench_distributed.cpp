@@ -4,7 +4,8 @@
 // synchronised; collective calls cannot be timed by a time budget): one residual, one
 // preconditioner setup (the two Jacobian parts assembled + each owned cell's block
 // factorised), one Jacobian product, one preconditioner solve, and one GMRES solve of IDA's
-// Newton system at c_j = 10 to three tolerances (its iterations); and per rank the cells, the
+// Newton system at c_j = 10 to three tolerances (its iterations); one evaluation of the run's
+// event functions, gathered or on the rank's own cells; and per rank the cells, the
 // ghosts and the doubles each exchange receives. OWNED_BLOCKS=rank (exported to the ranks:
 // mpirun -x OWNED_BLOCKS) preconditions with each rank's whole block instead of the cells'.
 #include <mpi.h>
@@ -19,7 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "assembly/cell_event_function.hpp"
 #include "assembly/overlapping_blocks.hpp"
+#include "events/cell_population.hpp"
+#include "geometry/remesh.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "parallel/owned_preconditioner.hpp"
 #include "bench_timing.hpp"
 #include "parallel/distributed_system.hpp"
@@ -150,6 +155,35 @@ int run(int argc, char** argv) {
       iterations[k] = SUNLinSolNumIters(ls);
     });
 
+  // The run's event functions (worst mesh quality, worst aspect ratio, largest motion since
+  // the contact search), one evaluation of all three: as the replicated run loop did (the
+  // whole state gathered, every cell evaluated on every rank), and as it does now (own
+  // cells, one reduction per function).
+  const std::vector<CellEventFunction> events = {
+      {1.0, cell_measure(&s, [](const TriangleMesh& mesh, const auto& X) { return mesh_quality(mesh, X).max_I; })},
+      {1.0, cell_measure(&s, [](const TriangleMesh& mesh, const auto& X) { return worst_aspect_ratio(mesh, X); })},
+      {s.contact_allowance(), [&s](int c, const double* cell_x) { return s.moved_since_contacts(c, cell_x); }}};
+  std::vector<int> counts(ranks), offsets(ranks, 0);
+  const int owned_size = d.owned_size();
+  MPI_Allgather(&owned_size, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> whole(s.size());
+  volatile double sink = 0;  // keeps the evaluations from being optimised away
+  const double t_events_gathered = timed(10, [&] {
+    MPI_Allgatherv(y.data(), owned_size, MPI_DOUBLE, whole.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+                   MPI_COMM_WORLD);
+    for (const CellEventFunction& f : events) sink = sink + on_whole_state(s, f)(built.y0.data());
+  });
+  const double t_events_owned = timed(10, [&] {
+    for (const CellEventFunction& f : events) {
+      double largest = -1e300;
+      for (std::size_t k = 0; k < d.owned_cells().size(); ++k)
+        largest = std::max(largest, f.measure(d.owned_cells()[k], y.data() + d.owned_offset(static_cast<int>(k))));
+      MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+      sink = sink + (f.bound - largest);
+    }
+  });
+
   int ghost_dofs = 0;
   for (int c : d.ghost_cells()) ghost_dofs += s.cell(c).num_dofs();
   std::vector<int> row = {owned_cells, static_cast<int>(d.ghost_cells().size()), d.owned_size(), ghost_dofs};
@@ -166,6 +200,8 @@ int run(int argc, char** argv) {
                 "preconditioner solve %.5f\n", t_res, t_setup, t_mult, t_prec);
     std::printf("GMRES to 1e-2 / 1e-4 / 1e-6 of the scaled residual: %.4f / %.4f / %.4f s (%d / %d / %d iterations; "
                 "at most 120)\n", t_solve[0], t_solve[1], t_solve[2], iterations[0], iterations[1], iterations[2]);
+    std::printf("event functions (3), one evaluation: %.5f s gathered and over every cell, %.5f s over own cells "
+                "and reduced\n", t_events_gathered, t_events_owned);
     for (int r = 0; r < ranks; ++r)
       std::printf("rank %d: %d cells, %d ghosts, %d owned unknowns, %d doubles received per exchange\n", r,
                   rows[4 * r], rows[4 * r + 1], rows[4 * r + 2], rows[4 * r + 3]);

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""activesurf-run under mpirun: a 4-cell cluster, the doublet and two dividing cells (2 -> 4)
-on 1 (--distributed), 2 and 3 ranks give the serial direct run's trajectory to the solvers'
+"""activesurf-run under mpirun: a 4-cell cluster, the doublet, two dividing cells (2 -> 4) and
+two cells of which one is remeshed at a located root, on 1 (--distributed, the cluster), 2 and
+3 ranks give the serial direct run's trajectory (and remeshing time) to the solvers'
 tolerance, in a file with every dataset of the serial one; the Euler reference on 2 and 3
 ranks gives the serial Euler run's; a 2-rank run restarted on 1 and on 3 ranks continues like
 the uninterrupted serial run; a linear solver that cannot run distributed is refused.
@@ -48,6 +49,19 @@ cells:
   - {center: [5, 0, 0], radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.3}
 """
 
+# Two cells far apart; the second's tension gradient shears her triangles past the remeshing
+# threshold between two outputs, at a root IDA locates. Her rank evaluates the event function
+# on her own cells, the others on theirs (one reduction): every rank must stop at the serial
+# run's root.
+REMESH = """time: {end: 6.0, output_interval: 2.0}
+integrator: {method: ida, relative_tolerance: 1.0e-6, absolute_tolerance: 1.0e-8}
+remeshing: {aspect_ratio: 2.0}
+cells:
+  - {center: [-3, 0, 0], radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.5}
+  - {center: [3, 0, 0], radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.5,
+     tension_pattern: [{A: 0, a: 0, value: 3.5449077018110318}, {A: 1, a: 0, value: 1.5}]}
+"""
+
 
 def run(driver, mpiexec, ranks, yaml_path, out, *extra):
     cmd = [driver, yaml_path, "--output", out, "--force", *extra]
@@ -56,7 +70,13 @@ def run(driver, mpiexec, ranks, yaml_path, out, *extra):
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=600 * SLOWDOWN)
     if p.returncode != 0:
         print(" ".join(cmd), "->", p.returncode, p.stderr.strip()[-400:])
+    run.stdout = p.stdout
     return p.returncode == 0
+
+
+def remesh_times(log):
+    """The times of the remeshings a run's log reports."""
+    return [float(line.split("t = ")[1].split(":")[0]) for line in log.splitlines() if line.startswith("remeshing at t = ")]
 
 
 def largest_difference(a, b):
@@ -102,17 +122,27 @@ def main():
     tolerance = 1e-4
     with tempfile.TemporaryDirectory() as d:
         for name, text, counts in (("cluster", CLUSTER, (1, 2, 3)), ("doublet", DOUBLET, (2, 3)),
-                                   ("growth", GROWTH, (2, 3))):
+                                   ("growth", GROWTH, (2, 3)), ("remesh", REMESH, (2, 3))):
             y = os.path.join(d, name + ".yaml")
             with open(y, "w") as f:
                 f.write(text)
             serial = os.path.join(d, name + "_serial.h5")
             ok = run(driver, mpiexec, None, y, serial)
             checks[f"{name}: the serial run completes"] = ok
+            serial_remeshes = remesh_times(run.stdout)
+            if name == "remesh":
+                # at a located root, not at an output time
+                checks["remesh: the serial run remeshes once, between outputs"] = (
+                    len(serial_remeshes) == 1 and abs(serial_remeshes[0] / 2 - round(serial_remeshes[0] / 2)) > 1e-3)
             for n in counts:
                 out = os.path.join(d, f"{name}_np{n}.h5")
                 extra = ("--distributed",) if n == 1 else ()
                 ran = run(driver, mpiexec, n, y, out, *extra)
+                if name == "remesh":
+                    times = remesh_times(run.stdout) if ran else []
+                    print(f"remeshings at t = {serial_remeshes} serial, {times} on {n} ranks")
+                    checks[f"remesh: {n} ranks remesh where the serial run does"] = (
+                        len(times) == len(serial_remeshes) == 1 and abs(times[0] - serial_remeshes[0]) < 1e-4)
                 rel = largest_difference(serial, out) if ran and ok else None
                 print(f"{name} on {n} rank(s): positions differ from the serial run by {rel} of the motion")
                 checks[f"{name} on {n} rank(s) equals the serial run"] = rel is not None and rel < tolerance

@@ -39,7 +39,9 @@ class TipWatcher : public Event {
   explicit TipWatcher(double level) : level_(level) {}
   std::vector<RootFunction> root_functions(const CellPopulation& cells) override {
     const MechanicsSystem* system = cells.system.get();
-    return {[system, level = level_](const double* y) { return tip(*system, y) - level; }};
+    // An event function is bound - the largest measure over the cells: with the measure -tip,
+    // that is the smallest tip - level (here one cell's).
+    return {{-level_, cell_measure(system, [](const TriangleMesh&, const auto& X) { return -X.row(0).maxCoeff(); })}};
   }
   std::optional<EventOutcome> apply(double t, CellPopulation& cells) override {
     stops.push_back({t, tip(*cells.system, cells.y.data())});

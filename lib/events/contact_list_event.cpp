@@ -3,7 +3,7 @@
 namespace activesurf {
 
 std::vector<Event::RootFunction> ContactListEvent::root_functions(const CellPopulation& cells) {
-  if (!cells.system->has_adhesion()) return {};
+  if (!stops_ || !cells.system->has_adhesion()) return {};
   const MechanicsSystem* system = cells.system.get();
   return {{system->contact_allowance(), [system](int c, const double* x) { return system->moved_since_contacts(c, x); }}};
 }

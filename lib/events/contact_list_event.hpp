@@ -12,6 +12,14 @@ class ContactListEvent : public Event {
  public:
   std::vector<RootFunction> root_functions(const CellPopulation& cells) override;
   std::optional<EventOutcome> apply(double t, CellPopulation& cells) override;
+  // A distributed integrator keeps a contact list of its own (DistributedSystem) with its own
+  // event, and the whole system's list is not used to integrate: it then asks for no stops
+  // (each would gather the state and search every cell on every rank) and is brought up to
+  // date at the stops the run makes anyway (outputs, other events), where it is read.
+  void stop_the_integrator(bool stops) { stops_ = stops; }
+
+ private:
+  bool stops_ = true;
 };
 
 }  // namespace activesurf

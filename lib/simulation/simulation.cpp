@@ -39,7 +39,9 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), cell
   division_ = division.get();
   remeshing_ = remeshing.get();
   // Division first (daughters are born on fresh meshes), then the mesh events on every cell.
-  events_.push_back(std::make_unique<ContactListEvent>());
+  auto contact_list = std::make_unique<ContactListEvent>();
+  contact_list_ = contact_list.get();
+  events_.push_back(std::move(contact_list));
   events_.push_back(std::move(division));
   events_.push_back(std::move(reparametrisation));
   events_.push_back(std::move(remeshing));
@@ -102,6 +104,7 @@ void Simulation::distribute_over(MPI_Comm comm) {
                       "integrator.distributed_preconditioner: overlap (one layer)");
   comm_ = comm;
   check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
+  contact_list_->stop_the_integrator(false);
   make_integrator();
 }
 

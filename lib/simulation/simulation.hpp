@@ -8,6 +8,7 @@
 #include <string>
 
 #include "events/cell_population.hpp"
+#include "events/contact_list_event.hpp"
 #include "events/division_event.hpp"
 #include "events/event.hpp"
 #include "events/remeshing_event.hpp"
@@ -127,8 +128,10 @@ class Simulation {
   std::unique_ptr<Integrator> integrator_;
   double t0_ = 0;
   SolverStatistics earlier_;  // the restart source's counters at its frame
-  // In the order they act at a stop; the scenario's are also held by type for their records.
+  // In the order they act at a stop; the scenario's are also held by type for their records
+  // (the contact list's, to tell it when the run is distributed).
   std::vector<std::unique_ptr<Event>> events_;
+  ContactListEvent* contact_list_;
   ReparametrisationEvent* reparametrisation_;
   DivisionEvent* division_;
   RemeshingEvent* remeshing_;

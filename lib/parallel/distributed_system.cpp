@@ -305,4 +305,12 @@ std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSy
   return out;
 }
 
+double on_owned_cells(const DistributedSystem& d, const CellEventFunction& f, const double* owned) {
+  double largest = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < d.owned_cells().size(); ++k)
+    largest = std::max(largest, f.measure(d.owned_cells()[k], owned + d.owned_offset(static_cast<int>(k))));
+  check_mpi(MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, d.comm()), "MPI_Allreduce (an event function)");
+  return f.bound - largest;
+}
+
 }  // namespace activesurf

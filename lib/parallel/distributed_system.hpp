@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "assembly/cell_event_function.hpp"
 #include "assembly/mechanics_system.hpp"
 
 namespace activesurf {
@@ -148,5 +149,9 @@ std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const Mechani
 std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole);
 // This rank's part (its owned cells' dofs) of a vector of the whole system.
 std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full);
+// A cell event function of the whole system whose cells d distributes, evaluated on this
+// rank's owned cells (owned: the owned vector) and reduced over the ranks (max): the value on
+// the whole state, without gathering it. Collective.
+double on_owned_cells(const DistributedSystem& d, const CellEventFunction& f, const double* owned);
 
 }  // namespace activesurf

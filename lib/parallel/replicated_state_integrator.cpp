@@ -1,7 +1,6 @@
 #include "parallel/replicated_state_integrator.hpp"
 
 #include <algorithm>
-#include <limits>
 
 #include "assembly/sundials_support.hpp"  // SolverError
 #include "parallel/cell_partition.hpp"
@@ -45,15 +44,6 @@ void ReplicatedStateIntegrator::set_cell_event_functions(const MechanicsSystem& 
   events_.clear();
 }
 
-double ReplicatedStateIntegrator::on_owned_cells(const CellEventFunction& f, const double* owned) const {
-  const DistributedSystem& d = *distributed_;
-  double largest = -std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < d.owned_cells().size(); ++k)
-    largest = std::max(largest, f.measure(d.owned_cells()[k], owned + d.owned_offset(static_cast<int>(k))));
-  check_mpi(MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce (an event function)");
-  return f.bound - largest;
-}
-
 void ReplicatedStateIntegrator::pull() {
   t_ = inner_->time();
   gather(inner_->state().data(), y_);
@@ -85,7 +75,7 @@ void ReplicatedStateIntegrator::start(double t0, const std::vector<double>& y0, 
   std::vector<EventFunction> g;
   if (system_.has_adhesion()) g.push_back([this](const double* y) { return distributed_->contact_margin(y); });
   for (std::size_t k = 0; k < cell_events_.size(); ++k)
-    g.push_back([this, k](const double* y) { return on_owned_cells(cell_events_[k], y); });
+    g.push_back([this, k](const double* y) { return on_owned_cells(*distributed_, cell_events_[k], y); });
   for (std::size_t k = 0; k < events_.size(); ++k)
     g.push_back([this, k](const double* y) {
       gather(y, scratch_);

@@ -52,8 +52,6 @@ class ReplicatedStateIntegrator : public Integrator {
   // The whole vector from every rank's owned part.
   void gather(const double* owned, std::vector<double>& whole) const;
   void pull();
-  // f on this rank's owned cells (owned: the owned vector), the maximum over all ranks.
-  double on_owned_cells(const CellEventFunction& f, const double* owned) const;
   // Distributes the system's cells with these owners and starts integrating at (t0, y0).
   void start(double t0, const std::vector<double>& y0, std::vector<int> owners);
   // Moves cells (start) when better_partition finds the contact graph drifted; true then.

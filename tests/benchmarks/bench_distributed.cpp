@@ -20,7 +20,6 @@
 #include <string>
 #include <vector>
 
-#include "assembly/cell_event_function.hpp"
 #include "assembly/overlapping_blocks.hpp"
 #include "events/cell_population.hpp"
 #include "geometry/remesh.hpp"
@@ -175,13 +174,7 @@ int run(int argc, char** argv) {
     for (const CellEventFunction& f : events) sink = sink + on_whole_state(s, f)(built.y0.data());
   });
   const double t_events_owned = timed(10, [&] {
-    for (const CellEventFunction& f : events) {
-      double largest = -1e300;
-      for (std::size_t k = 0; k < d.owned_cells().size(); ++k)
-        largest = std::max(largest, f.measure(d.owned_cells()[k], y.data() + d.owned_offset(static_cast<int>(k))));
-      MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-      sink = sink + (f.bound - largest);
-    }
+    for (const CellEventFunction& f : events) sink = sink + on_owned_cells(d, f, y.data());
   });
 
   int ghost_dofs = 0;

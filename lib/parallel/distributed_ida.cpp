@@ -164,15 +164,21 @@ void DistributedIdaIntegrator::initialize(double t0, const std::vector<double>& 
 bool DistributedIdaIntegrator::advance_to(double t_out) {
   if (!mem_) throw SolverError("DistributedIdaIntegrator::advance_to called before initialize");
   if (!(t_out > t_)) return false;
-  // A new contact pattern on any rank: every rank assembles again (the exchange is
-  // collective), since the products need the new pattern's matrix. The factorisation of the
-  // old one still preconditions (the owned unknowns are the same) and is kept until IDA's own
-  // next setup — except the overlap's, whose subdomains are made of the ghosts, which changed.
+  // A new contact pattern on any rank. The products go on with the Jacobian of IDA's last
+  // setup, its values carried onto the new pattern (what the serial direct path does with
+  // its kept factors), and the factorisation still preconditions (the owned unknowns are the
+  // same): both until IDA's own next setup, as between any two setups. The overlap's
+  // subdomains are made of the ghosts, which changed: it is set up again; so is every rank's
+  // matrix (the assembly is collective) where one rank's values were too old to carry.
   if (pattern_epoch_ >= 0 && failed_on_any_rank(comm_, pattern_epoch_ == system_.pattern_epoch())) {
-    const bool kept = blocks_.kind() != OwnedBlocks::overlap;
-    if (!(kept ? assemble(t_, y_.data(), yp_.data()) : setup(t_, y_.data(), yp_.data(), setup_cj_)))
+    bool ok = true;
+    if (blocks_.kind() == OwnedBlocks::overlap) ok = setup(t_, y_.data(), yp_.data(), setup_cj_);
+    else if (failed_on_any_rank(comm_, system_.carry_over(pattern_epoch_, {&dF_dy_, &dF_dydot_})))
+      ok = assemble(t_, y_.data(), yp_.data());
+    if (!ok)
       throw SolverError("the preconditioner setup after a contact change failed at t = " + std::to_string(t_) + ": " +
                         callback_error_);
+    pattern_epoch_ = system_.pattern_epoch();
   }
   if (options_.stop_at_outputs) check(IDASetStopTime(mem_, t_out), "IDASetStopTime", t_);
   double t_reached = t_;
@@ -196,7 +202,7 @@ SolverStatistics DistributedIdaIntegrator::statistics() const {
   if (!mem_) return {};
   SolverStatistics s = read_ida_counters(mem_);
   s.jacobian_evaluations = assemblies_;  // matrix-free for IDA: our preconditioner setups assemble
-  s.linear_setups = factorisations_;     // and those after a contact change, which may keep the factors
+  s.linear_setups = factorisations_;     // (and after a contact change, where not carried over)
   return s;
 }
 

@@ -23,8 +23,9 @@ namespace activesurf {
 //
 // The caller drives the contact list as in the serial runs: an event function with the
 // system's contact_margin, and DistributedSystem::update_contacts when it fires; the next
-// advance_to notices a changed pattern and assembles again, keeping the preconditioner
-// (except the overlap's) until IDA asks for a new one.
+// advance_to notices a changed pattern and carries the last setup's matrix onto it
+// (DistributedSystem::carry_over), keeping the preconditioner (except the overlap's) until
+// IDA asks for a new one.
 class DistributedIdaIntegrator : public DistributedIntegrator {
  public:
   DistributedIdaIntegrator(DistributedSystem& system, IdaOptions options);
@@ -40,8 +41,9 @@ class DistributedIdaIntegrator : public DistributedIntegrator {
   double time() const override { return t_; }
   const std::vector<double>& state() const override { return y_; }
   const std::vector<double>& state_derivative() const override { return yp_; }
-  // Global counters (the same on every rank); jacobian_evaluations counts the assemblies of
-  // the preconditioner setups, linear_iterations GMRES's.
+  // Global counters (the same on every rank); jacobian_evaluations counts the assemblies (at
+  // the preconditioner setups, and after a contact change whose values could not be carried),
+  // linear_iterations GMRES's.
   SolverStatistics statistics() const override;
   // After advance_to returned true: which event functions crossed zero (IDAGetRootInfo).
   std::vector<int> events_found() const override;

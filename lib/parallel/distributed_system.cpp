@@ -172,6 +172,7 @@ bool DistributedSystem::update_contacts(const double* y, bool force) {
   // Every rank decides the same way: contacts_built_ changes on all ranks together, and the
   // margin is the global one.
   if (!force && contacts_built_ && contact_margin(y) > 0.05 * adhesion_->skin) return false;
+  GlobalRows rows_before = owned_rows_globally();
   const std::vector<int> before = ghosts_;
   choose_ghosts(y);
   const bool rebuilt = ghosts_ != before;
@@ -180,8 +181,74 @@ bool DistributedSystem::update_contacts(const double* y, bool force) {
   exchange(y, y_local_);
   const bool changed = local_->update_contacts(y_local_.data(), true);
   contacts_built_ = true;
-  if (rebuilt || changed) ++pattern_epoch_;
-  return rebuilt || changed;
+  if (!(rebuilt || changed)) return false;
+  ++pattern_epoch_;
+  previous_rows_ = std::move(rows_before);
+  return true;
+}
+
+std::vector<long> DistributedSystem::global_dofs_of_local() const {
+  std::vector<long> global(local_->size());
+  const int n_owned = static_cast<int>(owned_.size());
+  for (int k = 0; k < local_->num_cells(); ++k) {
+    const int cell = k < n_owned ? owned_[k] : ghosts_[k - n_owned];
+    for (int j = 0; j < cells_[cell].num_dofs(); ++j) global[local_->first_dof(k) + j] = global_first_[cell] + j;
+  }
+  return global;
+}
+
+DistributedSystem::GlobalRows DistributedSystem::owned_rows_globally() const {
+  GlobalRows rows;
+  const SparsePattern& p = local_->pattern();
+  if (p.row_ptr.size() < static_cast<std::size_t>(owned_size_) + 1) return rows;  // no pattern yet
+  rows.epoch = pattern_epoch_;
+  rows.nnz = p.nnz();
+  rows.row_ptr.assign(p.row_ptr.begin(), p.row_ptr.begin() + owned_size_ + 1);
+  rows.ghosts_from.resize(owned_size_);
+  rows.cols.resize(rows.row_ptr.back());
+  const std::vector<long> global = global_dofs_of_local();
+  for (int i = 0; i < owned_size_; ++i) {
+    const auto first = p.cols.begin() + p.row_ptr[i], last = p.cols.begin() + p.row_ptr[i + 1];
+    rows.ghosts_from[i] = std::lower_bound(first, last, owned_size_) - p.cols.begin();
+    for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) rows.cols[e] = global[p.cols[e]];
+  }
+  return rows;
+}
+
+bool DistributedSystem::carry_over(long epoch, std::initializer_list<std::vector<double>*> matrices) {
+  if (epoch == pattern_epoch_) return true;
+  const GlobalRows old = std::move(previous_rows_);
+  previous_rows_ = {};
+  if (old.epoch != epoch || epoch + 1 != pattern_epoch_) return false;
+  for (const std::vector<double>* m : matrices)
+    if (static_cast<sunindextype>(m->size()) != old.nnz)
+      throw std::logic_error("DistributedSystem::carry_over: values of another pattern than the one of epoch " +
+                             std::to_string(epoch));
+  // from[e]: where the new pattern's owned entry e was in the old values (-1: new entry).
+  const SparsePattern& p = local_->pattern();
+  const std::vector<long> global = global_dofs_of_local();
+  std::vector<sunindextype> from(p.row_ptr[owned_size_], -1);
+  auto merge = [&](sunindextype e, sunindextype e_end, sunindextype o, sunindextype o_end) {
+    for (; e < e_end && o < o_end;) {
+      const long g = global[p.cols[e]];
+      if (g == old.cols[o]) from[e++] = o++;
+      else if (g < old.cols[o]) ++e;
+      else ++o;
+    }
+  };
+  for (int i = 0; i < owned_size_; ++i) {
+    const auto split = std::lower_bound(p.cols.begin() + p.row_ptr[i], p.cols.begin() + p.row_ptr[i + 1], owned_size_) -
+                       p.cols.begin();
+    merge(p.row_ptr[i], split, old.row_ptr[i], old.ghosts_from[i]);
+    merge(split, p.row_ptr[i + 1], old.ghosts_from[i], old.row_ptr[i + 1]);
+  }
+  for (std::vector<double>* m : matrices) {
+    std::vector<double> carried(p.nnz(), 0.0);
+    for (std::size_t e = 0; e < from.size(); ++e)
+      if (from[e] >= 0) carried[e] = (*m)[from[e]];
+    *m = std::move(carried);
+  }
+  return true;
 }
 
 void DistributedSystem::residual(double t, const double* y, const double* ydot, double* F) {

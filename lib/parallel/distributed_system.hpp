@@ -1,6 +1,7 @@
 #pragma once
 #include <mpi.h>
 
+#include <initializer_list>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -61,6 +62,15 @@ class DistributedSystem {
   bool update_contacts(const double* y, bool force = false);
   // Incremented whenever update_contacts changed this rank's local pattern.
   long pattern_epoch() const { return pattern_epoch_; }
+  // Carries the values of matrices of the local pattern as it was at `epoch` (in the
+  // pattern's order, as matrix() writes them) onto the current pattern, by global column:
+  // entries of both patterns keep their values, entries new to it are 0 (a contact enters the
+  // list at the search radius, beyond the potential's cut-off, where it couples nothing),
+  // entries no longer in it are dropped; ghost rows are 0. So a matrix assembled before a
+  // contact change stays the Jacobian it was, now on the new pattern, without a new assembly.
+  // True when carried (or nothing changed); false when `epoch` is older than the last change
+  // (values of an older pattern are not kept). Frees the old pattern's copy. Local.
+  bool carry_over(long epoch, std::initializer_list<std::vector<double>*> matrices);
   // The smallest contact margin over all ranks (the event function of the skin).
   double contact_margin(const double* y);
 
@@ -128,6 +138,19 @@ class DistributedSystem {
   std::vector<Neighbour> plan_;
   bool contacts_built_ = false;
   long pattern_epoch_ = 0;
+  // The owned rows of the local pattern before its last change, with their columns in the
+  // global numbering. Local columns run over the owned cells, then the ghosts, each in
+  // increasing cell index, so a row's global columns are two increasing runs (owned, then
+  // ghosts, from ghosts_from): carry_over merges them with the new rows' runs.
+  struct GlobalRows {
+    long epoch = -1;
+    sunindextype nnz = 0;  // of the whole local pattern (the values' length)
+    std::vector<sunindextype> row_ptr, ghosts_from;
+    std::vector<long> cols;
+  };
+  GlobalRows owned_rows_globally() const;
+  std::vector<long> global_dofs_of_local() const;
+  GlobalRows previous_rows_;
   std::vector<double> y_local_, ydot_local_, v_local_, F_local_;
 };
 

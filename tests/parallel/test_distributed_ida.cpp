@@ -44,14 +44,11 @@ TEST_P(DistributedIda, TrajectoryOfAnAdheringClusterEqualsTheSerialDirectRun) {
   }
   const SolverStatistics s = parallel.statistics();
   if (rank() == 0) std::printf("distributed: %s\nserial: %s\n", s.summary().c_str(), serial.statistics().summary().c_str());
-  // The contact pattern changed on the way: each change assembled the matrix again for the
-  // products, and kept the factorisation (but the overlap's, made of the changed ghosts).
+  // The contact pattern changed on the way: each change carried the last setup's matrix over
+  // for the products (no assembly but at IDA's setups) and kept the factorisation (but the
+  // overlap's, made of the changed ghosts, which is set up again).
   EXPECT_GT(d.system->pattern_epoch(), 1) << "no contact change: nothing kept";
-  if (GetParam() == OwnedBlocks::overlap) {
-    EXPECT_EQ(s.linear_setups, s.jacobian_evaluations);
-  } else {
-    EXPECT_LT(s.linear_setups, s.jacobian_evaluations);
-  }
+  EXPECT_EQ(s.linear_setups, s.jacobian_evaluations);
 }
 
 // The consistent start's steps (assembly, factorisation, GMRES) communicate: a failure on one

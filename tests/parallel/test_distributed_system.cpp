@@ -133,6 +133,59 @@ TEST(DistributedSystem, RanksWithoutCellsTakePartAndGhostsFollowTheContacts) {
   EXPECT_LT(owned_rows_difference(*t.system, *d.system, F, Fd), 1e-13 * max_abs(F));
 }
 
+// A contact change carries a matrix's values onto the new pattern by global column: the
+// carried matrix is the old state's matrix assembled on the new pattern, whose new entries (a
+// contact out of range at the old state) are 0 — also where a new ghost comes before an old
+// one in the local numbering and shifts its columns (2 ranks: rank 0 owns cell 0, whose ghost
+// cell 2 is joined by cell 1).
+TEST(DistributedSystem, ValuesCarriedAcrossAContactChangeAreTheOldStatesMatrixOnTheNewPattern) {
+  // Cells 0 and 2 adhere; cell 1 starts far away, then comes to adhere to cell 0's other side.
+  TestSystem t = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(2.25, 0, 0)},
+                                  1, true);
+  const int last = world_size() - 1;
+  auto d = distribute_cells(MPI_COMM_WORLD, *t.system, {0, std::min(1, last), std::min(2, last)});
+  const std::vector<double> y_old = owned_part(*t.system, *d, t.y.data()), yp = owned_part(*t.system, *d, t.yp.data());
+  d->update_contacts(y_old.data(), true);
+  const long epoch = d->pattern_epoch();
+  const auto owned_nnz = [&] { return d->local().pattern().row_ptr[d->owned_size()]; };
+  const auto nnz_before = owned_nnz();
+  std::vector<double> A, B;
+  d->matrix(0.3, y_old.data(), yp.data(), 1.0, 0.0, A);
+  d->matrix(0.3, y_old.data(), yp.data(), 0.0, 1.0, B);
+
+  std::vector<double> moved = t.y;
+  for (int a = 0; a < t.system->cell(1).num_vertices(); ++a) moved[t.system->first_dof(1) + 3 * a] -= 12.25;
+  const std::vector<double> y_new = owned_part(*t.system, *d, moved.data());
+  d->update_contacts(y_new.data());
+  if (rank() == 0) {
+    ASSERT_EQ(d->pattern_epoch(), epoch + 1);
+    ASSERT_GT(owned_nnz(), nnz_before) << "cell 0 gained no contact: nothing to carry";
+    if (world_size() == 2) {
+      ASSERT_EQ(d->ghost_cells(), (std::vector<int>{1, 2}));
+    }
+  }
+  ASSERT_TRUE(d->carry_over(epoch, {&A, &B}));
+  std::vector<double> A_fresh, B_fresh;
+  d->matrix(0.3, y_old.data(), yp.data(), 1.0, 0.0, A_fresh);
+  d->matrix(0.3, y_old.data(), yp.data(), 0.0, 1.0, B_fresh);
+  ASSERT_EQ(A.size(), A_fresh.size());
+  double diff = 0, size = 0;
+  for (sunindextype e = 0; e < owned_nnz(); ++e) {
+    diff = std::max({diff, std::abs(A[e] - A_fresh[e]), std::abs(B[e] - B_fresh[e])});
+    size = std::max({size, std::abs(A_fresh[e]), std::abs(B_fresh[e])});
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &diff, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_LT(diff, 1e-13 * size);
+
+  // Two changes later the values are too old to carry.
+  const long carried = d->pattern_epoch();
+  d->update_contacts(y_old.data());
+  d->update_contacts(y_new.data());
+  if (d->pattern_epoch() > carried + 1) {
+    EXPECT_FALSE(d->carry_over(carried, {&A}));
+  }
+}
+
 TEST(OwnedPreconditioner, TheRankBlockInvertsTheOwnedRowsAndColumns) {
   const TestSystem t = make_test_system(square_of_four(), 1, true);
   Distributed d = distribute(t);

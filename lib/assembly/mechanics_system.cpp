@@ -111,9 +111,16 @@ void MechanicsSystem::rebuild_layout() {
   build_pattern();
 }
 
+std::shared_ptr<const BlockPattern> MechanicsSystem::block_pattern() const {
+  if (!blocks_) {
+    std::vector<std::shared_ptr<const CellPattern>> patterns;
+    for (const auto& c : cells_) patterns.push_back(c->pattern);
+    blocks_ = std::make_shared<const BlockPattern>(layout_, std::move(patterns), couplings_);
+  }
+  return blocks_;
+}
+
 void MechanicsSystem::build_pattern() {
-  std::vector<std::shared_ptr<const CellPattern>> patterns;
-  for (const auto& c : cells_) patterns.push_back(c->pattern);
   // Group the contact pairs by cell pair: one coupling block each.
   Workspace& w = *work_;
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> groups;
@@ -134,8 +141,10 @@ void MechanicsSystem::build_pattern() {
   for (const auto& p : pairs_) w.pair_coupling.push_back(coupling_of.at({p.cell_i, p.cell_j}));
   // New contact pairs often couple the same vertices (pairs entering and leaving within the
   // skin): then the pattern, and every matrix and solver built for it, stays.
-  if (!blocks_ || blocks_->layout().epoch != layout_.epoch || blocks_->couplings() != couplings) {
-    blocks_ = std::make_shared<const BlockPattern>(layout_, std::move(patterns), std::move(couplings));
+  if (couplings_epoch_ != layout_.epoch || couplings != couplings_) {
+    couplings_ = std::move(couplings);
+    couplings_epoch_ = layout_.epoch;
+    blocks_.reset();
     ++pattern_version_;
   }
 
@@ -251,7 +260,7 @@ void MechanicsSystem::add_adhesion(const double* y, double* F, double alpha, Blo
     }
     pair_term.add_pair(A, B, w.pair, &w.H);
     if (w.H.size() == 0) continue;  // beyond the cut-off (within the skin)
-    const CouplingBlock& cb = blocks_->couplings()[w.pair_coupling[k]];
+    const CouplingBlock& cb = couplings_[w.pair_coupling[k]];
     double* v = blocks->couplings[w.pair_coupling[k]].data();
     const auto cI = cells_[p.cell_i]->interaction_table->controls(p.element_i);
     const auto cJ = cells_[p.cell_j]->interaction_table->controls(p.element_j);
@@ -330,7 +339,7 @@ void MechanicsSystem::assemble(double t, const double* y, const double* ydot,
   BlockValues* blocks = nullptr;
   if (values) {
     if (w.blocks_version != pattern_version_) {
-      w.blocks = blocks_->make_values();
+      w.blocks = block_pattern()->make_values();
       w.blocks_version = pattern_version_;
     } else {
       for (auto& v : w.blocks.cells) std::fill(v.begin(), v.end(), 0.0);
@@ -357,7 +366,7 @@ void MechanicsSystem::assemble(double t, const double* y, const double* ydot,
     CellOperator(m, *cells_[c]->pattern).evaluate(r);
   }
   add_adhesion(y, F, alpha, blocks);
-  if (values) blocks_->scatter(*blocks, values);
+  if (values) block_pattern()->scatter(*blocks, values);
 }
 
 void MechanicsSystem::residual(double t, const double* y, const double* ydot, double* F) const {

@@ -75,8 +75,10 @@ class MechanicsSystem {
   std::vector<double> differential_mask() const;
 
   // The Jacobian's structure: per-cell blocks, coupling blocks and the global CSR pattern.
-  const SparsePattern& pattern() const { return blocks_->global(); }
-  std::shared_ptr<const BlockPattern> block_pattern() const { return blocks_; }
+  // Built when first asked for after a change (a system only searched for contacts, such as
+  // the whole system of a distributed run, never holds one: a sheet's is ~0.1-0.3 GB).
+  const SparsePattern& pattern() const { return block_pattern()->global(); }
+  std::shared_ptr<const BlockPattern> block_pattern() const;
   // Incremented whenever the pattern changes (cells, or contacts that couple other vertices).
   int pattern_version() const { return pattern_version_; }
   // How often the contact list has been searched (a measure of the skin's cost).
@@ -169,7 +171,11 @@ class MechanicsSystem {
   // Shared per topology (mesh), so equal cells share patterns and interaction tables.
   std::map<std::pair<const TriangleMesh*, bool>, std::shared_ptr<const CellPattern>> pattern_cache_;
   std::map<const TriangleMesh*, std::shared_ptr<const BasisTable>> table_cache_;
-  std::shared_ptr<const BlockPattern> blocks_;
+  // The coupling blocks of the contact list (for the layout of layout epoch couplings_epoch_),
+  // and the pattern made of them, once asked for.
+  std::vector<CouplingBlock> couplings_;
+  std::optional<std::uint64_t> couplings_epoch_;
+  mutable std::shared_ptr<const BlockPattern> blocks_;
   std::vector<ElementPair> pairs_;
   std::vector<double> y_at_contacts_;  // state at the last contact-list build
   int pattern_version_ = 0;

@@ -172,7 +172,7 @@ bool DistributedSystem::update_contacts(const double* y, bool force) {
   // Every rank decides the same way: contacts_built_ changes on all ranks together, and the
   // margin is the global one.
   if (!force && contacts_built_ && contact_margin(y) > 0.05 * adhesion_->skin) return false;
-  GlobalRows rows_before = owned_rows_globally();
+  PreviousPattern pattern_before{pattern_epoch_, local_->block_pattern(), global_dofs_of_local()};
   const std::vector<int> before = ghosts_;
   choose_ghosts(y);
   const bool rebuilt = ghosts_ != before;
@@ -183,7 +183,7 @@ bool DistributedSystem::update_contacts(const double* y, bool force) {
   contacts_built_ = true;
   if (!(rebuilt || changed)) return false;
   ++pattern_epoch_;
-  previous_rows_ = std::move(rows_before);
+  previous_ = std::move(pattern_before);
   return true;
 }
 
@@ -197,55 +197,40 @@ std::vector<long> DistributedSystem::global_dofs_of_local() const {
   return global;
 }
 
-DistributedSystem::GlobalRows DistributedSystem::owned_rows_globally() const {
-  GlobalRows rows;
-  const SparsePattern& p = local_->pattern();
-  if (p.row_ptr.size() < static_cast<std::size_t>(owned_size_) + 1) return rows;  // no pattern yet
-  rows.epoch = pattern_epoch_;
-  rows.nnz = p.nnz();
-  rows.row_ptr.assign(p.row_ptr.begin(), p.row_ptr.begin() + owned_size_ + 1);
-  rows.ghosts_from.resize(owned_size_);
-  rows.cols.resize(rows.row_ptr.back());
-  const std::vector<long> global = global_dofs_of_local();
-  for (int i = 0; i < owned_size_; ++i) {
-    const auto first = p.cols.begin() + p.row_ptr[i], last = p.cols.begin() + p.row_ptr[i + 1];
-    rows.ghosts_from[i] = std::lower_bound(first, last, owned_size_) - p.cols.begin();
-    for (auto e = p.row_ptr[i]; e < p.row_ptr[i + 1]; ++e) rows.cols[e] = global[p.cols[e]];
-  }
-  return rows;
-}
-
 bool DistributedSystem::carry_over(long epoch, std::initializer_list<std::vector<double>*> matrices) {
   if (epoch == pattern_epoch_) return true;
-  const GlobalRows old = std::move(previous_rows_);
-  previous_rows_ = {};
-  if (old.epoch != epoch || epoch + 1 != pattern_epoch_) return false;
+  const PreviousPattern old = std::move(previous_);
+  previous_ = {};
+  if (old.epoch != epoch || epoch + 1 != pattern_epoch_ || !old.pattern) return false;
+  const SparsePattern& before = old.pattern->global();
   for (const std::vector<double>* m : matrices)
-    if (static_cast<sunindextype>(m->size()) != old.nnz)
+    if (static_cast<sunindextype>(m->size()) != before.nnz())
       throw std::logic_error("DistributedSystem::carry_over: values of another pattern than the one of epoch " +
                              std::to_string(epoch));
-  // from[e]: where the new pattern's owned entry e was in the old values (-1: new entry).
+  // Local columns run over the owned cells, then the ghosts, each in increasing cell index:
+  // in the global numbering a row is two increasing runs (owned, then ghosts), in the old
+  // pattern as in the new, and the owned dofs are the same. Each run is merged with its own.
   const SparsePattern& p = local_->pattern();
   const std::vector<long> global = global_dofs_of_local();
-  std::vector<sunindextype> from(p.row_ptr[owned_size_], -1);
-  auto merge = [&](sunindextype e, sunindextype e_end, sunindextype o, sunindextype o_end) {
-    for (; e < e_end && o < o_end;) {
-      const long g = global[p.cols[e]];
-      if (g == old.cols[o]) from[e++] = o++;
-      else if (g < old.cols[o]) ++e;
-      else ++o;
-    }
+  const auto ghosts_from = [&](const SparsePattern& q, int i) {
+    return std::lower_bound(q.cols.begin() + q.row_ptr[i], q.cols.begin() + q.row_ptr[i + 1], owned_size_) -
+           q.cols.begin();
   };
-  for (int i = 0; i < owned_size_; ++i) {
-    const auto split = std::lower_bound(p.cols.begin() + p.row_ptr[i], p.cols.begin() + p.row_ptr[i + 1], owned_size_) -
-                       p.cols.begin();
-    merge(p.row_ptr[i], split, old.row_ptr[i], old.ghosts_from[i]);
-    merge(split, p.row_ptr[i + 1], old.ghosts_from[i], old.row_ptr[i + 1]);
-  }
   for (std::vector<double>* m : matrices) {
     std::vector<double> carried(p.nnz(), 0.0);
-    for (std::size_t e = 0; e < from.size(); ++e)
-      if (from[e] >= 0) carried[e] = (*m)[from[e]];
+    auto merge = [&](sunindextype e, sunindextype e_end, sunindextype o, sunindextype o_end) {
+      while (e < e_end && o < o_end) {
+        const long g = global[p.cols[e]], g_old = old.global_dofs[before.cols[o]];
+        if (g == g_old) carried[e++] = (*m)[o++];
+        else if (g < g_old) ++e;
+        else ++o;
+      }
+    };
+    for (int i = 0; i < owned_size_; ++i) {
+      const sunindextype split = ghosts_from(p, i), split_old = ghosts_from(before, i);
+      merge(p.row_ptr[i], split, before.row_ptr[i], split_old);
+      merge(split, p.row_ptr[i + 1], split_old, before.row_ptr[i + 1]);
+    }
     *m = std::move(carried);
   }
   return true;

@@ -69,7 +69,7 @@ class DistributedSystem {
   // entries no longer in it are dropped; ghost rows are 0. So a matrix assembled before a
   // contact change stays the Jacobian it was, now on the new pattern, without a new assembly.
   // True when carried (or nothing changed); false when `epoch` is older than the last change
-  // (values of an older pattern are not kept). Frees the old pattern's copy. Local.
+  // (values of an older pattern are not kept). Releases the old pattern. Local.
   bool carry_over(long epoch, std::initializer_list<std::vector<double>*> matrices);
   // The smallest contact margin over all ranks (the event function of the skin).
   double contact_margin(const double* y);
@@ -138,19 +138,16 @@ class DistributedSystem {
   std::vector<Neighbour> plan_;
   bool contacts_built_ = false;
   long pattern_epoch_ = 0;
-  // The owned rows of the local pattern before its last change, with their columns in the
-  // global numbering. Local columns run over the owned cells, then the ghosts, each in
-  // increasing cell index, so a row's global columns are two increasing runs (owned, then
-  // ghosts, from ghosts_from): carry_over merges them with the new rows' runs.
-  struct GlobalRows {
+  // The local pattern before its last change (shared with whoever still holds it, such as a
+  // kept preconditioner) and the global numbers of its local dofs: what carry_over needs to
+  // move values onto the new pattern.
+  struct PreviousPattern {
     long epoch = -1;
-    sunindextype nnz = 0;  // of the whole local pattern (the values' length)
-    std::vector<sunindextype> row_ptr, ghosts_from;
-    std::vector<long> cols;
+    std::shared_ptr<const BlockPattern> pattern;
+    std::vector<long> global_dofs;
   };
-  GlobalRows owned_rows_globally() const;
   std::vector<long> global_dofs_of_local() const;
-  GlobalRows previous_rows_;
+  PreviousPattern previous_;
   std::vector<double> y_local_, ydot_local_, v_local_, F_local_;
 };
 

@@ -157,24 +157,29 @@ TEST(DistributedSystem, ValuesCarriedAcrossAContactChangeAreTheOldStatesMatrixOn
   for (int a = 0; a < t.system->cell(1).num_vertices(); ++a) moved[t.system->first_dof(1) + 3 * a] -= 12.25;
   const std::vector<double> y_new = owned_part(*t.system, *d, moved.data());
   d->update_contacts(y_new.data());
+  // EXPECT, not ASSERT, up to the last collective call: a rank leaving early would leave the
+  // others waiting.
   if (rank() == 0) {
-    ASSERT_EQ(d->pattern_epoch(), epoch + 1);
-    ASSERT_GT(owned_nnz(), nnz_before) << "cell 0 gained no contact: nothing to carry";
+    EXPECT_EQ(d->pattern_epoch(), epoch + 1);
+    EXPECT_GT(owned_nnz(), nnz_before) << "cell 0 gained no contact: nothing to carry";
     if (world_size() == 2) {
-      ASSERT_EQ(d->ghost_cells(), (std::vector<int>{1, 2}));
+      EXPECT_EQ(d->ghost_cells(), (std::vector<int>{1, 2}));
     }
   }
-  ASSERT_TRUE(d->carry_over(epoch, {&A, &B}));
+  EXPECT_TRUE(d->carry_over(epoch, {&A, &B}));
   std::vector<double> A_fresh, B_fresh;
   d->matrix(0.3, y_old.data(), yp.data(), 1.0, 0.0, A_fresh);
   d->matrix(0.3, y_old.data(), yp.data(), 0.0, 1.0, B_fresh);
-  ASSERT_EQ(A.size(), A_fresh.size());
+  const bool same_sizes = A.size() == A_fresh.size() && B.size() == B_fresh.size();
+  EXPECT_TRUE(same_sizes) << "the carried values are not on the new pattern";
   double diff = 0, size = 0;
-  for (sunindextype e = 0; e < owned_nnz(); ++e) {
+  for (sunindextype e = 0; same_sizes && e < owned_nnz(); ++e) {
     diff = std::max({diff, std::abs(A[e] - A_fresh[e]), std::abs(B[e] - B_fresh[e])});
     size = std::max({size, std::abs(A_fresh[e]), std::abs(B_fresh[e])});
   }
   MPI_Allreduce(MPI_IN_PLACE, &diff, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &size, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_GT(size, 0);
   EXPECT_LT(diff, 1e-13 * size);
 
   // Two changes later the values are too old to carry.

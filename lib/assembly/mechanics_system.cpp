@@ -186,6 +186,10 @@ double MechanicsSystem::moved_since_contacts(int c, const double* x) const {
   return moved;
 }
 
+CellEventFunction MechanicsSystem::contact_event_function() const {
+  return {contact_allowance(), [this](int c, const double* x) { return moved_since_contacts(c, x); }};
+}
+
 double MechanicsSystem::contact_margin(const double* y) const {
   if (!adhesion_ || y_at_contacts_.empty()) return 1.0;
   double moved = 0;

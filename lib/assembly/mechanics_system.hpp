@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "assembly/block_pattern.hpp"
+#include "assembly/cell_event_function.hpp"
 #include "assembly/cell_model.hpp"
 #include "assembly/layout.hpp"
 #include "geometry/contact_search.hpp"
@@ -119,9 +120,11 @@ class MechanicsSystem {
   bool update_contacts(const double* y, bool force = false);
   double contact_margin(const double* y) const;
   // contact_margin's parts: the motion it allows (0.45 skin; 1 without adhesion), and how far
-  // cell c's control points (x: her dofs) moved since the list was built (0 before).
+  // cell c's control points (x: her dofs) moved since the list was built (0 before); and the
+  // two as a cell event function (the system must outlive it).
   double contact_allowance() const;
   double moved_since_contacts(int c, const double* x) const;
+  CellEventFunction contact_event_function() const;
   // Adds the adhesion gradient to F and alpha times its Hessian to the blocks (either may be
   // null), over the current contact list (with the self-contacts, when the model has them).
   void add_adhesion(const double* y, double* F, double alpha, BlockValues* blocks) const;

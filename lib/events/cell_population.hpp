@@ -67,14 +67,4 @@ std::function<double(int, const double*)> cell_measure(const MechanicsSystem* s,
   };
 }
 
-// The largest of f(cell's mesh, its control points at state y) over the system's cells.
-template <class PerCell>
-double max_over_cells(const MechanicsSystem& s, const double* y, PerCell&& f) {
-  double worst = 0;
-  for (int c = 0; c < s.num_cells(); ++c)
-    worst = std::max(worst, f(*s.cell(c).mesh, Eigen::Map<const Eigen::Matrix3Xd>(y + s.first_dof(c), 3,
-                                                                                    s.cell(c).num_vertices())));
-  return worst;
-}
-
 }  // namespace activesurf

@@ -20,14 +20,13 @@ std::string ReparametrisationRecord::describe() const {
   return out;
 }
 
-double worst_mesh_quality(const MechanicsSystem& s, const double* y) {
-  return max_over_cells(s, y, [](const TriangleMesh& mesh, const auto& X) { return mesh_quality(mesh, X).max_I; });
+CellEventFunction ReparametrisationEvent::quality_function(const MechanicsSystem* system) const {
+  return {threshold_, cell_measure(system, [](const TriangleMesh& mesh, const auto& X) { return mesh_quality(mesh, X).max_I; })};
 }
 
 std::vector<Event::RootFunction> ReparametrisationEvent::root_functions(const CellPopulation& cells) {
   if (threshold_ <= 0) return {};
-  const MechanicsSystem* system = cells.system.get();
-  return {{threshold_, cell_measure(system, [](const TriangleMesh& mesh, const auto& X) { return mesh_quality(mesh, X).max_I; })}};
+  return {quality_function(cells.system.get())};
 }
 
 std::optional<EventOutcome> ReparametrisationEvent::apply(double t, CellPopulation& cells) {
@@ -35,7 +34,7 @@ std::optional<EventOutcome> ReparametrisationEvent::apply(double t, CellPopulati
   MechanicsSystem& sys = *cells.system;
   // At a located event the worst I_e equals the threshold to IDA's root tolerance.
   const bool due = (period_ > 0 && t - last_ >= period_ - 1e-12) ||
-                   (threshold_ > 0 && worst_mesh_quality(sys, cells.y.data()) > threshold_ * (1 - 1e-6));
+                   (threshold_ > 0 && on_whole_state(sys, quality_function(&sys))(cells.y.data()) < threshold_ * 1e-6);
   if (!due) return std::nullopt;
   ReparametrisationRecord record{t, {}};
   for (int c = 0; c < sys.num_cells(); ++c) {

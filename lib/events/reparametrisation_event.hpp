@@ -18,9 +18,6 @@ struct ReparametrisationRecord {
   std::string describe() const;  // one line
 };
 
-// Worst I_e (paper Eq. 29) over every cell's control triangles at state y.
-double worst_mesh_quality(const MechanicsSystem& system, const double* y);
-
 // Reparametrisation (paper Sec. 2.3): every cell's control points move tangentially to lower
 // the mesh energy, when the worst I_e of any cell exceeds `threshold` (a root function) and/or
 // every `period` (checked at the stops the run makes anyway); 0 disables either. A cell whose
@@ -36,6 +33,10 @@ class ReparametrisationEvent : public Event {
   const std::vector<ReparametrisationRecord>& records() const { return records_; }
 
  private:
+  // threshold - the worst I_e (paper Eq. 29) over every cell's control triangles: the root
+  // function, and the check at stops.
+  CellEventFunction quality_function(const MechanicsSystem* system) const;
+
   double threshold_, period_;
   ReparametrisationOptions options_;
   double last_ = 0;  // time of the last reparametrisation (or of the start)

@@ -161,7 +161,7 @@ int run(int argc, char** argv) {
   const std::vector<CellEventFunction> events = {
       {1.0, cell_measure(&s, [](const TriangleMesh& mesh, const auto& X) { return mesh_quality(mesh, X).max_I; })},
       {1.0, cell_measure(&s, [](const TriangleMesh& mesh, const auto& X) { return worst_aspect_ratio(mesh, X); })},
-      {s.contact_allowance(), [&s](int c, const double* cell_x) { return s.moved_since_contacts(c, cell_x); }}};
+      s.contact_event_function()};
   std::vector<int> counts(ranks), offsets(ranks, 0);
   const int owned_size = d.owned_size();
   MPI_Allgather(&owned_size, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);

@@ -64,14 +64,14 @@ cells:
 
 
 def run(driver, mpiexec, ranks, yaml_path, out, *extra):
+    """Runs the driver (under mpiexec on `ranks` ranks, or alone); (exit 0, its stdout)."""
     cmd = [driver, yaml_path, "--output", out, "--force", *extra]
     if ranks is not None:
         cmd = [mpiexec, "--oversubscribe", "-np", str(ranks)] + cmd
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=600 * SLOWDOWN)
     if p.returncode != 0:
         print(" ".join(cmd), "->", p.returncode, p.stderr.strip()[-400:])
-    run.stdout = p.stdout
-    return p.returncode == 0
+    return p.returncode == 0, p.stdout
 
 
 def remesh_times(log):
@@ -127,9 +127,9 @@ def main():
             with open(y, "w") as f:
                 f.write(text)
             serial = os.path.join(d, name + "_serial.h5")
-            ok = run(driver, mpiexec, None, y, serial)
+            ok, log = run(driver, mpiexec, None, y, serial)
             checks[f"{name}: the serial run completes"] = ok
-            serial_remeshes = remesh_times(run.stdout)
+            serial_remeshes = remesh_times(log)
             if name == "remesh":
                 # at a located root, not at an output time
                 checks["remesh: the serial run remeshes once, between outputs"] = (
@@ -137,9 +137,9 @@ def main():
             for n in counts:
                 out = os.path.join(d, f"{name}_np{n}.h5")
                 extra = ("--distributed",) if n == 1 else ()
-                ran = run(driver, mpiexec, n, y, out, *extra)
+                ran, log = run(driver, mpiexec, n, y, out, *extra)
                 if name == "remesh":
-                    times = remesh_times(run.stdout) if ran else []
+                    times = remesh_times(log) if ran else []
                     print(f"remeshings at t = {serial_remeshes} serial, {times} on {n} ranks")
                     checks[f"remesh: {n} ranks remesh where the serial run does"] = (
                         len(times) == len(serial_remeshes) == 1 and abs(times[0] - serial_remeshes[0]) < 1e-4)
@@ -152,7 +152,7 @@ def main():
                 # The overlapping cell blocks (rows fetched across ranks) give the same run.
                 for n in (2, 3):
                     out = os.path.join(d, f"{name}_overlap_np{n}.h5")
-                    ran = run(driver, mpiexec, n, y, out, "--set", "integrator.distributed_preconditioner=overlap")
+                    ran, _ = run(driver, mpiexec, n, y, out, "--set", "integrator.distributed_preconditioner=overlap")
                     rel = largest_difference(serial, out) if ran and ok else None
                     print(f"{name} on {n} ranks, overlapping cell blocks: positions differ by {rel} of the motion")
                     checks[f"{name} on {n} ranks with the overlapping cell blocks equals the serial run"] = (
@@ -166,10 +166,10 @@ def main():
             f.write(CLUSTER.replace("method: ida,", "method: euler, dt: 0.01,").replace("end: 0.6", "end: 0.2")
                     .replace("friction: 0.001", "friction: 0.3"))
         serial = os.path.join(d, "euler_serial.h5")
-        ok = run(driver, mpiexec, None, y, serial)
+        ok, _ = run(driver, mpiexec, None, y, serial)
         for n in (2, 3):
             out = os.path.join(d, f"euler_np{n}.h5")
-            ran = run(driver, mpiexec, n, y, out)
+            ran, _ = run(driver, mpiexec, n, y, out)
             rel = largest_difference(serial, out) if ran and ok else None
             print(f"euler cluster on {n} ranks: positions differ from the serial run by {rel} of the motion")
             checks[f"euler: the cluster on {n} ranks equals the serial Euler run"] = rel is not None and rel < 1e-7
@@ -179,7 +179,7 @@ def main():
         serial = os.path.join(d, "cluster_serial.h5")
         for n in (None, 3):
             out = os.path.join(d, f"restart_{n}.h5")
-            ran = run(driver, mpiexec, n, y, out, "--restart", source + ":1")
+            ran, _ = run(driver, mpiexec, n, y, out, "--restart", source + ":1")
             with h5py.File(serial, "r") as fs:
                 expected = {c: np.asarray(fs["cells"][c]["positions"])[-1] for c in fs["cells"]}
                 moved = max(np.abs(np.asarray(fs["cells"][c]["positions"])[-1] - np.asarray(fs["cells"][c]["positions"])[0]).max()

@@ -7,11 +7,18 @@
 // weights, 0.05 x the Newton tolerance 0.33). The right-hand side is F at the benchmark's
 // state, far from any Newton iterate; BENCH_NEWTON_WRMS=w scales it to WRMS norm w (a
 // Newton residual's few), BENCH_RESIDUALS=1 prints GMRES's initial and final residuals.
+// The last line is issue 20's figure: the linear algebra per cell (one factorisation and one
+// solve, over the cells) of 27 adhering cells over that of 2, each with the solver cheapest
+// for it.
 // Usage: bench_linear_solvers [max_level [max_klu_level [cluster_level cluster_width cluster_subdivisions]]]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
+#include <map>
 #include <numbers>
+#include <string>
 
 #include "assembly/linear_solvers.hpp"
 #include "bench_cluster.hpp"
@@ -105,7 +112,9 @@ int main(int argc, char** argv) {
   // cell of the 27-cell cluster has 4 neighbours, one of the doublet 1).
   std::printf("%6s %9s %8s %11s %11s %9s %11s %10s %6s %14s %14s\n", "cells", "contacts", "el.pairs", "residual",
               "jacobian", "solver", "factor", "solve", "iters", "res+jac+f+s", "per cell+cont");
+  std::map<int, std::pair<double, std::string>> cheapest;  // cells -> (factor + solve per cell, solver)
   for (int n : {2, 8, 27}) {
+    cheapest[n] = {std::numeric_limits<double>::infinity(), ""};
     bench::Cluster c = bench::make_cluster(bench::cubic_lattice(n), cluster_level, cluster_width, cluster_subdivisions);
     MechanicsSystem& s = *c.system;
     s.update_contacts(c.y.data(), true);
@@ -122,11 +131,16 @@ int main(int argc, char** argv) {
       const SolveTiming t = time_solver(s, c.y, c.yp, k, overlap);
       const double per_cell = t_res + t_jac + (t.factor + t.solve) / n;
       const std::string name = linear_solver_name(k) + (overlap > 0 ? "+o" + std::to_string(overlap) : "");
+      const double algebra = (t.factor + t.solve) / n;
+      if (algebra < cheapest[n].first) cheapest[n] = {algebra, name};
       std::printf("%6d %9d %8zu %11.5f %11.5f %9s %11.5f %10.5f %6d %14.5f %14.5f\n", n, contacts, s.contacts().size(),
                   t_res, t_jac, name.c_str(), t.factor / n, t.solve / n, t.iterations, per_cell,
                   per_cell * n / (n + contacts));
       std::fflush(stdout);
     }
   }
+  std::printf("cheapest linear algebra per cell: 2 cells %.5f s (%s), 27 cells %.5f s (%s)\n", cheapest[2].first,
+              cheapest[2].second.c_str(), cheapest[27].first, cheapest[27].second.c_str());
+  std::printf("linear algebra per cell, 27 cells / 2 cells: %.2f\n", cheapest[27].first / cheapest[2].first);
   return 0;
 }

@@ -55,7 +55,10 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
   CellOnMesh out{old, {}, {}, 0, "CGAL"};
   bool done = false;
   if (on_icosphere_) {
-    const double well_shaped = std::min(threshold_, kWellShapedAspectRatio);
+    // Below the net's own ratio too: at a located root that ratio is the threshold only to
+    // IDA's root tolerance, maybe just under it, and a net already as good as asked for is
+    // returned unrelaxed (relax_control_net) — which would send the cell to CGAL's mesh.
+    const double well_shaped = std::min({threshold_, kWellShapedAspectRatio, (1 - 1e-3) * worst_aspect_ratio(*old.mesh, X)});
     if (std::optional<Remeshed> refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level))) {
       // The founder's own model: its mesh (so the cell shares patterns and tables again) and
       // parameters, on the refitted points.
@@ -121,6 +124,16 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
       continue;
     }
     CellOnMesh fresh = remeshed_cell(cells, c, X);
+    if (!(fresh.aspect_ratio < aspect)) {
+      // No better than her net (CGAL's mesh across a sharp crease can be worse than a relaxed
+      // net): she keeps it, and is tried again once it has grown by a quarter (came_out_above).
+      char why[120];
+      std::snprintf(why, sizeof why, "%s gave %.2f, no better: her net kept", fresh.method.c_str(), fresh.aspect_ratio);
+      record.cells.push_back({id, m.num_vertices(), m.num_vertices(), aspect, aspect, 0.0, why});
+      cells.remeshed_aspect[id] = aspect;
+      next.insert(next.end(), own, own + m.num_dofs());
+      continue;
+    }
     const double before = measure_surface(*m.table, X).volume;
     const double after = measure_surface(*fresh.model.table, fresh.positions).volume;
     record.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect, fresh.aspect_ratio,
@@ -130,7 +143,7 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
     if (m.has_pressure_dof()) next.push_back(y[sys.pressure_dof(c)]);
     replaced.emplace_back(id, std::move(fresh));
   }
-  if (replaced.empty()) return std::nullopt;
+  if (record.cells.empty()) return std::nullopt;
   for (auto& [id, fresh] : replaced) {
     cells.remeshed_aspect[id] = fresh.aspect_ratio;
     cells.material[id] = std::move(fresh.material);

@@ -10,6 +10,7 @@
 
 #include "events/cell_population.hpp"
 #include "events/remeshing_event.hpp"
+#include "geometry/net_relaxation.hpp"
 #include "geometry/remesh.hpp"
 #include "geometry/sphere_fit.hpp"
 #include "geometry/star_refit.hpp"
@@ -216,4 +217,52 @@ TEST(RemeshingEvent, ACellThatIsNotStarShapedHasHerOwnNetRelaxedAlongHerSurface)
     EXPECT_GT((Y - X).cwiseAbs().maxCoeff(), 1e-2);  // the points did move
     EXPECT_DOUBLE_EQ(cells.remeshed_aspect.at(0), r.aspect_after);
   }
+}
+
+TEST(RemeshingEvent, AtALocatedRootJustUnderTheThresholdTheNetIsStillRelaxed) {
+  // IDA locates the threshold's crossing to its root tolerance, so the event may see a ratio a
+  // hair under the threshold (apply takes ratios above threshold (1 - 1e-6)). The relaxation
+  // must still be asked for a better net than the cell's: asked only for the threshold, it
+  // returned the net unrelaxed, and the cell went to CGAL's 4x finer mesh.
+  CellPopulation cells = dented_cell(2);
+  const TriangleMesh mesh = *cells.system->cell(0).mesh;
+  const double before = worst_aspect_ratio(mesh, positions_of(cells, 0));
+  RemeshingEvent event(before * (1 + 5e-7), true);
+  ASSERT_TRUE(event.apply(0.0, cells).has_value());
+  const RemeshRecord::Cell& r = event.records().at(0).cells.at(0);
+  std::printf("%s\n", event.records()[0].describe().c_str());
+  EXPECT_EQ(r.method, "relaxed");
+  EXPECT_EQ(r.vertices_after, r.vertices_before);
+  EXPECT_LT(r.aspect_after, before);
+}
+
+TEST(RemeshingEvent, WhereTheRelaxationFindsNoBetterNetCgalIsTriedAndAWorseNetIsNotTaken) {
+  // The dented cell's net relaxed again and again until the relaxation finds nothing better
+  // (level 2: 1.56, 1.34, 1.29, 1.25, then no better net). Asked for less than that, the
+  // event's last resort is CGAL's mesh — which across the dent's sharp crease comes out worse
+  // (2.52, measured), so the cell keeps her net and is not tried again at the next stop.
+  CellPopulation cells = dented_cell(2);
+  const TriangleMesh mesh = *cells.system->cell(0).mesh;
+  Eigen::Matrix3Xd X = positions_of(cells, 0);
+  bool stuck = false;
+  for (int round = 0; round < 10 && !stuck; ++round) {
+    Remeshed r = relax_control_net(mesh, X, 0.999 * worst_aspect_ratio(mesh, X));
+    stuck = r.sweeps == 0;
+    X = std::move(r.control.positions);
+  }
+  ASSERT_TRUE(stuck) << "the relaxation kept finding better nets";
+  std::copy(X.data(), X.data() + X.size(), cells.y.begin() + cells.system->first_dof(0));
+  const std::vector<double> y = cells.y;
+  const double stuck_at = worst_aspect_ratio(mesh, X);
+  RemeshingEvent event(0.99 * stuck_at, true);
+  ASSERT_TRUE(event.apply(0.0, cells).has_value());
+  const RemeshRecord::Cell& r = event.records().at(0).cells.at(0);
+  std::printf("%s\n", event.records()[0].describe().c_str());
+  EXPECT_EQ(r.method.rfind("CGAL, as relaxation found no better net gave ", 0), 0u) << r.method;
+  EXPECT_NE(r.method.find("no better: her net kept"), std::string::npos) << r.method;
+  EXPECT_EQ(cells.system->cell(0).mesh->triangles(), mesh.triangles());
+  EXPECT_EQ(cells.y, y);
+  EXPECT_DOUBLE_EQ(r.aspect_after, stuck_at);
+  EXPECT_DOUBLE_EQ(cells.remeshed_aspect.at(0), stuck_at);
+  EXPECT_FALSE(event.apply(0.1, cells).has_value());  // not again before her ratio grows by a quarter
 }

@@ -179,9 +179,14 @@ int run(int argc, char** argv) {
 
   int ghost_dofs = 0;
   for (int c : d.ghost_cells()) ghost_dofs += s.cell(c).num_dofs();
-  std::vector<int> row = {owned_cells, static_cast<int>(d.ghost_cells().size()), d.owned_size(), ghost_dofs};
-  std::vector<int> rows(4 * ranks);
-  MPI_Gather(row.data(), 4, MPI_INT, rows.data(), 4, MPI_INT, 0, MPI_COMM_WORLD);
+  // Element pairs a rank evaluates: those of its owned cells, a pair across two ranks on both.
+  int cut_pairs = 0;
+  const int owned = static_cast<int>(d.owned_cells().size());
+  for (const ElementPair& p : d.local().contacts()) cut_pairs += (p.cell_i < owned) != (p.cell_j < owned) ? 1 : 0;
+  std::vector<int> row = {owned_cells, static_cast<int>(d.ghost_cells().size()), d.owned_size(), ghost_dofs,
+                          static_cast<int>(d.local().contacts().size()), cut_pairs};
+  std::vector<int> rows(6 * ranks);
+  MPI_Gather(row.data(), 6, MPI_INT, rows.data(), 6, MPI_INT, 0, MPI_COMM_WORLD);
   // BENCH_DESCRIBE: print the preconditioner (PETSc's PCView; collective).
   const std::string description = std::getenv("BENCH_DESCRIBE") ? n.blocks.describe() : "";
   if (rank == 0) {
@@ -196,8 +201,9 @@ int run(int argc, char** argv) {
     std::printf("event functions (3), one evaluation: %.5f s gathered and over every cell, %.5f s over own cells "
                 "and reduced\n", t_events_gathered, t_events_owned);
     for (int r = 0; r < ranks; ++r)
-      std::printf("rank %d: %d cells, %d ghosts, %d owned unknowns, %d doubles received per exchange\n", r,
-                  rows[4 * r], rows[4 * r + 1], rows[4 * r + 2], rows[4 * r + 3]);
+      std::printf("rank %d: %d cells, %d ghosts, %d owned unknowns, %d doubles received per exchange, %d element "
+                  "pairs evaluated (%d of them cut; the whole system: %zu)\n", r, rows[6 * r], rows[6 * r + 1],
+                  rows[6 * r + 2], rows[6 * r + 3], rows[6 * r + 4], rows[6 * r + 5], s.contacts().size());
   }
   SUNLinSolFree(ls);
   N_VDestroy(b);

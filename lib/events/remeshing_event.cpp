@@ -124,16 +124,6 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
       continue;
     }
     CellOnMesh fresh = remeshed_cell(cells, c, X);
-    if (!(fresh.aspect_ratio < aspect)) {
-      // No better than her net (CGAL's mesh across a sharp crease can be worse than a relaxed
-      // net): she keeps it, and is tried again once it has grown by a quarter (came_out_above).
-      char why[120];
-      std::snprintf(why, sizeof why, "%s gave %.2f, no better: her net kept", fresh.method.c_str(), fresh.aspect_ratio);
-      record.cells.push_back({id, m.num_vertices(), m.num_vertices(), aspect, aspect, 0.0, why});
-      cells.remeshed_aspect[id] = aspect;
-      next.insert(next.end(), own, own + m.num_dofs());
-      continue;
-    }
     const double before = measure_surface(*m.table, X).volume;
     const double after = measure_surface(*fresh.model.table, fresh.positions).volume;
     record.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect, fresh.aspect_ratio,
@@ -143,7 +133,7 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
     if (m.has_pressure_dof()) next.push_back(y[sys.pressure_dof(c)]);
     replaced.emplace_back(id, std::move(fresh));
   }
-  if (record.cells.empty()) return std::nullopt;
+  if (replaced.empty()) return std::nullopt;
   for (auto& [id, fresh] : replaced) {
     cells.remeshed_aspect[id] = fresh.aspect_ratio;
     cells.material[id] = std::move(fresh.material);

@@ -25,8 +25,9 @@ struct RemeshRecord {
 // relaxed along the surface (relax_control_net) where it is worse than the threshold or 2.5,
 // which evens out the triangles the rays stretch at grazing angles; where she is not
 // star-shaped, her own net relaxed so, or CGAL's mesh (remesh_limit_surface) where that finds
-// no better net. Otherwise CGAL's mesh. A new net no better than the cell's own is not taken
-// (recorded as kept; she is tried again once her ratio has grown by a quarter).
+// no better net. Otherwise CGAL's mesh. CGAL's mesh is taken even where its worst ratio is
+// above the old net's: with ~4x the vertices it resolves a thin wedge's sharp edge, which is
+// what the old net, however even, cannot (docs/performance.md, Remeshing).
 // The pressure is carried over as the consistent start's first guess; a patterned cell's
 // material coordinates come from the nearest old limit point.
 class RemeshingEvent : public Event {

@@ -29,8 +29,7 @@ struct CellFrame {
   double pressure = 0, volume = 0, area = 0, energy = 0;
   double adhesion_energy = 0, contact_area = 0;  // the cell's share; energy-equivalent patch area
   // The remeshing event's memory: the worst aspect ratio of the cell's net right after its last
-  // remesh, or of the net it kept when the new one was no better (0: never remeshed), which
-  // decides when it is remeshed again; a restart needs it.
+  // remesh (0: never remeshed), which decides when it is remeshed again; a restart needs it.
   double remeshed_aspect = 0;
   // The limit surface as simulated (LimitTessellator: the limit points of the control vertices,
   // then of the edge midpoints), for viewing; 3 M each, vertex-major.

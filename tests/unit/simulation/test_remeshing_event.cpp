@@ -236,11 +236,14 @@ TEST(RemeshingEvent, AtALocatedRootJustUnderTheThresholdTheNetIsStillRelaxed) {
   EXPECT_LT(r.aspect_after, before);
 }
 
-TEST(RemeshingEvent, WhereTheRelaxationFindsNoBetterNetCgalIsTriedAndAWorseNetIsNotTaken) {
+TEST(RemeshingEvent, WhereTheRelaxationFindsNoBetterNetTheCellGetsCgalsFinerMesh) {
   // The dented cell's net relaxed again and again until the relaxation finds nothing better
   // (level 2: 1.56, 1.34, 1.29, 1.25, then no better net). Asked for less than that, the
-  // event's last resort is CGAL's mesh — which across the dent's sharp crease comes out worse
-  // (2.52, measured), so the cell keeps her net and is not tried again at the next stop.
+  // event's last resort is CGAL's mesh of her surface: other triangles, ~4x the vertices, the
+  // volume kept. It is taken even though its worst ratio is higher across the dent's sharp
+  // crease (2.52, measured): on a thin wedge's edge the resolution is what keeps a daughter
+  // from folding (growth seed 2 at l~ = 0.1 folded at t = 5 when her even 162-vertex net was
+  // kept instead of CGAL's 3.74, 682 vertices; docs/performance.md).
   CellPopulation cells = dented_cell(2);
   const TriangleMesh mesh = *cells.system->cell(0).mesh;
   Eigen::Matrix3Xd X = positions_of(cells, 0);
@@ -252,17 +255,18 @@ TEST(RemeshingEvent, WhereTheRelaxationFindsNoBetterNetCgalIsTriedAndAWorseNetIs
   }
   ASSERT_TRUE(stuck) << "the relaxation kept finding better nets";
   std::copy(X.data(), X.data() + X.size(), cells.y.begin() + cells.system->first_dof(0));
-  const std::vector<double> y = cells.y;
-  const double stuck_at = worst_aspect_ratio(mesh, X);
-  RemeshingEvent event(0.99 * stuck_at, true);
+  RemeshingEvent event(0.99 * worst_aspect_ratio(mesh, X), true);
   ASSERT_TRUE(event.apply(0.0, cells).has_value());
   const RemeshRecord::Cell& r = event.records().at(0).cells.at(0);
   std::printf("%s\n", event.records()[0].describe().c_str());
-  EXPECT_EQ(r.method.rfind("CGAL, as relaxation found no better net gave ", 0), 0u) << r.method;
-  EXPECT_NE(r.method.find("no better: her net kept"), std::string::npos) << r.method;
-  EXPECT_EQ(cells.system->cell(0).mesh->triangles(), mesh.triangles());
-  EXPECT_EQ(cells.y, y);
-  EXPECT_DOUBLE_EQ(r.aspect_after, stuck_at);
-  EXPECT_DOUBLE_EQ(cells.remeshed_aspect.at(0), stuck_at);
-  EXPECT_FALSE(event.apply(0.1, cells).has_value());  // not again before her ratio grows by a quarter
+  EXPECT_EQ(r.method, "CGAL, as relaxation found no better net");
+  const TriangleMesh& fresh = *cells.system->cell(0).mesh;
+  EXPECT_NE(fresh.triangles(), mesh.triangles());
+  EXPECT_GT(r.vertices_after, 3 * r.vertices_before);
+  EXPECT_EQ(static_cast<int>(cells.y.size()), cells.system->size());
+  const Eigen::Matrix3Xd Y = positions_of(cells, 0);
+  EXPECT_DOUBLE_EQ(r.aspect_after, worst_aspect_ratio(fresh, Y));
+  EXPECT_DOUBLE_EQ(cells.remeshed_aspect.at(0), r.aspect_after);
+  for (int v = 0; v < fresh.num_vertices(); ++v) EXPECT_GE(fresh.valence(v), 4) << "vertex " << v;
+  EXPECT_LT(std::abs(r.volume_change), 1e-9);  // the limit surface's volume
 }

@@ -57,7 +57,8 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
   if (on_icosphere_) {
     // Below the net's own ratio too: at a located root that ratio is the threshold only to
     // IDA's root tolerance, maybe just under it, and a net already as good as asked for is
-    // returned unrelaxed (relax_control_net) — which would send the cell to CGAL's mesh.
+    // returned unrelaxed (relax_control_net) — which would send the cell needlessly to CGAL's
+    // 4x dearer mesh.
     const double well_shaped = std::min({threshold_, kWellShapedAspectRatio, (1 - 1e-3) * worst_aspect_ratio(*old.mesh, X)});
     if (std::optional<Remeshed> refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level))) {
       // The founder's own model: its mesh (so the cell shares patterns and tables again) and

@@ -223,7 +223,7 @@ TEST(RemeshingEvent, AtALocatedRootJustUnderTheThresholdTheNetIsStillRelaxed) {
   // IDA locates the threshold's crossing to its root tolerance, so the event may see a ratio a
   // hair under the threshold (apply takes ratios above threshold (1 - 1e-6)). The relaxation
   // must still be asked for a better net than the cell's: asked only for the threshold, it
-  // returned the net unrelaxed, and the cell went to CGAL's 4x finer mesh.
+  // returned the net unrelaxed, and the cell went needlessly to CGAL's 4x finer, 4x dearer mesh.
   CellPopulation cells = dented_cell(2);
   const TriangleMesh mesh = *cells.system->cell(0).mesh;
   const double before = worst_aspect_ratio(mesh, positions_of(cells, 0));

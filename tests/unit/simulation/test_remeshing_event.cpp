@@ -243,7 +243,7 @@ TEST(RemeshingEvent, WhereTheRelaxationFindsNoBetterNetTheCellGetsCgalsFinerMesh
   // volume kept. It is taken even though its worst ratio is higher across the dent's sharp
   // crease (2.52, measured): on a thin wedge's edge the resolution is what keeps a daughter
   // from folding (growth seed 2 at l~ = 0.1 folded at t = 5 when her even 162-vertex net was
-  // kept instead of CGAL's 3.74, 682 vertices; docs/performance.md).
+  // kept instead of CGAL's 3.74, 702 vertices; docs/performance.md).
   CellPopulation cells = dented_cell(2);
   const TriangleMesh mesh = *cells.system->cell(0).mesh;
   Eigen::Matrix3Xd X = positions_of(cells, 0);

@@ -48,7 +48,8 @@ std::vector<Event::RootFunction> RemeshingEvent::root_functions(const CellPopula
   return {{threshold_, cell_measure(system, [](const TriangleMesh& mesh, const auto& X) { return worst_aspect_ratio(mesh, X); })}};
 }
 
-RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X) const {
+RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X,
+                                                        double aspect) const {
   const CellModel& old = cells.system->cell(c);
   const CellId id = cells.system->cell_id(c);
   const CellSpec& spec = cells.specs.at(id);
@@ -59,7 +60,7 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
     // IDA's root tolerance, maybe just under it, and a net already as good as asked for is
     // returned unrelaxed (relax_control_net) — which would send the cell needlessly to CGAL's
     // 4x dearer mesh.
-    const double well_shaped = std::min({threshold_, kWellShapedAspectRatio, (1 - 1e-3) * worst_aspect_ratio(*old.mesh, X)});
+    const double well_shaped = std::min({threshold_, kWellShapedAspectRatio, (1 - 1e-3) * aspect});
     if (std::optional<Remeshed> refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level))) {
       // The founder's own model: its mesh (so the cell shares patterns and tables again) and
       // parameters, on the refitted points.
@@ -124,7 +125,7 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
       next.insert(next.end(), own, own + m.num_dofs());
       continue;
     }
-    CellOnMesh fresh = remeshed_cell(cells, c, X);
+    CellOnMesh fresh = remeshed_cell(cells, c, X, aspect);
     const double before = measure_surface(*m.table, X).volume;
     const double after = measure_surface(*fresh.model.table, fresh.positions).volume;
     record.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect, fresh.aspect_ratio,

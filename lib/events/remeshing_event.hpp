@@ -38,15 +38,16 @@ class RemeshingEvent : public Event {
   const std::vector<RemeshRecord>& records() const { return records_; }
 
  private:
-  // Cell c (id `id`) on a fresh control mesh of its limit surface at X: its model (pressure
-  // control kept), control points, material coordinates and worst aspect ratio.
+  // Cell c on a fresh control mesh of its limit surface at X (whose net's worst aspect ratio is
+  // `aspect`): its model (pressure control kept), control points, material coordinates and
+  // worst aspect ratio.
   struct CellOnMesh {
     CellModel model;
     Eigen::Matrix3Xd positions, material;
     double aspect_ratio = 0;
     std::string method;  // as in the record
   };
-  CellOnMesh remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X) const;
+  CellOnMesh remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X, double aspect) const;
 
   double threshold_;
   bool on_icosphere_;

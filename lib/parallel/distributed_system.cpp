@@ -216,6 +216,8 @@ bool DistributedSystem::carry_over(long epoch, std::initializer_list<std::vector
     return std::lower_bound(q.cols.begin() + q.row_ptr[i], q.cols.begin() + q.row_ptr[i + 1], owned_size_) -
            q.cols.begin();
   };
+  std::vector<sunindextype> split(owned_size_), split_old(owned_size_);
+  for (int i = 0; i < owned_size_; ++i) split[i] = ghosts_from(p, i), split_old[i] = ghosts_from(before, i);
   for (std::vector<double>* m : matrices) {
     std::vector<double> carried(p.nnz(), 0.0);
     auto merge = [&](sunindextype e, sunindextype e_end, sunindextype o, sunindextype o_end) {
@@ -227,9 +229,8 @@ bool DistributedSystem::carry_over(long epoch, std::initializer_list<std::vector
       }
     };
     for (int i = 0; i < owned_size_; ++i) {
-      const sunindextype split = ghosts_from(p, i), split_old = ghosts_from(before, i);
-      merge(p.row_ptr[i], split, before.row_ptr[i], split_old);
-      merge(split, p.row_ptr[i + 1], split_old, before.row_ptr[i + 1]);
+      merge(p.row_ptr[i], split[i], before.row_ptr[i], split_old[i]);
+      merge(split[i], p.row_ptr[i + 1], split_old[i], before.row_ptr[i + 1]);
     }
     *m = std::move(carried);
   }

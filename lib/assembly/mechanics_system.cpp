@@ -429,11 +429,15 @@ double MechanicsSystem::adhesion_energy(const double* y) const {
 
 std::vector<double> MechanicsSystem::contact_areas(const double* y) const {
   std::vector<double> area = adhesion_energy_shares(y);
-  if (!adhesion_) return area;
+  for (double& a : area) a = contact_area_of_share(a);
+  return area;
+}
+
+double MechanicsSystem::contact_area_of_share(double share) const {
+  if (!adhesion_) return 0;
   const AdhesionPotential& phi = adhesion_->term.potential();
   const double per_area = 2 * std::numbers::pi * phi.zeta(phi.equilibrium_separation());  // < 0
-  for (double& a : area) a = 2 * a / per_area;
-  return area;
+  return 2 * share / per_area;
 }
 
 void MechanicsSystem::set_evaluated_cells(int evaluated) {

@@ -142,6 +142,8 @@ class MechanicsSystem {
   // the area a flat patch at the optimal separation d* would need to bind with the same
   // energy (zeta of paper Eq. 37; docs/output-format.md). Zero without adhesion.
   std::vector<double> contact_areas(const double* y) const;
+  // The same from a cell's share of the adhesion energy (adhesion_energy_shares).
+  double contact_area_of_share(double share) const;
 
   // Per-cell observables of a state.
   double volume(int c, const double* y) const;

@@ -1,10 +1,6 @@
 #include "events/cell_population.hpp"
 
-#include <array>
-#include <set>
-
 #include "geometry/limit_positions.hpp"
-#include "geometry/surface_intersections.hpp"
 
 namespace activesurf {
 
@@ -41,28 +37,31 @@ void CellPopulation::forget_mesh(CellId id) {
   limit_matrices_.erase(id);
 }
 
+Tessellation CellPopulation::limit_surface(int c, const std::vector<double>& state) {
+  return tessellator(c).tessellate(
+      Eigen::Map<const Eigen::Matrix3Xd>(state.data() + system->first_dof(c), 3, system->cell(c).num_vertices()));
+}
+
 std::vector<Tessellation> CellPopulation::limit_surfaces(const std::vector<double>& state) {
   std::vector<Tessellation> surfaces;
-  for (int c = 0; c < system->num_cells(); ++c)
-    surfaces.push_back(tessellator(c).tessellate(
-        Eigen::Map<const Eigen::Matrix3Xd>(state.data() + system->first_dof(c), 3, system->cell(c).num_vertices())));
+  for (int c = 0; c < system->num_cells(); ++c) surfaces.push_back(limit_surface(c, state));
   return surfaces;
 }
 
-std::string CellPopulation::intersections(const std::vector<Tessellation>& surfaces) const {
-  // Tessellation triangle t lies in control element t / 4; name each element pair once.
-  std::set<std::array<int, 4>> pairs;
-  for (const auto& h : find_surface_intersections(surfaces, 16))
-    pairs.insert({h.cell_a, h.triangle_a / 4, h.cell_b, h.triangle_b / 4});
+std::string CellPopulation::describe(const std::set<ElementCrossing>& crossings) const {
   std::string out;
   int shown = 0;
-  for (const auto& [ca, ea, cb, eb] : pairs) {
+  for (const auto& [ca, ea, cb, eb] : crossings) {
     if (++shown > 3) return out + ", ...";
     out += (out.empty() ? "" : ", ") + std::string("cell ") + std::to_string(system->cell_id(ca)) + " element " +
            std::to_string(ea) + " with " + (ca == cb ? "itself" : "cell " + std::to_string(system->cell_id(cb))) +
            " element " + std::to_string(eb);
   }
   return out;
+}
+
+std::string CellPopulation::intersections(const std::vector<Tessellation>& surfaces) const {
+  return describe(crossing_elements(surfaces));
 }
 
 }  // namespace activesurf

@@ -11,6 +11,7 @@
 #include "assembly/mechanics_system.hpp"
 #include "events/cell_spec.hpp"
 #include "geometry/limit_tessellation.hpp"
+#include "geometry/surface_intersections.hpp"
 #include "io/trajectory_file.hpp"
 
 namespace activesurf {
@@ -46,10 +47,13 @@ struct CellPopulation {
   const LimitTessellator& tessellator(int c);
   const Eigen::SparseMatrix<double>& limit_matrix(int c);
   void forget_mesh(CellId id);
-  // Every cell's limit surface at state `state` (laid out as the system).
+  // Cell c's limit surface at state `state` (laid out as the system), and every cell's.
+  Tessellation limit_surface(int c, const std::vector<double>& state);
   std::vector<Tessellation> limit_surfaces(const std::vector<double>& state);
-  // "" when the surfaces (one per cell, limit_surfaces) do not intersect, else the first
-  // crossings: "cell 3 element 12 with itself element 40, ...".
+  // Crossing control elements (crossing_elements) named: "" for none, else the first three,
+  // "cell 3 element 12 with itself element 40, ...".
+  std::string describe(const std::set<ElementCrossing>& crossings) const;
+  // describe(crossing_elements(surfaces)), surfaces one per cell.
   std::string intersections(const std::vector<Tessellation>& surfaces) const;
 
  private:

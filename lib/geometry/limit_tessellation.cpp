@@ -37,20 +37,28 @@ LimitTessellator::LimitTessellator(const TriangleMesh& mesh)
   }
 }
 
-Tessellation LimitTessellator::tessellate(const Positions& X) const {
-  Tessellation out;
+int LimitTessellator::num_points() const { return mesh_.num_vertices() + static_cast<int>(edge_source_.size()); }
+
+std::vector<Triangle> LimitTessellator::triangles() const {
+  std::vector<Triangle> out;
   const int nv = mesh_.num_vertices();
-  const Eigen::Matrix3Xd corners = limit_positions(mesh_, X);
-  for (int v = 0; v < nv; ++v) out.vertices.push_back(corners.col(v));
-  for (const auto& [e, k] : edge_source_) out.vertices.push_back(evaluate_surface_point(*midpoints_, e, k, X).x);
   for (int e = 0; e < mesh_.num_triangles(); ++e) {
     const Triangle& t = mesh_.triangle(e);
     const int m01 = nv + element_edges_[e][0], m12 = nv + element_edges_[e][1], m20 = nv + element_edges_[e][2];
-    out.triangles.push_back({t[0], m01, m20});
-    out.triangles.push_back({m01, t[1], m12});
-    out.triangles.push_back({m20, m12, t[2]});
-    out.triangles.push_back({m01, m12, m20});
+    out.push_back({t[0], m01, m20});
+    out.push_back({m01, t[1], m12});
+    out.push_back({m20, m12, t[2]});
+    out.push_back({m01, m12, m20});
   }
+  return out;
+}
+
+Tessellation LimitTessellator::tessellate(const Positions& X) const {
+  Tessellation out;
+  const Eigen::Matrix3Xd corners = limit_positions(mesh_, X);
+  for (int v = 0; v < mesh_.num_vertices(); ++v) out.vertices.push_back(corners.col(v));
+  for (const auto& [e, k] : edge_source_) out.vertices.push_back(evaluate_surface_point(*midpoints_, e, k, X).x);
+  out.triangles = triangles();
   return out;
 }
 

@@ -22,6 +22,10 @@ class LimitTessellator {
  public:
   explicit LimitTessellator(const TriangleMesh& mesh);
   Tessellation tessellate(const Positions& X) const;
+  // What every tessellation of this mesh has in common, without positions: its point count
+  // (the control vertices' limit points, then the edge midpoints') and triangles.
+  int num_points() const;
+  std::vector<Triangle> triangles() const;
 
  private:
   const TriangleMesh& mesh_;

@@ -98,4 +98,14 @@ std::vector<SurfaceIntersection> find_surface_intersections(const std::vector<Te
   return out;
 }
 
+std::set<ElementCrossing> crossing_elements(const std::vector<Tessellation>& cells, std::size_t max_reported) {
+  std::set<ElementCrossing> pairs;
+  for (const auto& h : find_surface_intersections(cells, max_reported)) {
+    ElementCrossing p{h.cell_a, h.triangle_a / 4, h.cell_b, h.triangle_b / 4};
+    if (std::make_pair(p[2], p[3]) < std::make_pair(p[0], p[1])) p = {p[2], p[3], p[0], p[1]};
+    pairs.insert(p);
+  }
+  return pairs;
+}
+
 }  // namespace activesurf

@@ -1,4 +1,6 @@
 #pragma once
+#include <array>
+#include <set>
 #include <vector>
 
 #include "geometry/limit_tessellation.hpp"
@@ -17,6 +19,13 @@ struct SurfaceIntersection {
 // overlaps (measure zero for curved surfaces) are not reported. Stops after max_reported.
 std::vector<SurfaceIntersection> find_surface_intersections(const std::vector<Tessellation>& cells,
                                                             std::size_t max_reported = 8);
+
+// The same as crossing control elements of LimitTessellator tessellations (triangle t lies
+// in element t / 4): (cell a, element, cell b, element) with (a, element) <= (b, element),
+// each pair once, from the first max_reported crossing triangle pairs found. A cell whose
+// tessellation is empty takes no part.
+using ElementCrossing = std::array<int, 4>;
+std::set<ElementCrossing> crossing_elements(const std::vector<Tessellation>& cells, std::size_t max_reported = 16);
 
 // Whether two triangles cross (an edge of one passes through the other); coplanar pairs
 // count as not crossing.

@@ -358,6 +358,13 @@ std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSy
   return out;
 }
 
+std::vector<double> local_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full) {
+  std::vector<double> out = owned_part(whole, d, full);
+  for (int c : d.ghost_cells())
+    out.insert(out.end(), full + whole.first_dof(c), full + whole.first_dof(c) + whole.cell(c).num_dofs());
+  return out;
+}
+
 double on_owned_cells(const DistributedSystem& d, const CellEventFunction& f, const double* owned) {
   double largest = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < d.owned_cells().size(); ++k)

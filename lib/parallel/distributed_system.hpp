@@ -169,6 +169,8 @@ std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const Mechani
 std::unique_ptr<DistributedSystem> distribute_cells(MPI_Comm comm, const MechanicsSystem& whole);
 // This rank's part (its owned cells' dofs) of a vector of the whole system.
 std::vector<double> owned_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full);
+// The same for the local system (owned cells, then ghosts): what d.local() evaluates.
+std::vector<double> local_part(const MechanicsSystem& whole, const DistributedSystem& d, const double* full);
 // A cell event function of the whole system whose cells d distributes, evaluated on this
 // rank's owned cells (owned: the owned vector) and reduced over the ranks (max): the value on
 // the whole state, without gathering it. Collective.

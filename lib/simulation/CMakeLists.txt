@@ -2,6 +2,7 @@
 add_library(activesurf_simulation
   initial_perturbation.cpp
   rest_criterion.cpp
+  frames.cpp
   restart_cells.cpp
   scenario.cpp
   term_registry.cpp

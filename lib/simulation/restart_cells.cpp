@@ -15,13 +15,13 @@ std::vector<int> flat_triangles(const std::vector<Triangle>& triangles) {
   return out;
 }
 
-TrajectoryWriter::CellTopology Simulation::topology(int c, const Tessellation& surface) const {
+TrajectoryWriter::CellTopology Simulation::topology(int c) {
   const MechanicsSystem& sys = *cells_.system;
   const CellId id = sys.cell_id(c);
-  TrajectoryWriter::CellTopology t{sys.cell(c).num_vertices(), {}, static_cast<int>(surface.vertices.size()), {}, id,
-                                   cells_.lineage.at(id)};
+  const LimitTessellator& surface = cells_.tessellator(c);
+  TrajectoryWriter::CellTopology t{sys.cell(c).num_vertices(), {}, surface.num_points(), {}, id, cells_.lineage.at(id)};
   t.triangles = flat_triangles(sys.cell(c).mesh->triangles());
-  t.surface_triangles = flat_triangles(surface.triangles);
+  t.surface_triangles = flat_triangles(surface.triangles());
   return t;
 }
 

@@ -1,14 +1,11 @@
 #include "simulation/simulation.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "events/contact_list_event.hpp"
-#include "geometry/shape_speed.hpp"
-#include "geometry/surface_integrals.hpp"
 #include "parallel/distributed_euler.hpp"
 #include "parallel/distributed_ida.hpp"
 #include "parallel/distributed_support.hpp"
@@ -189,32 +186,6 @@ void Simulation::restart_from(const std::string& h5_path, int frame) {
   }
 }
 
-double Simulation::shape_speed(const std::vector<double>& y, const std::vector<double>& yp) {
-  const MechanicsSystem& sys = *cells_.system;
-  double fastest = 0;
-  for (int c = 0; c < sys.num_cells(); ++c) {
-    const TriangleMesh& mesh = *sys.cell(c).mesh;
-    const auto& limit = cells_.limit_matrix(c);
-    const int n = sys.cell(c).num_vertices(), off = sys.first_dof(c);
-    fastest = std::max(fastest, activesurf::shape_speed(mesh, limit, Eigen::Map<const Eigen::Matrix3Xd>(y.data() + off, 3, n),
-                                                        Eigen::Map<const Eigen::Matrix3Xd>(yp.data() + off, 3, n)));
-  }
-  return fastest;
-}
-
-RestObservables Simulation::rest_observables(double t, const std::vector<double>& y) const {
-  const MechanicsSystem& sys = *cells_.system;
-  RestObservables o;
-  o.time = t;
-  o.contact_area = sys.contact_areas(y.data());
-  for (int c = 0; c < sys.num_cells(); ++c) {
-    o.ids.push_back(sys.cell_id(c));
-    o.pressure.push_back(sys.pressure_dof(c) >= 0 ? y[sys.pressure_dof(c)] : sys.cell(c).pressure.imposed);
-    o.area.push_back(sys.area(c, y.data()));
-  }
-  return o;
-}
-
 std::optional<Simulation::Outcome> Simulation::at_rest(double t) {
   char buf[240];
   if (scenario_.equilibrium_speed > 0) {
@@ -226,9 +197,8 @@ std::optional<Simulation::Outcome> Simulation::at_rest(double t) {
     }
   }
   if (scenario_.equilibrium_rate > 0) {
-    RestObservables now = rest_observables(t, integrator_->state());
-    const std::optional<ObservableRate> fastest = fastest_relative_rate(last_observables_, now);
-    last_observables_ = std::move(now);
+    const std::optional<ObservableRate> fastest = fastest_relative_rate(last_observables_, current_observables_);
+    last_observables_ = current_observables_;
     if (fastest && fastest->rate < scenario_.equilibrium_rate) {
       std::snprintf(buf, sizeof buf, "equilibrium at t = %g (fastest observable change %.3g per tau, the %s, < %.3g)",
                     t, fastest->rate, fastest->what.c_str(), scenario_.equilibrium_rate);
@@ -238,40 +208,11 @@ std::optional<Simulation::Outcome> Simulation::at_rest(double t) {
   return std::nullopt;
 }
 
-TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,
-                                     const std::vector<Tessellation>& surfaces) {
-  const MechanicsSystem& sys = *cells_.system;
-  TrajectoryFrame f;
-  f.time = t;
-  const std::vector<double> shares = sys.adhesion_energy_shares(y.data()), contact = sys.contact_areas(y.data());
-  for (int c = 0; c < sys.num_cells(); ++c) {
-    const int off = sys.first_dof(c), n = sys.cell(c).num_vertices();
-    CellFrame cf;
-    cf.id = sys.cell_id(c);
-    cf.positions.assign(y.begin() + off, y.begin() + off + 3 * n);
-    cf.velocities.assign(yp.begin() + off, yp.begin() + off + 3 * n);
-    cf.pressure = sys.pressure_dof(c) >= 0 ? y[sys.pressure_dof(c)] : sys.cell(c).pressure.imposed;
-    cf.volume = sys.volume(c, y.data());
-    cf.area = sys.area(c, y.data());
-    cf.energy = sys.energy(c, y.data());
-    cf.adhesion_energy = shares[c];
-    cf.contact_area = contact[c];
-    if (const auto it = cells_.remeshed_aspect.find(cf.id); it != cells_.remeshed_aspect.end())
-      cf.remeshed_aspect = it->second;
-    // The tessellation is linear in the control points: applied to the velocities it gives
-    // the velocities of the same limit points.
-    const Tessellation rate = cells_.tessellator(c).tessellate(Eigen::Map<const Eigen::Matrix3Xd>(yp.data() + off, 3, n));
-    for (const auto& p : surfaces[c].vertices) cf.surface_positions.insert(cf.surface_positions.end(), p.data(), p.data() + 3);
-    for (const auto& v : rate.vertices) cf.surface_velocities.insert(cf.surface_velocities.end(), v.data(), v.data() + 3);
-    f.cells.push_back(std::move(cf));
-  }
-  return f;
-}
-
 Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& progress) {
   const MechanicsSystem& sys = *cells_.system;
-  const std::vector<Tessellation> initial = cells_.limit_surfaces(cells_.y);
-  if (const std::string hit = cells_.intersections(initial); !hit.empty())
+  // Before any distribution (the partition follows the contact list): every rank checks every
+  // cell, once.
+  if (const std::string hit = cells_.intersections(cells_.limit_surfaces(cells_.y)); !hit.empty())
     return {Outcome::surfaces_intersect, "the initial surfaces intersect (" + hit + "): move the cells apart"};
   // Consistent initial conditions first: a state IDA cannot start from leaves no empty file.
   cells_.system->update_contacts(cells_.y.data(), true);
@@ -282,7 +223,8 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
   }
   for (const auto& e : events_) e->begin(t0_);
   std::vector<TrajectoryWriter::CellTopology> topo;
-  for (int c = 0; c < sys.num_cells(); ++c) topo.push_back(topology(c, initial[c]));
+  if (writes_output())
+    for (int c = 0; c < sys.num_cells(); ++c) topo.push_back(topology(c));
   const std::vector<std::pair<std::string, std::string>> metadata = {
       {"configuration", scenario_.resolved},
       {"code", std::string("activesurf ") + version},
@@ -312,14 +254,15 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
                                double(s.error_test_failures), s.last_step};
   };
   const std::function<void(double)> output = [&](double t) {
-    last_surfaces_ = cells_.limit_surfaces(integrator_->state());
+    last_surfaces_ = frame_surfaces(integrator_->state());
+    const TrajectoryFrame frame = frame_at(t, integrator_->state(), integrator_->state_derivative(), last_surfaces_);
     if (writer) {
       try {
         // Cells born (divisions) or remeshed since the last frame get their groups first.
         std::vector<TrajectoryWriter::CellTopology> living;
-        for (int c = 0; c < sys.num_cells(); ++c) living.push_back(topology(c, last_surfaces_[c]));
+        for (int c = 0; c < sys.num_cells(); ++c) living.push_back(topology(c));
         writer->prepare(living);
-        writer->append(frame_at(t, integrator_->state(), integrator_->state_derivative(), last_surfaces_), stats_row());
+        writer->append(frame, stats_row());
       } catch (const TrajectoryWriteError& e) {
         write_error = e.what();
       }
@@ -333,7 +276,7 @@ Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& 
 
   try {
     output(t0_);
-    if (scenario_.equilibrium_rate > 0) last_observables_ = rest_observables(t0_, integrator_->state());
+    last_observables_ = current_observables_;
     return advance(times, output, progress);
   } catch (const TrajectoryWriteError& e) {
     const int kept = static_cast<int>(times.size());
@@ -371,7 +314,7 @@ Simulation::Outcome Simulation::advance(const std::vector<double>& times,
     if (auto stopped = handle_events(t_out, times)) return *stopped;
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, statistics().steps});
-    if (const std::string hit = cells_.intersections(last_surfaces_); !hit.empty())
+    if (const std::string hit = surface_crossings(last_surfaces_); !hit.empty())
       return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
                                                "); that state is frame " + std::to_string(times.size() - 1) + " in " +
                                                scenario_.output};

@@ -14,6 +14,7 @@
 #include "events/remeshing_event.hpp"
 #include "events/reparametrisation_event.hpp"
 #include "integrators/integrator.hpp"
+#include "parallel/distributed_system.hpp"
 #include "io/trajectory_file.hpp"
 #include "simulation/rest_criterion.hpp"
 #include "simulation/scenario.hpp"
@@ -95,8 +96,20 @@ class Simulation {
   // The output loop after the first frame: integrate, write, check, stop at rest or t_end.
   Outcome advance(const std::vector<double>& times,
                   const std::function<void(double)>& output, const std::function<void(const Progress&)>& progress);
+  // The frame at t, every cell's on the writing rank (no cells elsewhere), from this rank's
+  // cells' data; sets current_observables_ on every rank. Collective. surfaces: frame_surfaces.
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,
                            const std::vector<Tessellation>& surfaces);
+  // Distributed runs: the cells' current distribution; null in serial runs.
+  const DistributedSystem* distributed() const;
+  // The cells this rank computes frame data for: every cell, or (distributed) her own.
+  std::vector<int> frame_cells() const;
+  // Limit surfaces at state y of the frame cells and (distributed) of the cells near them,
+  // which the guard needs; the other cells' left empty. One per cell.
+  std::vector<Tessellation> frame_surfaces(const std::vector<double>& y);
+  // The intersection guard on frame_surfaces: "" or the first crossings (CellPopulation::
+  // describe), the same on every rank. Collective.
+  std::string surface_crossings(const std::vector<Tessellation>& surfaces) const;
   // At a stop of the integrator at t: offers every event the chance to act, and restarts the
   // integrator where one did; an outcome when an event stops the run (`times`: the frames
   // written so far).
@@ -112,12 +125,11 @@ class Simulation {
   bool remeshes_cells() const { return scenario_.remesh_aspect_ratio > 0; }
   // Replaces the system's cells by those of a restart frame (ids, lineage, state).
   void rebuild_from_frame(const TrajectoryFrame& f, const std::string& h5_path);
-  // The output topology of cell c, with its limit-surface tessellation.
-  TrajectoryWriter::CellTopology topology(int c, const Tessellation& surface) const;
+  // The output topology of cell c (its control mesh and limit-surface tessellation).
+  TrajectoryWriter::CellTopology topology(int c);
   // The equilibrium test: the fastest normal, non-rigid motion of any cell's limit surface.
+  // Collective.
   double shape_speed(const std::vector<double>& y, const std::vector<double>& yp);
-  // The observables the rate criterion compares, of the state y at time t.
-  RestObservables rest_observables(double t, const std::vector<double>& y) const;
   // The outcome at rest when either criterion holds at the frame just written at t.
   std::optional<Outcome> at_rest(double t);
 
@@ -137,8 +149,9 @@ class Simulation {
   RemeshingEvent* remeshing_;
   std::vector<LoggedEvent> log_;
   std::vector<std::string> warnings_;
-  std::vector<Tessellation> last_surfaces_;  // of the last frame written
-  RestObservables last_observables_;         // of the last frame written (equilibrium_rate > 0)
+  std::vector<Tessellation> last_surfaces_;  // of the last frame written (frame_surfaces)
+  // The rate criterion's observables of the last frame written and of the one before it.
+  RestObservables current_observables_, last_observables_;
 };
 
 }  // namespace activesurf

@@ -2,7 +2,8 @@
 """activesurf-run under mpirun: a 4-cell cluster, the doublet, two dividing cells (2 -> 4) and
 two cells of which one is remeshed at a located root, on 1 (--distributed, the cluster), 2 and
 3 ranks give the serial direct run's trajectory (and remeshing time) to the solvers'
-tolerance, in a file with every dataset of the serial one; the Euler reference on 2 and 3
+tolerance, in a file with every dataset of the serial one (each equal to it: the ranks
+compute their own cells' frame data, rank 0 gathers it); the Euler reference on 2 and 3
 ranks gives the serial Euler run's; a 2-rank run restarted on 1 and on 3 ranks continues like
 the uninterrupted serial run; a linear solver that cannot run distributed is refused.
 
@@ -110,6 +111,25 @@ def same_datasets(a, b):
     return True
 
 
+def largest_dataset_difference(a, b):
+    """Largest difference over every numeric dataset under /cells (positions, velocities, the
+    scalars, the limit surfaces), each relative to its largest magnitude in a: the ranks
+    compute their cells' frame data and rank 0 gathers it, so a cell's data written in
+    another's place differs by O(1). None when the files differ in shape."""
+    worst = 0.0
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        names = []
+        fa["cells"].visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) and o.dtype.kind == "f" else None)
+        for n in names:
+            x, y = np.asarray(fa["cells"][n]), np.asarray(fb["cells"].get(n, np.empty(0)))
+            if x.shape != y.shape:
+                return None
+            scale = np.abs(x).max()
+            if scale > 0:
+                worst = max(worst, np.abs(x - y).max() / scale)
+    return worst
+
+
 def main():
     driver, postproc, mpiexec = sys.argv[1:4]
     sys.path.insert(0, postproc)
@@ -148,6 +168,12 @@ def main():
                 checks[f"{name} on {n} rank(s) equals the serial run"] = rel is not None and rel < tolerance
                 if n == 2:
                     checks[f"{name}: the 2-rank file has every dataset of the serial one"] = ran and same_datasets(serial, out)
+                if n >= 2:
+                    # Velocities agree less closely than positions (rates of the snapping cells).
+                    every = largest_dataset_difference(serial, out) if ran and ok else None
+                    print(f"{name} on {n} ranks: every cell dataset differs by {every} of its magnitude")
+                    checks[f"{name} on {n} ranks: every cell dataset equals the serial run's"] = (
+                        every is not None and every < 1e-3)
             if name == "cluster":
                 # The overlapping cell blocks (rows fetched across ranks) give the same run.
                 for n in (2, 3):

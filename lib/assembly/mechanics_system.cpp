@@ -427,12 +427,6 @@ double MechanicsSystem::adhesion_energy(const double* y) const {
   return std::accumulate(share.begin(), share.end(), 0.0);
 }
 
-std::vector<double> MechanicsSystem::contact_areas(const double* y) const {
-  std::vector<double> area = adhesion_energy_shares(y);
-  for (double& a : area) a = contact_area_of_share(a);
-  return area;
-}
-
 double MechanicsSystem::contact_area_of_share(double share) const {
   if (!adhesion_) return 0;
   const AdhesionPotential& phi = adhesion_->term.potential();

@@ -138,11 +138,10 @@ class MechanicsSystem {
   // Each cell's share of the adhesion energy between cells (half of every pair energy it
   // takes part in).
   std::vector<double> adhesion_energy_shares(const double* y) const;
-  // Energy-equivalent contact area of each cell: sum over partners J of W_IJ / (2 pi zeta_min),
-  // the area a flat patch at the optimal separation d* would need to bind with the same
-  // energy (zeta of paper Eq. 37; docs/output-format.md). Zero without adhesion.
-  std::vector<double> contact_areas(const double* y) const;
-  // The same from a cell's share of the adhesion energy (adhesion_energy_shares).
+  // A cell's energy-equivalent contact area from its share of the adhesion energy
+  // (adhesion_energy_shares): sum over partners J of W_IJ / (2 pi zeta_min), the area a flat
+  // patch at the optimal separation d* would need to bind with the same energy (zeta of paper
+  // Eq. 37; docs/output-format.md). Zero without adhesion.
   double contact_area_of_share(double share) const;
 
   // Per-cell observables of a state.

@@ -99,14 +99,16 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
     observed.insert(observed.end(), {pressure, area, contact});
   }
   // Every cell's place in what rank 0 (the frame) and every rank (the observables) receive:
-  // rank by rank, each rank's cells in increasing index.
+  // rank by rank, each rank's cells in increasing index. Only the writer needs the frame's
+  // counts (and so the other cells' tessellators).
   std::vector<int> order;
   std::vector<int> frame_counts(d ? d->ranks() : 1, 0), observed_counts(frame_counts.size(), 0);
   for (int r = 0; r < static_cast<int>(frame_counts.size()); ++r)
     for (int c = 0; c < sys.num_cells(); ++c)
       if (!d || d->owner(c) == r) {
         order.push_back(c);
-        frame_counts[r] += kFrameScalars + 6 * sys.cell(c).num_vertices() + 6 * cells_.tessellator(c).num_points();
+        if (writes_output())
+          frame_counts[r] += kFrameScalars + 6 * sys.cell(c).num_vertices() + 6 * cells_.tessellator(c).num_points();
         observed_counts[r] += 3;
       }
   if (d) {

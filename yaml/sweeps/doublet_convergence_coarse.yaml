@@ -6,8 +6,8 @@
 #   /usr/bin/python3 postproc/doublet_study.py convergence --from-sweep doublet_convergence_coarse
 # Every run stops at t = 10 (no rest test: the late creep, docs/validation.md, would stop the
 # levels at different times), so that the pressures compared are those of one semi-discrete
-# trajectory at one time; tolerances 1e-6 put the time integration's error below the finest
-# level's (the level differences are >= 1e-5 of P). Cost on the 2-core VM: level 1 26 s,
+# trajectory at one time; tolerances 1e-6 (level 1 and 2 runs at 1e-6 and 1e-7 agree to 2e-5
+# and 2e-8 of P, where levels 1 and 2 differ by 9e-4: check the finest pair likewise). Cost on the 2-core VM: level 1 26 s,
 # level 2 137 s at tolerance 1e-7; level 3 did not reach t = 1 in 75 min at 1e-7 beside two
 # other runs, hence 1e-6. One subdivision of the interaction quadrature at every level, as in the
 # study at 0.02: the quadrature refines with the mesh.

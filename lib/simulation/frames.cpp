@@ -37,9 +37,13 @@ std::vector<double> gathered(MPI_Comm comm, const std::vector<double>& mine, con
 
 }  // namespace
 
+const ReplicatedStateIntegrator* Simulation::replicated() const {
+  return dynamic_cast<const ReplicatedStateIntegrator*>(integrator_.get());
+}
+
 const DistributedSystem* Simulation::distributed() const {
-  const auto* replicated = dynamic_cast<const ReplicatedStateIntegrator*>(integrator_.get());
-  return replicated ? &replicated->distributed() : nullptr;
+  const ReplicatedStateIntegrator* r = replicated();
+  return r ? &r->distributed() : nullptr;
 }
 
 std::vector<int> Simulation::frame_cells() const {
@@ -101,16 +105,17 @@ TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, con
   // Every cell's place in what rank 0 (the frame) and every rank (the observables) receive:
   // rank by rank, each rank's cells in increasing index. Only the writer needs the frame's
   // counts (and so the other cells' tessellators).
-  std::vector<int> order;
-  std::vector<int> frame_counts(d ? d->ranks() : 1, 0), observed_counts(frame_counts.size(), 0);
-  for (int r = 0; r < static_cast<int>(frame_counts.size()); ++r)
-    for (int c = 0; c < sys.num_cells(); ++c)
-      if (!d || d->owner(c) == r) {
-        order.push_back(c);
-        if (writes_output())
-          frame_counts[r] += kFrameScalars + 6 * sys.cell(c).num_vertices() + 6 * cells_.tessellator(c).num_points();
-        observed_counts[r] += 3;
-      }
+  const int ranks = d ? d->ranks() : 1;
+  std::vector<std::vector<int>> by_rank(ranks);
+  for (int c = 0; c < sys.num_cells(); ++c) by_rank[d ? d->owner(c) : 0].push_back(c);
+  std::vector<int> order, frame_counts(ranks, 0), observed_counts(ranks, 0);
+  for (int r = 0; r < ranks; ++r)
+    for (int c : by_rank[r]) {
+      order.push_back(c);
+      if (writes_output())
+        frame_counts[r] += kFrameScalars + 6 * sys.cell(c).num_vertices() + 6 * cells_.tessellator(c).num_points();
+      observed_counts[r] += 3;
+    }
   if (d) {
     packed = gathered(comm_, packed, frame_counts, false);
     observed = gathered(comm_, observed, observed_counts, true);

@@ -106,8 +106,8 @@ void Simulation::distribute_over(MPI_Comm comm) {
 }
 
 int Simulation::repartitions() const {
-  const auto* replicated = dynamic_cast<const ReplicatedStateIntegrator*>(integrator_.get());
-  return replicated ? replicated->repartitions() : 0;
+  const ReplicatedStateIntegrator* r = replicated();
+  return r ? r->repartitions() : 0;
 }
 
 bool Simulation::failed_anywhere(bool ok) const {

@@ -14,12 +14,14 @@
 #include "events/remeshing_event.hpp"
 #include "events/reparametrisation_event.hpp"
 #include "integrators/integrator.hpp"
-#include "parallel/distributed_system.hpp"
 #include "io/trajectory_file.hpp"
 #include "simulation/rest_criterion.hpp"
 #include "simulation/scenario.hpp"
 
 namespace activesurf {
+
+class DistributedSystem;
+class ReplicatedStateIntegrator;
 
 // Triangles as the trajectory stores them: 3 vertex indices per triangle, one after another.
 std::vector<int> flat_triangles(const std::vector<Triangle>& triangles);
@@ -100,7 +102,8 @@ class Simulation {
   // cells' data; sets current_observables_ on every rank. Collective. surfaces: frame_surfaces.
   TrajectoryFrame frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,
                            const std::vector<Tessellation>& surfaces);
-  // Distributed runs: the cells' current distribution; null in serial runs.
+  // Distributed runs: the integrator and the cells' current distribution; null in serial runs.
+  const ReplicatedStateIntegrator* replicated() const;
   const DistributedSystem* distributed() const;
   // The cells this rank computes frame data for: every cell, or (distributed) her own.
   std::vector<int> frame_cells() const;

@@ -132,6 +132,17 @@ foreach(ranks 1 2 3)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
     PROCESSORS ${ranks} LABELS mpi)
 endforeach()
+# The events' per-cell work by each cell's owner (OwnersCompute), on 1, 2 and 3 ranks.
+add_executable(test_distributed_events parallel/test_distributed_events.cpp support/mpi_gtest_main.cpp)
+target_link_libraries(test_distributed_events PRIVATE activesurf_simulation GTest::gtest activesurf_warnings)
+target_include_directories(test_distributed_events PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(ranks 1 2 3)
+  add_test(NAME distributed_events_np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:test_distributed_events>)
+  set_tests_properties(distributed_events_np${ranks} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    PROCESSORS ${ranks} LABELS mpi)
+endforeach()
 # activesurf-run under mpirun: 1 (--distributed), 2 and 3 ranks equal the serial run; a
 # 2-rank run restarts on 1 and 3 ranks (~75 s).
 add_test(NAME driver_run_mpi

@@ -4,6 +4,7 @@ add_library(activesurf_events
   cell_cycles.cpp
   cell_population.cpp
   cell_spec.cpp
+  cell_work.cpp
   contact_list_event.cpp
   division.cpp
   division_event.cpp

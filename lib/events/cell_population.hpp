@@ -10,6 +10,7 @@
 
 #include "assembly/mechanics_system.hpp"
 #include "events/cell_spec.hpp"
+#include "events/cell_work.hpp"
 #include "geometry/limit_tessellation.hpp"
 #include "geometry/surface_intersections.hpp"
 #include "io/trajectory_file.hpp"
@@ -37,6 +38,9 @@ struct CellPopulation {
   // are absent): what decides when the remeshing event remeshes it again. Part of the state
   // a frame stores, so a restart decides alike.
   std::map<CellId, double> remeshed_aspect;
+  // Who computes the events' per-cell work (every cell here, unless a distributed run says
+  // otherwise: Simulation sets each cell's owner at every stop).
+  std::shared_ptr<const CellWork> work = std::make_shared<CellWork>();
 
   // A fresh id, never used in this run (ids grow: a daughter's is larger than every id before).
   CellId new_id() { return next_id_++; }

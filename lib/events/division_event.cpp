@@ -54,13 +54,12 @@ std::optional<EventOutcome> DivisionEvent::apply(double t, CellPopulation& cells
     CellModel model;
     Eigen::Matrix3Xd positions, material;
   };
-  std::vector<Daughter> born;
-  DivisionRecord record{t, {}};
-  for (const CellId mother : mothers) {
+  // Each mother's cut by whoever computes her work (CellWork): the plane's normal, her volume,
+  // the section's area, then each daughter's control points and material coordinates.
+  const auto cuts = compute_each(*cells.work, mothers, [&](CellId mother) {
     const int c = sys.index_of(mother);
     const CellModel& m = sys.cell(c);
-    const CellLineage parent = cells.lineage.at(mother);
-    const CellSpec& spec = cells.founders.at(parent.founder);
+    const CellSpec& spec = cells.founders.at(cells.lineage.at(mother).founder);
     const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
     const Tessellation surface = cells.tessellator(c).tessellate(X);
     Eigen::Vector3d normal;
@@ -72,17 +71,36 @@ std::optional<EventOutcome> DivisionEvent::apply(double t, CellPopulation& cells
       if (growth_.longest_axis) normal = hertwig_normal(surface, normal);
     }
     const DivisionShapes shapes = divide_shape(surface, normal, growth_.separation, make_icosphere(spec.level));
-    DivisionRecord::Division division{mother, {}, normal, measure_surface(*m.table, X).volume, shapes.cross_section, {}};
+    std::vector<double> cut = {normal.x(), normal.y(), normal.z(), measure_surface(*m.table, X).volume,
+                               shapes.cross_section};
     const bool patterned = !spec.parameters.tension_pattern.empty();
     const Tessellation material = patterned ? cells.tessellator(c).tessellate(cells.material.at(mother)) : Tessellation{};
+    for (const Eigen::Matrix3Xd& points : shapes.daughters) {
+      const Eigen::Matrix3Xd at = patterned ? nearest_material(surface, material, points)
+                                            : cells.founder_template(cells.lineage.at(mother).founder).positions;
+      cut.insert(cut.end(), points.data(), points.data() + points.size());
+      cut.insert(cut.end(), at.data(), at.data() + at.size());
+    }
+    return cut;
+  });
+  std::vector<Daughter> born;
+  DivisionRecord record{t, {}};
+  for (const CellId mother : mothers) {
+    const std::vector<double>& cut = cuts.at(mother);
+    const CellLineage parent = cells.lineage.at(mother);
+    const CellSpec& spec = cells.founders.at(parent.founder);
+    const SphereCell& proto = cells.founder_template(parent.founder);
+    const long n = proto.positions.cols();
+    DivisionRecord::Division division{mother, {}, Eigen::Vector3d(cut[0], cut[1], cut[2]), cut[3], cut[4], {}};
     for (int k = 0; k < 2; ++k) {
-      const SphereCell& proto = cells.founder_template(parent.founder);
-      Daughter d{cells.new_id(), proto.model, shapes.daughters[k],
-                 patterned ? nearest_material(surface, material, shapes.daughters[k]) : proto.positions};
+      const double* points = cut.data() + 5 + k * 6 * n;
+      Daughter d{cells.new_id(), proto.model, Eigen::Map<const Eigen::Matrix3Xd>(points, 3, n),
+                 Eigen::Map<const Eigen::Matrix3Xd>(points + 3 * n, 3, n)};
       // V0 = the volume at birth, growing from there (set_target_volume).
       const double volume = measure_surface(*d.model.table, d.positions).volume;
       set_target_volume(d.model.pressure, volume, t, cycles.cycle_time(d.id));
-      if (patterned) d.model.tension = TensionTerm(*d.model.table, pattern_tension_at_points(spec, *d.model.table, d.material));
+      if (!spec.parameters.tension_pattern.empty())
+        d.model.tension = TensionTerm(*d.model.table, pattern_tension_at_points(spec, *d.model.table, d.material));
       cells.lineage[d.id] = CellLineage{mother, t, parent.generation + 1, parent.founder, volume};
       division.daughters[k] = d.id;
       division.daughter_volumes[k] = volume;

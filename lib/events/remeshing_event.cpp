@@ -48,13 +48,25 @@ std::vector<Event::RootFunction> RemeshingEvent::root_functions(const CellPopula
   return {{threshold_, cell_measure(system, [](const TriangleMesh& mesh, const auto& X) { return worst_aspect_ratio(mesh, X); })}};
 }
 
-RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X,
-                                                        double aspect) const {
+namespace {
+
+// Which mesh a new net is on, and how it was made (the record's words): what travels from the
+// process that computes a remesh to the others (RemeshingEvent::remeshed_net's numbers).
+enum class NetMesh { founders_icosphere = 0, own = 1, new_mesh = 2 };
+const char* const kMethods[] = {"icosphere refit", "icosphere refit, relaxed", "relaxed", "CGAL",
+                                "CGAL, as relaxation found no better net"};
+
+}  // namespace
+
+std::vector<double> RemeshingEvent::remeshed_net(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X,
+                                                 double aspect) const {
   const CellModel& old = cells.system->cell(c);
   const CellId id = cells.system->cell_id(c);
   const CellSpec& spec = cells.specs.at(id);
-  CellOnMesh out{old, {}, {}, 0, "CGAL"};
-  bool done = false;
+  NetMesh on = NetMesh::new_mesh;
+  int method = 3;
+  std::shared_ptr<const TriangleMesh> mesh;
+  Eigen::Matrix3Xd positions;
   if (on_icosphere_) {
     // Below the net's own ratio too: at a located root that ratio is the threshold only to
     // IDA's root tolerance, maybe just under it, and a net already as good as asked for is
@@ -62,40 +74,69 @@ RemeshingEvent::CellOnMesh RemeshingEvent::remeshed_cell(CellPopulation& cells, 
     // 4x dearer mesh.
     const double well_shaped = std::min({threshold_, kWellShapedAspectRatio, (1 - 1e-3) * aspect});
     if (std::optional<Remeshed> refit = refit_star_shaped(*old.mesh, X, make_icosphere(spec.level))) {
-      // The founder's own model: its mesh (so the cell shares patterns and tables again) and
-      // parameters, on the refitted points.
-      out.model = cells.founder_template(cells.lineage.at(id).founder).model;
-      Remeshed relaxed = relax_control_net(*out.model.mesh, refit->control.positions, well_shaped);
-      out.positions = std::move(relaxed.control.positions);
-      out.method = relaxed.sweeps > 0 ? "icosphere refit, relaxed" : "icosphere refit";
-      done = true;
+      // The founder's own mesh (so the cell shares patterns and tables again), on the refitted
+      // points.
+      on = NetMesh::founders_icosphere;
+      mesh = cells.founder_template(cells.lineage.at(id).founder).model.mesh;
+      Remeshed relaxed = relax_control_net(*mesh, refit->control.positions, well_shaped);
+      positions = std::move(relaxed.control.positions);
+      method = relaxed.sweeps > 0 ? 1 : 0;
     } else if (Remeshed relaxed = relax_control_net(*old.mesh, X, well_shaped); relaxed.sweeps > 0) {  // a better net
-      out.positions = std::move(relaxed.control.positions);
-      out.method = "relaxed";
-      done = true;
+      on = NetMesh::own;
+      mesh = old.mesh;
+      positions = std::move(relaxed.control.positions);
+      method = 2;
     } else {
       // On a thin wedge's sharp edge the relaxation can find no better net; CGAL's mesh (with
       // ~4x the vertices) is the way out there (growth seed 2 at l~ = 0.1 kept her net at 2.60
       // and folded at t = 5).
-      out.method = "CGAL, as relaxation found no better net";
+      method = 4;
     }
   }
-  if (!done) {
+  if (on == NetMesh::new_mesh) {
     const double area = measure_surface(*old.table, X).area;
     Remeshed r = remesh_limit_surface(*old.mesh, X, target_edge(area, spec.level));
-    out.model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(r.control.mesh), spec.parameters);
-    out.positions = std::move(r.control.positions);
+    mesh = std::make_shared<const TriangleMesh>(std::move(r.control.mesh));
+    positions = std::move(r.control.positions);
   }
-  out.model.pressure = old.pressure;
-  out.aspect_ratio = worst_aspect_ratio(*out.model.mesh, out.positions);
+  Eigen::Matrix3Xd material = positions;  // unused without a pattern; kept the size of the positions
   if (!spec.parameters.tension_pattern.empty()) {
     const Tessellation surface = cells.tessellator(c).tessellate(X);
-    const Tessellation material = cells.tessellator(c).tessellate(cells.material.at(id));
-    out.material = nearest_material(surface, material, out.positions);
-    out.model.tension = TensionTerm(*out.model.table, pattern_tension_at_points(spec, *out.model.table, out.material));
-  } else {
-    out.material = out.positions;  // unused without a pattern; kept the size of the positions
+    const Tessellation old_material = cells.tessellator(c).tessellate(cells.material.at(id));
+    material = nearest_material(surface, old_material, positions);
   }
+  // kind, method, worst aspect ratio, vertices, triangles (their corners if a new mesh),
+  // control points, material coordinates.
+  std::vector<double> net = {double(on), double(method), worst_aspect_ratio(*mesh, positions),
+                             double(positions.cols()), double(mesh->num_triangles())};
+  if (on == NetMesh::new_mesh)
+    for (const Triangle& t : mesh->triangles()) net.insert(net.end(), t.begin(), t.end());
+  net.insert(net.end(), positions.data(), positions.data() + positions.size());
+  net.insert(net.end(), material.data(), material.data() + material.size());
+  return net;
+}
+
+RemeshingEvent::CellOnMesh RemeshingEvent::on_new_net(CellPopulation& cells, int c, const std::vector<double>& net) const {
+  const CellModel& old = cells.system->cell(c);
+  const CellId id = cells.system->cell_id(c);
+  const CellSpec& spec = cells.specs.at(id);
+  const auto on = static_cast<NetMesh>(net[0]);
+  const int vertices = static_cast<int>(net[3]), triangles = static_cast<int>(net[4]);
+  std::size_t at = 5;
+  CellOnMesh out{old, {}, {}, net[2], kMethods[static_cast<int>(net[1])]};
+  if (on == NetMesh::founders_icosphere) {
+    out.model = cells.founder_template(cells.lineage.at(id).founder).model;
+  } else if (on == NetMesh::new_mesh) {
+    std::vector<Triangle> corners(triangles);
+    for (Triangle& t : corners)
+      for (int& v : t) v = static_cast<int>(net[at++]);
+    out.model = make_cell_on_mesh(std::make_shared<const TriangleMesh>(vertices, std::move(corners)), spec.parameters);
+  }
+  out.positions = Eigen::Map<const Eigen::Matrix3Xd>(net.data() + at, 3, vertices);
+  out.material = Eigen::Map<const Eigen::Matrix3Xd>(net.data() + at + 3 * vertices, 3, vertices);
+  out.model.pressure = old.pressure;
+  if (!spec.parameters.tension_pattern.empty())
+    out.model.tension = TensionTerm(*out.model.table, pattern_tension_at_points(spec, *out.model.table, out.material));
   return out;
 }
 
@@ -103,15 +144,14 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
   if (threshold_ <= 0) return std::nullopt;
   MechanicsSystem& sys = *cells.system;
   const std::vector<double>& y = cells.y;
-  RemeshRecord record{t, {}};
-  std::vector<double> next;
-  std::vector<std::pair<CellId, CellOnMesh>> replaced;
+  auto points_of = [&](int c) {
+    return Eigen::Map<const Eigen::Matrix3Xd>(y.data() + sys.first_dof(c), 3, sys.cell(c).num_vertices());
+  };
+  std::vector<CellId> due_cells;
+  std::map<CellId, double> aspect_of;
   for (int c = 0; c < sys.num_cells(); ++c) {
-    const CellModel& m = sys.cell(c);
     const CellId id = sys.cell_id(c);
-    const Eigen::Map<const Eigen::Matrix3Xd> X(y.data() + sys.first_dof(c), 3, m.num_vertices());
-    const double aspect = worst_aspect_ratio(*m.mesh, X);
-    const auto own = y.begin() + sys.first_dof(c);
+    const double aspect = worst_aspect_ratio(*sys.cell(c).mesh, points_of(c));
     // At a located root the worst ratio equals the threshold to IDA's root tolerance. A cell
     // whose remeshed net came out above the threshold (a sharp rim the target edge does not
     // resolve) is remeshed again only once its ratio has grown by a quarter since: remeshing it
@@ -121,21 +161,35 @@ std::optional<EventOutcome> RemeshingEvent::apply(double t, CellPopulation& cell
     const auto last = cells.remeshed_aspect.find(id);
     const bool came_out_above = last != cells.remeshed_aspect.end() && last->second > threshold_;
     const double due = came_out_above ? 1.25 * last->second : threshold_ * (1 - 1e-6);
-    if (aspect <= due) {
+    if (aspect > due) due_cells.push_back(id), aspect_of[id] = aspect;
+  }
+  if (due_cells.empty()) return std::nullopt;
+  const auto nets = compute_each(*cells.work, due_cells, [&](CellId id) {
+    const int c = sys.index_of(id);
+    return remeshed_net(cells, c, points_of(c), aspect_of.at(id));
+  });
+  RemeshRecord record{t, {}};
+  std::vector<double> next;
+  std::vector<std::pair<CellId, CellOnMesh>> replaced;
+  for (int c = 0; c < sys.num_cells(); ++c) {
+    const CellModel& m = sys.cell(c);
+    const CellId id = sys.cell_id(c);
+    const auto own = y.begin() + sys.first_dof(c);
+    const auto net = nets.find(id);
+    if (net == nets.end()) {
       next.insert(next.end(), own, own + m.num_dofs());
       continue;
     }
-    CellOnMesh fresh = remeshed_cell(cells, c, X, aspect);
-    const double before = measure_surface(*m.table, X).volume;
+    CellOnMesh fresh = on_new_net(cells, c, net->second);
+    const double before = measure_surface(*m.table, points_of(c)).volume;
     const double after = measure_surface(*fresh.model.table, fresh.positions).volume;
-    record.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect, fresh.aspect_ratio,
+    record.cells.push_back({id, m.num_vertices(), fresh.model.num_vertices(), aspect_of.at(id), fresh.aspect_ratio,
                             after / before - 1, fresh.method});
     next.insert(next.end(), fresh.positions.data(), fresh.positions.data() + fresh.positions.size());
     // The pressure as it was: a first guess, which the consistent start re-solves.
     if (m.has_pressure_dof()) next.push_back(y[sys.pressure_dof(c)]);
     replaced.emplace_back(id, std::move(fresh));
   }
-  if (replaced.empty()) return std::nullopt;
   for (auto& [id, fresh] : replaced) {
     cells.remeshed_aspect[id] = fresh.aspect_ratio;
     cells.material[id] = std::move(fresh.material);

@@ -47,7 +47,10 @@ class RemeshingEvent : public Event {
     double aspect_ratio = 0;
     std::string method;  // as in the record
   };
-  CellOnMesh remeshed_cell(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X, double aspect) const;
+  // The net, computed by the process that computes cell c's work (CellWork), as the numbers
+  // the others receive; on_new_net builds the cell on it, on every process.
+  std::vector<double> remeshed_net(CellPopulation& cells, int c, const Eigen::Matrix3Xd& X, double aspect) const;
+  CellOnMesh on_new_net(CellPopulation& cells, int c, const std::vector<double>& net) const;
 
   double threshold_;
   bool on_icosphere_;

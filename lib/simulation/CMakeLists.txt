@@ -3,6 +3,7 @@ add_library(activesurf_simulation
   initial_perturbation.cpp
   rest_criterion.cpp
   frames.cpp
+  owners_compute.cpp
   restart_cells.cpp
   scenario.cpp
   term_registry.cpp

@@ -11,6 +11,7 @@
 #include "parallel/distributed_support.hpp"
 #include "parallel/mpi_check.hpp"
 #include "parallel/replicated_state_integrator.hpp"
+#include "simulation/owners_compute.hpp"
 #include "simulation/xdmf_writer.hpp"
 #include "subdivision/quadrature.hpp"
 #include "version.hpp"
@@ -130,6 +131,13 @@ double Simulation::next_event_stop() const {
 
 std::optional<Simulation::Outcome> Simulation::handle_events(double t, const std::vector<double>& times) {
   cells_.y = integrator_->state();
+  // The cells are those the integrator distributed (divisions and remeshes restart it): their
+  // owners compute the events' per-cell work.
+  if (const ReplicatedStateIntegrator* r = replicated()) {
+    std::map<CellId, int> owners;
+    for (int c = 0; c < cells_.system->num_cells(); ++c) owners[cells_.system->cell_id(c)] = r->distributed().owner(c);
+    cells_.work = std::make_shared<OwnersCompute>(comm_, std::move(owners));
+  }
   bool changed = false;
   for (const auto& e : events_) {
     std::optional<EventOutcome> did = e->apply(t, cells_);

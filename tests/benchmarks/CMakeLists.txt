@@ -22,3 +22,7 @@ target_link_libraries(bench_remesh PRIVATE activesurf_geometry activesurf_warnin
 #   bench_remesh_frame RUN.h5 FRAME LEVEL [CELL NX NY NZ SEPARATION]
 add_executable(bench_remesh_frame bench_remesh_frame.cpp)
 target_link_libraries(bench_remesh_frame PRIVATE activesurf_events activesurf_warnings)
+
+# The events' per-cell work by owner: mpirun -np N bench_distributed_events yaml/sheet_6x6.yaml
+add_executable(bench_distributed_events bench_distributed_events.cpp)
+target_link_libraries(bench_distributed_events PRIVATE activesurf_simulation activesurf_warnings)

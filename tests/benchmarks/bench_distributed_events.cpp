@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
   s.growth.plane.reset();
   CellPopulation cells = population(s, ranks);
   const int n = cells.system->num_cells();
+  // Twice: the first includes what a process builds once (the founders' template cells).
+  const double first_remesh = slowest([&] { RemeshingEvent(1.0, true).apply(1.0, cells); });
+  cells.remeshed_aspect.clear();  // so that every cell is due again
   const double remesh = slowest([&] { RemeshingEvent(1.0, true).apply(1.0, cells); });
   ReparametrisationOptions options;
   if (argc == 3) options.max_iterations = std::atoi(argv[2]);
@@ -74,8 +77,9 @@ int main(int argc, char** argv) {
   const double t = division.next_stop(cells);
   const double divide = slowest([&] { division.apply(t, cells); });
   if (rank == 0)
-    std::printf("%d ranks, %d cells: remeshing %.2f s, reparametrisation %.2f s, division %.2f s (%d cells after)\n",
-                ranks, n, remesh, reparametrise, divide, cells.system->num_cells());
+    std::printf("%d ranks, %d cells: remeshing %.2f s (the first time %.2f s), reparametrisation %.2f s, division %.2f s "
+                "(%d cells after)\n",
+                ranks, n, remesh, first_remesh, reparametrise, divide, cells.system->num_cells());
   MPI_Finalize();
   return 0;
 }

@@ -120,29 +120,24 @@ target_link_libraries(test_events PRIVATE activesurf_events)
 # Distributed cells (MPI): the same tests on 1, 2 and 3 ranks (oversubscribed on 2 cores;
 # CI runs as root, which Open MPI refuses unless told). Label mpi: scripts/run-sanitizers.sh
 # runs these with full unwinding, to tell Open MPI's exit-time allocations from ours.
-add_executable(test_distributed_system parallel/test_distributed_system.cpp parallel/test_distributed_ida.cpp
-  parallel/test_distributed_euler.cpp
-  support/mpi_gtest_main.cpp)
-target_link_libraries(test_distributed_system PRIVATE activesurf_parallel activesurf_geometry GTest::gtest activesurf_warnings)
-target_include_directories(test_distributed_system PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(ranks 1 2 3)
-  add_test(NAME distributed_system_np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:test_distributed_system>)
-  set_tests_properties(distributed_system_np${ranks} PROPERTIES
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
-    PROCESSORS ${ranks} LABELS mpi)
-endforeach()
-# The events' per-cell work by each cell's owner (OwnersCompute), on 1, 2 and 3 ranks.
-add_executable(test_distributed_events parallel/test_distributed_events.cpp support/mpi_gtest_main.cpp)
-target_link_libraries(test_distributed_events PRIVATE activesurf_simulation GTest::gtest activesurf_warnings)
-target_include_directories(test_distributed_events PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-foreach(ranks 1 2 3)
-  add_test(NAME distributed_events_np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:test_distributed_events>)
-  set_tests_properties(distributed_events_np${ranks} PROPERTIES
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
-    PROCESSORS ${ranks} LABELS mpi)
-endforeach()
+# activesurf_mpi_test(name library sources...): tests name_np1..3 of executable test_<name>.
+function(activesurf_mpi_test name library)
+  add_executable(test_${name} ${ARGN} support/mpi_gtest_main.cpp)
+  target_link_libraries(test_${name} PRIVATE ${library} GTest::gtest activesurf_warnings)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(ranks 1 2 3)
+    add_test(NAME ${name}_np${ranks}
+      COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks} $<TARGET_FILE:test_${name}>)
+    set_tests_properties(${name}_np${ranks} PROPERTIES
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+      PROCESSORS ${ranks} LABELS mpi)
+  endforeach()
+endfunction()
+activesurf_mpi_test(distributed_system activesurf_parallel parallel/test_distributed_system.cpp
+  parallel/test_distributed_ida.cpp parallel/test_distributed_euler.cpp)
+target_link_libraries(test_distributed_system PRIVATE activesurf_geometry)
+# The events' per-cell work by each cell's owner (OwnersCompute).
+activesurf_mpi_test(distributed_events activesurf_simulation parallel/test_distributed_events.cpp)
 # activesurf-run under mpirun: 1 (--distributed), 2 and 3 ranks equal the serial run; a
 # 2-rank run restarts on 1 and 3 ranks (~75 s).
 add_test(NAME driver_run_mpi

@@ -53,6 +53,7 @@ namespace {
 // Which mesh a new net is on, and how it was made (the record's words): what travels from the
 // process that computes a remesh to the others (RemeshingEvent::remeshed_net's numbers).
 enum class NetMesh { founders_icosphere = 0, own = 1, new_mesh = 2 };
+enum Method { by_refit, by_refit_relaxed, by_own_relaxed, by_cgal, by_cgal_after_relaxation };  // kMethods' order
 const char* const kMethods[] = {"icosphere refit", "icosphere refit, relaxed", "relaxed", "CGAL",
                                 "CGAL, as relaxation found no better net"};
 
@@ -64,7 +65,7 @@ std::vector<double> RemeshingEvent::remeshed_net(CellPopulation& cells, int c, c
   const CellId id = cells.system->cell_id(c);
   const CellSpec& spec = cells.specs.at(id);
   NetMesh on = NetMesh::new_mesh;
-  int method = 3;
+  Method method = by_cgal;
   std::shared_ptr<const TriangleMesh> mesh;
   Eigen::Matrix3Xd positions;
   if (on_icosphere_) {
@@ -80,17 +81,17 @@ std::vector<double> RemeshingEvent::remeshed_net(CellPopulation& cells, int c, c
       mesh = cells.founder_template(cells.lineage.at(id).founder).model.mesh;
       Remeshed relaxed = relax_control_net(*mesh, refit->control.positions, well_shaped);
       positions = std::move(relaxed.control.positions);
-      method = relaxed.sweeps > 0 ? 1 : 0;
+      method = relaxed.sweeps > 0 ? by_refit_relaxed : by_refit;
     } else if (Remeshed relaxed = relax_control_net(*old.mesh, X, well_shaped); relaxed.sweeps > 0) {  // a better net
       on = NetMesh::own;
       mesh = old.mesh;
       positions = std::move(relaxed.control.positions);
-      method = 2;
+      method = by_own_relaxed;
     } else {
       // On a thin wedge's sharp edge the relaxation can find no better net; CGAL's mesh (with
       // ~4x the vertices) is the way out there (growth seed 2 at l~ = 0.1 kept her net at 2.60
       // and folded at t = 5).
-      method = 4;
+      method = by_cgal_after_relaxation;
     }
   }
   if (on == NetMesh::new_mesh) {

@@ -2,7 +2,7 @@
 
 #include <Eigen/Dense>
 
-#include "parallel/mpi_check.hpp"
+#include "parallel/all_gathered.hpp"
 
 namespace activesurf {
 
@@ -26,14 +26,7 @@ std::set<ElementCrossing> united_crossings(const DistributedSystem& d, const std
   std::vector<int> mine;
   for (const ElementCrossing& p : found)
     if (d.owner(p[0]) == d.rank()) mine.insert(mine.end(), p.begin(), p.end());
-  const int count = static_cast<int>(mine.size());
-  std::vector<int> counts(d.ranks()), displacements(d.ranks(), 0);
-  check_mpi(MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, d.comm()), "MPI_Allgather (crossing counts)");
-  for (int r = 1; r < d.ranks(); ++r) displacements[r] = displacements[r - 1] + counts[r - 1];
-  std::vector<int> all(displacements.back() + counts.back());
-  check_mpi(MPI_Allgatherv(mine.data(), count, MPI_INT, all.data(), counts.data(), displacements.data(), MPI_INT,
-                           d.comm()),
-            "MPI_Allgatherv (crossings)");
+  const std::vector<int> all = all_gathered(d.comm(), mine, MPI_INT, "MPI_Allgatherv (crossings)");
   std::set<ElementCrossing> out;
   for (std::size_t k = 0; k + 3 < all.size(); k += 4) out.insert({all[k], all[k + 1], all[k + 2], all[k + 3]});
   return out;

@@ -2,6 +2,7 @@
 add_library(activesurf_simulation
   initial_perturbation.cpp
   rest_criterion.cpp
+  founding_population.cpp
   frames.cpp
   owners_compute.cpp
   restart_cells.cpp

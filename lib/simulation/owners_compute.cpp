@@ -1,25 +1,8 @@
 #include "simulation/owners_compute.hpp"
 
-#include "parallel/mpi_check.hpp"
+#include "parallel/all_gathered.hpp"
 
 namespace activesurf {
-namespace {
-
-// Every rank's `mine`, in rank order, on every rank.
-template <class T>
-std::vector<T> all_gathered(MPI_Comm comm, const std::vector<T>& mine, MPI_Datatype type, const char* what) {
-  int ranks = 1;
-  check_mpi(MPI_Comm_size(comm, &ranks), "MPI_Comm_size");
-  const int count = static_cast<int>(mine.size());
-  std::vector<int> counts(ranks), displacements(ranks, 0);
-  check_mpi(MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm), what);
-  for (int r = 1; r < ranks; ++r) displacements[r] = displacements[r - 1] + counts[r - 1];
-  std::vector<T> all(displacements.back() + counts.back());
-  check_mpi(MPI_Allgatherv(mine.data(), count, type, all.data(), counts.data(), displacements.data(), type, comm), what);
-  return all;
-}
-
-}  // namespace
 
 OwnersCompute::OwnersCompute(MPI_Comm comm, std::map<CellId, int> owners) : comm_(comm), owners_(std::move(owners)) {
   check_mpi(MPI_Comm_rank(comm_, &rank_), "MPI_Comm_rank");
@@ -32,8 +15,8 @@ bool OwnersCompute::computes(CellId id) const {
 }
 
 std::string OwnersCompute::share(std::map<CellId, std::vector<double>>& results, const std::string& failure) const {
-  // One message each: the error (its length first, so that the first rank's can be told
-  // apart), then per result its id, length and numbers.
+  // Two messages: each rank's error (NUL-terminated, empty for none), then per result its id,
+  // length and numbers.
   std::vector<char> error(failure.begin(), failure.end());
   error.push_back('\0');
   const std::vector<char> errors = all_gathered(comm_, error, MPI_CHAR, "MPI_Allgatherv (event errors)");

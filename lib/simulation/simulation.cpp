@@ -11,6 +11,7 @@
 #include "parallel/distributed_support.hpp"
 #include "parallel/mpi_check.hpp"
 #include "parallel/replicated_state_integrator.hpp"
+#include "simulation/founding_population.hpp"
 #include "simulation/owners_compute.hpp"
 #include "simulation/xdmf_writer.hpp"
 #include "subdivision/quadrature.hpp"
@@ -18,17 +19,7 @@
 
 namespace activesurf {
 
-namespace {
-
-CellPopulation population_of(const Scenario& scenario) {
-  BuiltSystem built = build_system(scenario);
-  return CellPopulation(scenario.cells, std::move(built.system), std::move(built.y0), std::move(built.specs),
-                        std::move(built.material));
-}
-
-}  // namespace
-
-Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), cells_(population_of(scenario_)) {
+Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), cells_(founding_population(scenario_)) {
   auto reparametrisation = std::make_unique<ReparametrisationEvent>(
       scenario_.reparametrisation_threshold, scenario_.reparametrisation_period, scenario_.reparametrisation);
   auto division = std::make_unique<DivisionEvent>(scenario_.growth);
@@ -45,11 +36,6 @@ Simulation::Simulation(Scenario scenario) : scenario_(std::move(scenario)), cell
   events_.push_back(std::move(remeshing));
   make_integrator();
   const MechanicsSystem& sys = *cells_.system;
-  // The scenario's cells are the founders, born at 0.
-  for (int c = 0; c < sys.num_cells(); ++c) {
-    const CellId id = sys.cell_id(c);
-    cells_.lineage[id] = CellLineage{-1, 0.0, 0, static_cast<int>(id), sys.cell(c).pressure.V0(0)};
-  }
   // The interaction double sum resolves the potential only if its points lie closer than l
   // (docs/user-guide.md): estimate their spacing as sqrt(area / points).
   if (scenario_.adhesion_depth > 0)

@@ -14,23 +14,18 @@
 #include "events/division_event.hpp"
 #include "events/remeshing_event.hpp"
 #include "events/reparametrisation_event.hpp"
+#include "simulation/founding_population.hpp"
 #include "simulation/owners_compute.hpp"
-#include "simulation/scenario.hpp"
 
 using namespace activesurf;
 
 namespace {
 
+// The scenario's cells, dealt round robin over the ranks.
 CellPopulation population(const Scenario& s, int ranks) {
-  BuiltSystem built = build_system(s);
-  CellPopulation cells(s.cells, std::move(built.system), std::move(built.y0), std::move(built.specs),
-                       std::move(built.material));
+  CellPopulation cells = founding_population(s);
   std::map<CellId, int> owners;
-  for (int c = 0; c < cells.system->num_cells(); ++c) {
-    const CellId id = cells.system->cell_id(c);
-    cells.lineage[id] = CellLineage{-1, 0.0, 0, static_cast<int>(id), cells.system->cell(c).pressure.V0(0)};
-    owners[id] = c % ranks;
-  }
+  for (int c = 0; c < cells.system->num_cells(); ++c) owners[cells.system->cell_id(c)] = c % ranks;
   cells.work = std::make_shared<OwnersCompute>(MPI_COMM_WORLD, owners);
   return cells;
 }

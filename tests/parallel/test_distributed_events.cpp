@@ -11,8 +11,8 @@
 #include "events/division_event.hpp"
 #include "events/remeshing_event.hpp"
 #include "events/reparametrisation_event.hpp"
+#include "simulation/founding_population.hpp"
 #include "simulation/owners_compute.hpp"
-#include "simulation/scenario.hpp"
 
 using namespace activesurf;
 
@@ -40,17 +40,6 @@ Scenario four_spheroids() {
         << "], level: 2, tension: 1.0, bending_modulus: 0.01, viscosity: 1.0, friction: 0.1}\n";
   }
   return read_scenario(path);
-}
-
-CellPopulation population(const Scenario& s) {
-  BuiltSystem built = build_system(s);
-  CellPopulation cells(s.cells, std::move(built.system), std::move(built.y0), std::move(built.specs),
-                       std::move(built.material));
-  for (int c = 0; c < cells.system->num_cells(); ++c) {
-    const CellId id = cells.system->cell_id(c);
-    cells.lineage[id] = CellLineage{-1, 0.0, 0, static_cast<int>(id), cells.system->cell(c).pressure.V0(0)};
-  }
-  return cells;
 }
 
 // The owners' work, counting the cells this rank computed.
@@ -98,7 +87,7 @@ void expect_same_population(const CellPopulation& serial, const CellPopulation& 
 
 TEST(DistributedEvents, EachCellsOwnerComputesHerWorkAndEveryRankGetsTheSerialPopulation) {
   const Scenario s = four_spheroids();
-  CellPopulation serial = population(s), distributed = population(s);
+  CellPopulation serial = founding_population(s), distributed = founding_population(s);
   int mine = 0;
 
   // Remeshing (every cell is past the threshold).

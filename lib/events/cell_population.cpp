@@ -42,10 +42,38 @@ Tessellation CellPopulation::limit_surface(int c, const std::vector<double>& sta
       Eigen::Map<const Eigen::Matrix3Xd>(state.data() + system->first_dof(c), 3, system->cell(c).num_vertices()));
 }
 
-std::vector<Tessellation> CellPopulation::limit_surfaces(const std::vector<double>& state) {
-  std::vector<Tessellation> surfaces;
-  for (int c = 0; c < system->num_cells(); ++c) surfaces.push_back(limit_surface(c, state));
-  return surfaces;
+std::set<ElementCrossing> CellPopulation::crossings(const std::vector<double>& state, std::vector<Tessellation>* surfaces,
+                                                   std::size_t max_reported) {
+  const int n = system->num_cells();
+  std::vector<Tessellation> made;
+  if (!surfaces) surfaces = &made;
+  surfaces->resize(n);
+  std::vector<Eigen::Vector3d> lo(n), hi(n);
+  std::vector<char> mine(n, 0), near(n, 0);
+  for (int c = 0; c < n; ++c) {
+    const Eigen::Map<const Eigen::Matrix3Xd> X(state.data() + system->first_dof(c), 3, system->cell(c).num_vertices());
+    lo[c] = X.rowwise().minCoeff();
+    hi[c] = X.rowwise().maxCoeff();
+    mine[c] = near[c] = work->computes(system->cell_id(c));
+  }
+  for (int b = 0; b < n; ++b)
+    for (int a = 0; a < n && !near[b]; ++a)
+      if (mine[a] && (lo[a].array() <= hi[b].array()).all() && (lo[b].array() <= hi[a].array()).all()) near[b] = 1;
+  for (int c = 0; c < n; ++c)
+    if (near[c] && (*surfaces)[c].triangles.empty()) (*surfaces)[c] = limit_surface(c, state);
+  // Each crossing travels under the id of the first of its cells that this process computes.
+  std::map<CellId, std::vector<double>> found;
+  for (const ElementCrossing& p : crossing_elements(*surfaces, max_reported, mine)) {
+    std::vector<double>& of = found[system->cell_id(mine[p[0]] ? p[0] : p[2])];
+    of.insert(of.end(), p.begin(), p.end());
+  }
+  std::vector<CellId> ids;
+  for (int c = 0; c < n; ++c) ids.push_back(system->cell_id(c));
+  std::set<ElementCrossing> out;
+  for (const auto& [id, numbers] : compute_each(*work, ids, [&](CellId id) { return found[id]; }))
+    for (std::size_t k = 0; k + 3 < numbers.size(); k += 4)
+      out.insert({int(numbers[k]), int(numbers[k + 1]), int(numbers[k + 2]), int(numbers[k + 3])});
+  return out;
 }
 
 std::string CellPopulation::describe(const std::set<ElementCrossing>& crossings) const {
@@ -58,10 +86,6 @@ std::string CellPopulation::describe(const std::set<ElementCrossing>& crossings)
            " element " + std::to_string(eb);
   }
   return out;
-}
-
-std::string CellPopulation::intersections(const std::vector<Tessellation>& surfaces) const {
-  return describe(crossing_elements(surfaces));
 }
 
 }  // namespace activesurf

@@ -51,14 +51,24 @@ struct CellPopulation {
   const LimitTessellator& tessellator(int c);
   const Eigen::SparseMatrix<double>& limit_matrix(int c);
   void forget_mesh(CellId id);
-  // Cell c's limit surface at state `state` (laid out as the system), and every cell's.
+  // Cell c's limit surface at state `state` (laid out as the system).
   Tessellation limit_surface(int c, const std::vector<double>& state);
-  std::vector<Tessellation> limit_surfaces(const std::vector<double>& state);
-  // Crossing control elements (crossing_elements) named: "" for none, else the first three,
+  // The crossing control elements of the cells' limit surfaces at `state` (crossing_elements,
+  // up to max_reported per process), found by the processes that compute the cells' work
+  // (`work`): each looks for the crossings her cells take part in, on the surfaces of her
+  // cells and of those whose control-point boxes overlap theirs, and every process receives
+  // the union. A Loop limit surface lies in the convex hull of its control points (its points
+  // are convex combinations of them), so two surfaces that cross have overlapping boxes: the
+  // union is empty exactly when a search over every cell finds nothing. `surfaces` (optional,
+  // one per cell): tessellations already made are used, those made are stored. Collective
+  // when `work` is.
+  std::set<ElementCrossing> crossings(const std::vector<double>& state, std::vector<Tessellation>* surfaces = nullptr,
+                                      std::size_t max_reported = 16);
+  // Crossing control elements named: "" for none, else the first three,
   // "cell 3 element 12 with itself element 40, ...".
   std::string describe(const std::set<ElementCrossing>& crossings) const;
-  // describe(crossing_elements(surfaces)), surfaces one per cell.
-  std::string intersections(const std::vector<Tessellation>& surfaces) const;
+  // describe(crossings(state)).
+  std::string intersections(const std::vector<double>& state) { return describe(crossings(state)); }
 
  private:
   CellId next_id_ = 0;

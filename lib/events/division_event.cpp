@@ -131,7 +131,7 @@ std::optional<EventOutcome> DivisionEvent::apply(double t, CellPopulation& cells
   records_.push_back(record);
   EventOutcome outcome{record.describe(), ""};
   // A daughter must not start inside a neighbour (or her sister).
-  if (const std::string hit = cells.intersections(cells.limit_surfaces(cells.y)); !hit.empty())
+  if (const std::string hit = cells.intersections(cells.y); !hit.empty())
     outcome.stop = "after the " + outcome.description + " the surfaces intersect (" + hit + ")";
   return outcome;
 }

@@ -45,7 +45,8 @@ bool triangles_cross(const Tri& a, const Tri& b) {
 }
 
 std::vector<SurfaceIntersection> find_surface_intersections(const std::vector<Tessellation>& cells,
-                                                            std::size_t max_reported) {
+                                                            std::size_t max_reported,
+                                                            const std::vector<char>& involving) {
   struct Item {
     int cell, triangle;
     Box box;
@@ -82,6 +83,7 @@ std::vector<SurfaceIntersection> find_surface_intersections(const std::vector<Te
     for (std::size_t i = 0; i < members.size(); ++i)
       for (std::size_t j = i + 1; j < members.size(); ++j) {
         const Item &a = items[members[i]], &b = items[members[j]];
+        if (!involving.empty() && !involving[a.cell] && !involving[b.cell]) continue;
         const Eigen::Vector3d lo = a.box.lo.cwiseMax(b.box.lo), hi = a.box.hi.cwiseMin(b.box.hi);
         if ((lo.array() > hi.array()).any()) continue;
         if (key(lo) != bucket) continue;  // each pair is decided in one bucket only
@@ -98,9 +100,10 @@ std::vector<SurfaceIntersection> find_surface_intersections(const std::vector<Te
   return out;
 }
 
-std::set<ElementCrossing> crossing_elements(const std::vector<Tessellation>& cells, std::size_t max_reported) {
+std::set<ElementCrossing> crossing_elements(const std::vector<Tessellation>& cells, std::size_t max_reported,
+                                            const std::vector<char>& involving) {
   std::set<ElementCrossing> pairs;
-  for (const auto& h : find_surface_intersections(cells, max_reported)) {
+  for (const auto& h : find_surface_intersections(cells, max_reported, involving)) {
     ElementCrossing p{h.cell_a, h.triangle_a / 4, h.cell_b, h.triangle_b / 4};
     if (std::make_pair(p[2], p[3]) < std::make_pair(p[0], p[1])) p = {p[2], p[3], p[0], p[1]};
     pairs.insert(p);

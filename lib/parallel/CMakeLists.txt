@@ -6,7 +6,6 @@ add_library(activesurf_parallel
   owned_preconditioner.cpp
   distributed_cell_schwarz.cpp
   distributed_support.cpp
-  distributed_surfaces.cpp
   distributed_ida.cpp
   distributed_euler.cpp
   replicated_state_integrator.cpp)

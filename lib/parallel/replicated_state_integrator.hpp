@@ -43,8 +43,9 @@ class ReplicatedStateIntegrator : public Integrator {
   const std::vector<double>& state() const override { return y_; }
   const std::vector<double>& state_derivative() const override { return yp_; }
   SolverStatistics statistics() const override;
-  // The current distribution (after initialize).
+  // The current distribution (after initialize: started()).
   const DistributedSystem& distributed() const { return *distributed_; }
+  bool started() const { return distributed_ != nullptr; }
   // How often advance_to moved cells between ranks (the partitions of initialize not counted).
   int repartitions() const { return repartitions_; }
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 
 #include "geometry/shape_speed.hpp"
-#include "parallel/distributed_surfaces.hpp"
 #include "parallel/mpi_check.hpp"
 #include "parallel/replicated_state_integrator.hpp"
 #include "simulation/simulation.hpp"
@@ -43,7 +42,7 @@ const ReplicatedStateIntegrator* Simulation::replicated() const {
 
 const DistributedSystem* Simulation::distributed() const {
   const ReplicatedStateIntegrator* r = replicated();
-  return r ? &r->distributed() : nullptr;
+  return r && r->started() ? &r->distributed() : nullptr;
 }
 
 std::vector<int> Simulation::frame_cells() const {
@@ -54,19 +53,14 @@ std::vector<int> Simulation::frame_cells() const {
 }
 
 std::vector<Tessellation> Simulation::frame_surfaces(const std::vector<double>& y) {
-  const MechanicsSystem& sys = *cells_.system;
-  std::vector<Tessellation> surfaces(sys.num_cells());
-  const DistributedSystem* d = distributed();
-  const std::vector<char> needed = d ? cells_near_owned(*d, sys, y.data()) : std::vector<char>(sys.num_cells(), 1);
-  for (int c = 0; c < sys.num_cells(); ++c)
-    if (needed[c]) surfaces[c] = cells_.limit_surface(c, y);
+  std::vector<Tessellation> surfaces(cells_.system->num_cells());
+  for (int c : frame_cells()) surfaces[c] = cells_.limit_surface(c, y);
   return surfaces;
 }
 
-std::string Simulation::surface_crossings(const std::vector<Tessellation>& surfaces) const {
-  const std::set<ElementCrossing> found = crossing_elements(surfaces);
-  const DistributedSystem* d = distributed();
-  return cells_.describe(d ? united_crossings(*d, found) : found);
+std::string Simulation::surface_crossings(const std::vector<double>& y, std::vector<Tessellation>& surfaces) {
+  share_work_by_owners();
+  return cells_.describe(cells_.crossings(y, &surfaces));
 }
 
 TrajectoryFrame Simulation::frame_at(double t, const std::vector<double>& y, const std::vector<double>& yp,

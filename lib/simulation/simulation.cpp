@@ -115,15 +115,17 @@ double Simulation::next_event_stop() const {
   return next;
 }
 
+void Simulation::share_work_by_owners() {
+  if (comm_ == MPI_COMM_NULL) return;
+  std::map<CellId, int> owners;
+  if (const DistributedSystem* d = distributed())
+    for (int c = 0; c < cells_.system->num_cells(); ++c) owners[cells_.system->cell_id(c)] = d->owner(c);
+  cells_.work = std::make_shared<OwnersCompute>(comm_, std::move(owners));
+}
+
 std::optional<Simulation::Outcome> Simulation::handle_events(double t, const std::vector<double>& times) {
   cells_.y = integrator_->state();
-  // The cells are those the integrator distributed (divisions and remeshes restart it): their
-  // owners compute the events' per-cell work.
-  if (const ReplicatedStateIntegrator* r = replicated()) {
-    std::map<CellId, int> owners;
-    for (int c = 0; c < cells_.system->num_cells(); ++c) owners[cells_.system->cell_id(c)] = r->distributed().owner(c);
-    cells_.work = std::make_shared<OwnersCompute>(comm_, std::move(owners));
-  }
+  share_work_by_owners();
   bool changed = false;
   for (const auto& e : events_) {
     std::optional<EventOutcome> did = e->apply(t, cells_);
@@ -204,9 +206,10 @@ std::optional<Simulation::Outcome> Simulation::at_rest(double t) {
 
 Simulation::Outcome Simulation::run(const std::function<void(const Progress&)>& progress) {
   const MechanicsSystem& sys = *cells_.system;
-  // Before any distribution (the partition follows the contact list): every rank checks every
-  // cell, once.
-  if (const std::string hit = cells_.intersections(cells_.limit_surfaces(cells_.y)); !hit.empty())
+  // Before any distribution (the partition follows the contact list): the ranks share the
+  // cells by id.
+  share_work_by_owners();
+  if (const std::string hit = cells_.intersections(cells_.y); !hit.empty())
     return {Outcome::surfaces_intersect, "the initial surfaces intersect (" + hit + "): move the cells apart"};
   // Consistent initial conditions first: a state IDA cannot start from leaves no empty file.
   cells_.system->update_contacts(cells_.y.data(), true);
@@ -308,7 +311,7 @@ Simulation::Outcome Simulation::advance(const std::vector<double>& times,
     if (auto stopped = handle_events(t_out, times)) return *stopped;
     output(t_out);
     if (progress) progress({t_out, scenario_.t_end, statistics().steps});
-    if (const std::string hit = surface_crossings(last_surfaces_); !hit.empty())
+    if (const std::string hit = surface_crossings(integrator_->state(), last_surfaces_); !hit.empty())
       return {Outcome::surfaces_intersect, "stopped: the surfaces intersect at t = " + std::to_string(t_out) + " (" + hit +
                                                "); that state is frame " + std::to_string(times.size() - 1) + " in " +
                                                scenario_.output};

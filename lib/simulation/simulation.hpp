@@ -107,12 +107,16 @@ class Simulation {
   const DistributedSystem* distributed() const;
   // The cells this rank computes frame data for: every cell, or (distributed) her own.
   std::vector<int> frame_cells() const;
-  // Limit surfaces at state y of the frame cells and (distributed) of the cells near them,
-  // which the guard needs; the other cells' left empty. One per cell.
+  // Limit surfaces at state y of the frame cells; the other cells' left empty. One per cell.
   std::vector<Tessellation> frame_surfaces(const std::vector<double>& y);
-  // The intersection guard on frame_surfaces: "" or the first crossings (CellPopulation::
-  // describe), the same on every rank. Collective.
-  std::string surface_crossings(const std::vector<Tessellation>& surfaces) const;
+  // The intersection guard at state y, each rank checking her own cells
+  // (CellPopulation::crossings; `surfaces`: frame_surfaces, to which it adds the neighbours'):
+  // "" or the first crossings (CellPopulation::describe), the same on every rank. Collective.
+  std::string surface_crossings(const std::vector<double>& y, std::vector<Tessellation>& surfaces);
+  // Who computes the events' and the guard's per-cell work: serially this process; distributed,
+  // each cell's owner in the integrator's current distribution (before the first, and for
+  // cells born since, rank id mod ranks: OwnersCompute).
+  void share_work_by_owners();
   // At a stop of the integrator at t: offers every event the chance to act, and restarts the
   // integrator where one did; an outcome when an event stops the run (`times`: the frames
   // written so far).

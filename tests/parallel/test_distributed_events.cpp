@@ -1,7 +1,8 @@
 // The events' per-cell work in a distributed run (OwnersCompute): each cell's owner computes
 // her remesh, reparametrisation or division, and every rank ends with the population the
 // serial event makes — bit for bit, since the owner runs the serial code and the others
-// receive its numbers. Run on 1, 2 and 3 ranks.
+// receive its numbers; and the intersection guard, each rank searching her own cells. Run on
+// 1, 2 and 3 ranks.
 #include <gtest/gtest.h>
 #include <mpi.h>
 
@@ -42,19 +43,31 @@ Scenario four_spheroids() {
   return read_scenario(path);
 }
 
-// The owners' work, counting the cells this rank computed.
+// Four unit spheres in a row (level 1), neighbours overlapping (centres 1.9 apart).
+Scenario row_of_four_overlapping() {
+  const std::string path = ::testing::TempDir() + "row_of_four_" + std::to_string(rank_of_this()) + ".yaml";
+  {
+    std::ofstream f(path);
+    f << "time: {end: 1.0, output_interval: 0.5}\nintegrator: {method: ida}\ncells:\n";
+    for (int c = 0; c < 4; ++c)
+      f << "  - {center: [" << 1.9 * c << ", 0, 0], radius: 1.0, level: 1, tension: 1.0, viscosity: 1.0, friction: 0.1}\n";
+  }
+  return read_scenario(path);
+}
+
+// The owners' work, noting the cells this rank computed.
 class CountingOwners : public CellWork {
  public:
   explicit CountingOwners(std::map<CellId, int> owners) : owners_(MPI_COMM_WORLD, std::move(owners)) {}
   bool computes(CellId id) const override {
     const bool mine = owners_.computes(id);
-    computed += mine;
+    if (mine) computed.insert(id);
     return mine;
   }
   std::string share(std::map<CellId, std::vector<double>>& r, const std::string& failure) const override {
     return owners_.share(r, failure);
   }
-  mutable int computed = 0;
+  mutable std::set<CellId> computed;
 
  private:
   OwnersCompute owners_;
@@ -97,7 +110,7 @@ TEST(DistributedEvents, EachCellsOwnerComputesHerWorkAndEveryRankGetsTheSerialPo
   const auto m2 = RemeshingEvent(2.5, true).apply(1.0, distributed);
   ASSERT_TRUE(m1 && m2);
   EXPECT_EQ(m1->description, m2->description);
-  EXPECT_EQ(work->computed, mine);
+  EXPECT_EQ(int(work->computed.size()), mine);
   expect_same_population(serial, distributed);
 
   // Reparametrisation (by its period, so every cell is due) of the remeshed nets.
@@ -111,7 +124,7 @@ TEST(DistributedEvents, EachCellsOwnerComputesHerWorkAndEveryRankGetsTheSerialPo
   ASSERT_TRUE(r1 && r2);
   EXPECT_EQ(r1->description, r2->description);
   EXPECT_NE(serial.y, start);  // the points moved: the shared numbers were used
-  EXPECT_EQ(work->computed, mine);
+  EXPECT_EQ(int(work->computed.size()), mine);
   expect_same_population(serial, distributed);
 
   // Division: every founder divides at t = 2; the daughters are born on every rank alike.
@@ -123,7 +136,11 @@ TEST(DistributedEvents, EachCellsOwnerComputesHerWorkAndEveryRankGetsTheSerialPo
   const auto v2 = d2.apply(t, distributed);
   ASSERT_TRUE(v1 && v2);
   EXPECT_EQ(v1->description, v2->description);
-  EXPECT_EQ(work->computed, mine);
+  // The mothers by their owners; the daughters' intersection check by rank id mod ranks.
+  int daughters_here = 0;
+  for (int c = 0; c < distributed.system->num_cells(); ++c)
+    daughters_here += distributed.system->cell_id(c) % ranks() == rank_of_this();
+  EXPECT_EQ(int(work->computed.size()), mine + daughters_here);
   EXPECT_EQ(distributed.system->num_cells(), 8);
   expect_same_population(serial, distributed);
   for (const auto& [id, lineage] : serial.lineage) EXPECT_EQ(lineage.birth_volume, distributed.lineage.at(id).birth_volume);
@@ -145,4 +162,41 @@ TEST(DistributedEvents, AFailureOnOneRankStopsEveryRankWithItsMessage) {
   const auto all = compute_each(work, {0, 1, 2}, [](CellId id) { return std::vector<double>{double(id), 2.0 * id}; });
   ASSERT_EQ(all.size(), 3u);
   for (const auto& [id, numbers] : all) EXPECT_EQ(numbers, (std::vector<double>{double(id), 2.0 * id}));
+}
+
+// The guard distributed: each rank tessellates her cells and those whose boxes come near
+// them, and the union over the ranks is the serial search's set — crossings between cells on
+// two ranks and a cell through herself included — while no rank tessellates every cell.
+TEST(DistributedEvents, TheOwnersFindEveryCrossingTheSerialSearchFinds) {
+  const Scenario s = row_of_four_overlapping();
+  CellPopulation serial = founding_population(s), distributed = founding_population(s);
+  // Cell 3 folded through herself: her rightmost control point pulled through to the far side.
+  for (CellPopulation* p : {&serial, &distributed}) {
+    const int off = p->system->first_dof(3);
+    int right = 0;
+    for (int a = 0; a < p->system->cell(3).num_vertices(); ++a)
+      if (p->y[off + 3 * a] > p->y[off + 3 * right]) right = a;
+    p->y[off + 3 * right] -= 5.5;
+  }
+  const std::size_t every = std::size_t(1) << 30;  // no cap: the sets compare exactly
+  const std::set<ElementCrossing> all = serial.crossings(serial.y, nullptr, every);
+  bool self = false;
+  for (const auto& p : all) self = self || (p[0] == 3 && p[2] == 3);
+  ASSERT_TRUE(self) << "cell 3 is not folded through herself: nothing tested";
+
+  // Contiguous owners (cells 0-1 | 2-3 on 2 ranks), so that a rank's neighbours are not all cells.
+  std::map<CellId, int> owners;
+  for (int c = 0; c < 4; ++c) owners[distributed.system->cell_id(c)] = c * ranks() / 4;
+  distributed.work = std::make_shared<OwnersCompute>(MPI_COMM_WORLD, owners);
+  std::vector<Tessellation> surfaces;
+  EXPECT_EQ(distributed.crossings(distributed.y, &surfaces, every), all);
+  if (ranks() > 1) {
+    bool across = false;
+    for (const auto& p : all) across = across || owners.at(distributed.system->cell_id(p[0])) != owners.at(distributed.system->cell_id(p[2]));
+    EXPECT_TRUE(across) << "no crossing between cells of two ranks: nothing tested";
+    int tessellated = 0;
+    for (const Tessellation& t : surfaces) tessellated += !t.triangles.empty();
+    MPI_Allreduce(MPI_IN_PLACE, &tessellated, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+    EXPECT_LT(tessellated, ranks() * 4) << "every rank tessellated every cell";
+  }
 }

@@ -15,7 +15,6 @@
 #include "parallel/cell_partition.hpp"
 #include "parallel/distributed_cell_schwarz.hpp"
 #include "parallel/distributed_support.hpp"
-#include "parallel/distributed_surfaces.hpp"
 #include "parallel/owned_preconditioner.hpp"
 #include "support/distributed_test_systems.hpp"
 
@@ -337,51 +336,4 @@ TEST(CollectiveCallback, EveryRankGetsTheWorstVerdict) {
             }),
             -1);
   EXPECT_EQ(error.find("a degenerate element") != std::string::npos, rank == last) << error;
-}
-
-// The guard distributed: each rank tessellates her cells and those whose boxes come near
-// them, keeps the crossings whose first cell she owns, and the union over the ranks is the
-// serial search's set — crossings between cells on two ranks and a cell through herself
-// included — while no rank tessellates every cell.
-TEST(DistributedSurfaces, TheOwnersFindEveryCrossingTheSerialSearchFinds) {
-  // A row of four cells, neighbours overlapping (centres 1.9 apart, radius 1); cell 3 folded
-  // through herself (her rightmost control point pulled through to the far side).
-  TestSystem t = make_test_system({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1.9, 0, 0), Eigen::Vector3d(3.8, 0, 0),
-                                   Eigen::Vector3d(5.7, 0, 0)},
-                                  1, true, 0.0);
-  const MechanicsSystem& s = *t.system;
-  {
-    const int off = s.first_dof(3);
-    int right = 0;
-    for (int a = 0; a < s.cell(3).num_vertices(); ++a)
-      if (t.y[off + 3 * a] > t.y[off + 3 * right]) right = a;
-    t.y[off + 3 * right] -= 5.5;
-  }
-  t.system->update_contacts(t.y.data(), true);
-  auto surface = [&](int c) {
-    return LimitTessellator(*s.cell(c).mesh)
-        .tessellate(Eigen::Map<const Eigen::Matrix3Xd>(t.y.data() + s.first_dof(c), 3, s.cell(c).num_vertices()));
-  };
-  std::vector<Tessellation> all;
-  for (int c = 0; c < s.num_cells(); ++c) all.push_back(surface(c));
-  const std::size_t every = std::size_t(1) << 30;  // no cap: the sets compare exactly
-  const std::set<ElementCrossing> serial = crossing_elements(all, every);
-  bool self = false;
-  for (const auto& p : serial) self = self || (p[0] == 3 && p[2] == 3);
-  ASSERT_TRUE(self) << "cell 3 is not folded through herself: nothing tested";
-
-  Distributed d = distribute(t);
-  const std::vector<char> near = cells_near_owned(*d.system, s, t.y.data());
-  std::vector<Tessellation> mine(s.num_cells());
-  int tessellated = 0;
-  for (int c = 0; c < s.num_cells(); ++c)
-    if (near[c]) mine[c] = surface(c), ++tessellated;
-  EXPECT_EQ(united_crossings(*d.system, crossing_elements(mine, every)), serial);
-  if (world_size() > 1) {
-    bool across = false;
-    for (const auto& p : serial) across = across || d.system->owner(p[0]) != d.system->owner(p[2]);
-    EXPECT_TRUE(across) << "no crossing between cells of two ranks: nothing tested";
-    MPI_Allreduce(MPI_IN_PLACE, &tessellated, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-    EXPECT_LT(tessellated, world_size() * s.num_cells()) << "every rank tessellated every cell";
-  }
 }

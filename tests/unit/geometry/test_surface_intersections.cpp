@@ -103,6 +103,24 @@ TEST(SurfaceIntersections, FindsOverlappingCellsAndAConstructedSelfIntersectionO
             count_all_pairs({tess.tessellate(folded)}));
 }
 
+// A search restricted to the pairs involving flagged cells finds exactly those: three
+// spheres in a row, each overlapping the next; flagging the last keeps (1, 2), drops (0, 1).
+TEST(SurfaceIntersections, ARestrictedSearchDecidesOnlyPairsWithAFlaggedCell) {
+  const ControlMesh ico = make_icosphere(2);
+  const LimitTessellator tess(ico.mesh);
+  auto at = [&](double x) { return tess.tessellate(fit_sphere(ico.mesh, ico.positions, 1.0, Eigen::Vector3d(x, 0.1, 0))); };
+  const std::vector<Tessellation> row{at(0), at(1.9), at(3.8)};
+  const std::size_t every = 1u << 30;
+  const auto all = find_surface_intersections(row, every);
+  const auto last = find_surface_intersections(row, every, {0, 0, 1});
+  ASSERT_FALSE(last.empty());
+  std::size_t with_last = 0;
+  for (const auto& h : all) with_last += h.cell_a == 2 || h.cell_b == 2;
+  EXPECT_EQ(last.size(), with_last);
+  EXPECT_LT(last.size(), all.size());
+  for (const auto& h : last) EXPECT_TRUE(h.cell_a == 2 || h.cell_b == 2);
+}
+
 // A ray from inside a closed surface through one of its vertices or edges leaves it there:
 // round-off in the barycentric coordinates (0 or 1 exactly at a vertex or an edge) must not
 // let it slip between the triangles that share them. The octahedron is turned at random, so

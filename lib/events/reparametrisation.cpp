@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseLU>
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <vector>
 
@@ -15,27 +16,40 @@ namespace {
 
 // Scalar mass matrix M_ab = int B_a B_b dS and the normal coupling N_(a,alpha) b =
 // int n^alpha B_a B_b dS, assembled together as the saddle matrix [[M x I3, N], [N^T, 0]].
+// Each element's integrals are summed over its quadrature points first, so the triplets are
+// per element, not per point (their sorting was most of a reparametrisation's time).
 Eigen::SparseMatrix<double> saddle_matrix(const BasisTable& table, const Eigen::Matrix3Xd& X,
                                           Eigen::SparseMatrix<double>* scalar_mass) {
   const int n = static_cast<int>(X.cols());
   std::vector<Eigen::Triplet<double>> t, m;
-  const std::size_t per_point = static_cast<std::size_t>(table.max_controls()) * table.max_controls();
-  t.reserve(static_cast<std::size_t>(table.num_elements()) * table.num_points() * per_point * 9);
-  m.reserve(static_cast<std::size_t>(table.num_elements()) * table.num_points() * per_point);
-  for_each_surface_point(table, X, [&](int e, int q, const SurfacePoint& p, double dS) {
-    const auto shape = table.shape_matrix(e, q);
+  const std::size_t per_element = static_cast<std::size_t>(table.max_controls()) * table.max_controls();
+  t.reserve(static_cast<std::size_t>(table.num_elements()) * per_element * 9);
+  m.reserve(static_cast<std::size_t>(table.num_elements()) * per_element);
+  const auto& rule = table.rule();
+  Eigen::MatrixXd w;
+  std::array<Eigen::MatrixXd, 3> wn;
+  for (int e = 0; e < table.num_elements(); ++e) {
     const auto c = table.controls(e);
-    for (std::size_t a = 0; a < c.size(); ++a)
-      for (std::size_t b = 0; b < c.size(); ++b) {
-        const double w = shape(kValue, static_cast<Eigen::Index>(a)) * shape(kValue, static_cast<Eigen::Index>(b)) * dS;
-        m.emplace_back(c[a], c[b], w);
+    const auto K = static_cast<Eigen::Index>(c.size());
+    w.setZero(K, K);
+    for (auto& x : wn) x.setZero(K, K);
+    for (int q = 0; q < table.num_points(); ++q) {
+      const SurfacePoint p = evaluate_surface_point(table, e, q, X);
+      const auto value = table.shape_matrix(e, q).row(kValue);
+      const Eigen::MatrixXd outer = (0.5 * rule.weights[q] * p.jacobian) * value.transpose() * value;
+      w += outer;
+      for (int k = 0; k < 3; ++k) wn[k] += p.n[k] * outer;
+    }
+    for (Eigen::Index a = 0; a < K; ++a)
+      for (Eigen::Index b = 0; b < K; ++b) {
+        m.emplace_back(c[a], c[b], w(a, b));
         for (int k = 0; k < 3; ++k) {
-          t.emplace_back(3 * c[a] + k, 3 * c[b] + k, w);
-          t.emplace_back(3 * c[a] + k, 3 * n + c[b], w * p.n[k]);
-          t.emplace_back(3 * n + c[b], 3 * c[a] + k, w * p.n[k]);
+          t.emplace_back(3 * c[a] + k, 3 * c[b] + k, w(a, b));
+          t.emplace_back(3 * c[a] + k, 3 * n + c[b], wn[k](a, b));
+          t.emplace_back(3 * n + c[b], 3 * c[a] + k, wn[k](a, b));
         }
       }
-  });
+  }
   Eigen::SparseMatrix<double> A(4 * n, 4 * n);
   A.setFromTriplets(t.begin(), t.end());
   scalar_mass->resize(n, n);

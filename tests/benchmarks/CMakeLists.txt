@@ -26,3 +26,8 @@ target_link_libraries(bench_remesh_frame PRIVATE activesurf_events activesurf_wa
 # The events' per-cell work by owner: mpirun -np N bench_distributed_events yaml/sheet_6x6.yaml
 add_executable(bench_distributed_events bench_distributed_events.cpp)
 target_link_libraries(bench_distributed_events PRIVATE activesurf_simulation activesurf_warnings)
+
+# A frame's gather on rank 0 and its write (gather or parallel HDF5):
+#   mpirun -np N bench_frame_output RUN.h5 FRAME [OUT.h5]
+add_executable(bench_frame_output bench_frame_output.cpp)
+target_link_libraries(bench_frame_output PRIVATE activesurf_simulation activesurf_warnings)

@@ -147,12 +147,19 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
       for (; printed < log.size(); ++printed) std::printf("%s\n", log[printed].description.c_str());
       std::fflush(stdout);
     };
+    // On a terminal one line, rewritten at every frame; into a file (a sweep's log, a batch
+    // job's output) a line per frame, so that a long run's log says how far it got and when.
     const Simulation::Outcome outcome = sim.run([&](const Simulation::Progress& p) {
       print_new_events();
-      if (!tty) return;
+      if (mpi.rank != 0) return;
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double eta = p.time > 0 ? wall * (p.t_end - p.time) / p.time : 0;
-      std::fprintf(stderr, "\rt = %-10.4g of %-10.4g steps %-8ld ETA %6.0f s", p.time, p.t_end, p.steps, eta);
+      if (tty) {
+        std::fprintf(stderr, "\rt = %-10.4g of %-10.4g steps %-8ld ETA %6.0f s", p.time, p.t_end, p.steps, eta);
+      } else {
+        std::printf("frame at t = %g of %g: %ld steps, %.0f s\n", p.time, p.t_end, p.steps, wall);
+        std::fflush(stdout);
+      }
     });
     if (tty) std::fprintf(stderr, "\n");
     print_new_events();

@@ -182,6 +182,10 @@ def main():
         checks["short run succeeds"] = r.returncode == 0 and "reached t_end" in r.stdout
         tr = Trajectory(out)
         checks["frames at 0, 0.25, 0.5"] = list(tr.time) == [0.0, 0.25, 0.5]
+        # Not on a terminal: a progress line for every frame after the first, at its time.
+        progress = [l for l in r.stdout.splitlines() if l.startswith("frame at t = ")]
+        checks["a progress line per frame after the first, at its time, when stdout is not a terminal"] = (
+            [float(l.split()[4]) for l in progress] == list(tr.time[1:]) and all(" of 0.5: " in l for l in progress))
         checks["--set reached the run"] = "end: 0.5" in tr.configuration
         # --set can add a section the scenario lacks; its setting then acts (the net moved).
         noisy = os.path.join(tmp, "noisy.h5")

@@ -124,6 +124,11 @@ int run(int argc, char** argv) {
   });
   const double t_mult = timed(10, [&] { d.multiply(n.dy, &n.dydot, n.cj, F.data(), w.data()); });
   const double t_prec = timed(10, [&] { n.solve(F.data(), w.data()); });
+  // The contact search, forced (every element pair searched, the same pairs found): the whole
+  // system's, which the replicated run loop repeats on every rank at a stop that rebuilds it,
+  // and the rank's own cells against her ghosts.
+  const double t_whole_search = timed(2, [&] { s.update_contacts(built.y0.data(), true); });
+  const double t_own_search = timed(2, [&] { d.update_contacts(y.data(), true); });
 
   SUNContext ctx = nullptr;
   MPI_Comm comm = MPI_COMM_WORLD;
@@ -196,6 +201,8 @@ int run(int argc, char** argv) {
     if (!description.empty()) std::printf("%s\n", description.c_str());
     std::printf("seconds (slowest rank): residual %.4f, setup (2 assemblies + block factors) %.4f, J v %.5f, "
                 "preconditioner solve %.5f\n", t_res, t_setup, t_mult, t_prec);
+    std::printf("contact search (forced): the whole system %.4f s, each rank's own cells against her ghosts %.4f s\n",
+                t_whole_search, t_own_search);
     std::printf("GMRES to 1e-2 / 1e-4 / 1e-6 of the scaled residual: %.4f / %.4f / %.4f s (%d / %d / %d iterations; "
                 "at most 120)\n", t_solve[0], t_solve[1], t_solve[2], iterations[0], iterations[1], iterations[2]);
     std::printf("event functions (3), one evaluation: %.5f s gathered and over every cell, %.5f s over own cells "

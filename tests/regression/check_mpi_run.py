@@ -5,7 +5,9 @@ two cells of which one is remeshed at a located root, on 1 (--distributed, the c
 tolerance, in a file with every dataset of the serial one (each equal to it: the ranks
 compute their own cells' frame data, rank 0 gathers it); the Euler reference on 2 and 3
 ranks gives the serial Euler run's; a 2-rank run restarted on 1 and on 3 ranks continues like
-the uninterrupted serial run; a linear solver that cannot run distributed is refused.
+the uninterrupted serial run; the intersection guard refuses overlapping cells and stops a
+folding doublet at the serial run's frame; a linear solver that cannot run distributed is
+refused.
 
 Usage: check_mpi_run.py DRIVER POSTPROC_DIR MPIEXEC
 """
@@ -218,6 +220,41 @@ def main():
             print(f"2-rank run restarted at t = 0.2 on {label}: final positions differ by {rel} of the motion")
             checks[f"a 2-rank run restarts on {label} and continues like the uninterrupted run"] = (
                 rel is not None and rel < tolerance)
+        # The intersection guard's decisions on 2 and 3 ranks, each rank checking her own cells:
+        # cells placed through each other are refused before any step (exit 4, no file), and
+        # a doublet far past the buckling threshold (D~ = 1, level 1) folds through itself and
+        # is stopped at the frame where the serial run stops (exit 4, that frame saved).
+        y = os.path.join(d, "overlapping.yaml")
+        with open(y, "w") as f:
+            f.write(scenario([(-0.9, 0.0, 0.0), (0.9, 0.0, 0.0)], 1))
+        doublet = os.path.join(os.path.dirname(os.path.abspath(postproc)), "yaml", "doublet.yaml")
+        folding = ["--set", "cells.0.level=1", "--set", "cells.1.level=1", "--set", "adhesion.depth=33.3",
+                   "--set", "time.end=2", "--set", "time.output_interval=0.05"]
+
+        def guarded(ranks, path, out, *extra):
+            cmd = [driver, path, "--output", out, "--force", *extra]
+            if ranks is not None:
+                cmd = [mpiexec, "--oversubscribe", "-np", str(ranks)] + cmd
+            p = subprocess.run(cmd, capture_output=True, text=True, timeout=600 * SLOWDOWN)
+            at = p.stderr.split("intersect at t = ")[1].split()[0] if "intersect at t = " in p.stderr else None
+            return p, at
+
+        serial_fold, serial_at = guarded(None, doublet, os.path.join(d, "fold_serial.h5"), *folding)
+        checks["guard: the serial folding doublet stops with exit 4"] = serial_fold.returncode == 4 and serial_at is not None
+        for n in (2, 3):
+            p, _ = guarded(n, y, os.path.join(d, f"overlapping_np{n}.h5"))
+            checks[f"guard: overlapping cells refused on {n} ranks (exit 4, no file)"] = (
+                p.returncode == 4 and "initial surfaces intersect (cell 0 element" in p.stderr
+                and not os.path.exists(os.path.join(d, f"overlapping_np{n}.h5")))
+            out = os.path.join(d, f"fold_np{n}.h5")
+            p, at = guarded(n, doublet, out, *folding)
+            print(f"folding doublet: stopped at t = {serial_at} serially, {at} on {n} ranks (exit {p.returncode})")
+            last = None
+            if os.path.exists(out):
+                with h5py.File(out, "r") as f:
+                    last = float(np.asarray(f["time"])[-1])
+            checks[f"guard: the folding doublet on {n} ranks stops where the serial run does, that frame saved"] = (
+                p.returncode == 4 and at is not None and at == serial_at and last is not None and abs(last - float(at)) < 1e-9)
         # A solver that cannot run distributed is refused, naming the key, on every rank.
         for key, value, says in (("linear_solver", "umfpack", "integrator.linear_solver: 'umfpack' cannot run distributed"),
                                  ("linear_solver: krylov, krylov_overlap", "1", "integrator.krylov_overlap:")):

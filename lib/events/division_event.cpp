@@ -73,12 +73,14 @@ std::optional<EventOutcome> DivisionEvent::apply(double t, CellPopulation& cells
     const DivisionShapes shapes = divide_shape(surface, normal, growth_.separation, make_icosphere(spec.level));
     std::vector<double> cut = {normal.x(), normal.y(), normal.z(), measure_surface(*m.table, X).volume,
                                shapes.cross_section};
+    // A patterned mother's daughters carry the material points nearest theirs; an unpatterned
+    // daughter's are her founder's icosphere, which every process has: not shipped.
     const bool patterned = !spec.parameters.tension_pattern.empty();
     const Tessellation material = patterned ? cells.tessellator(c).tessellate(cells.material.at(mother)) : Tessellation{};
     for (const Eigen::Matrix3Xd& points : shapes.daughters) {
-      const Eigen::Matrix3Xd at = patterned ? nearest_material(surface, material, points)
-                                            : cells.founder_template(cells.lineage.at(mother).founder).positions;
       cut.insert(cut.end(), points.data(), points.data() + points.size());
+      if (!patterned) continue;
+      const Eigen::Matrix3Xd at = nearest_material(surface, material, points);
       cut.insert(cut.end(), at.data(), at.data() + at.size());
     }
     return cut;
@@ -91,15 +93,17 @@ std::optional<EventOutcome> DivisionEvent::apply(double t, CellPopulation& cells
     const CellSpec& spec = cells.founders.at(parent.founder);
     const SphereCell& proto = cells.founder_template(parent.founder);
     const long n = proto.positions.cols();
+    const bool patterned = !spec.parameters.tension_pattern.empty();
+    const long per_daughter = (patterned ? 6 : 3) * n;
     DivisionRecord::Division division{mother, {}, Eigen::Vector3d(cut[0], cut[1], cut[2]), cut[3], cut[4], {}};
     for (int k = 0; k < 2; ++k) {
-      const double* points = cut.data() + 5 + k * 6 * n;
+      const double* points = cut.data() + 5 + k * per_daughter;
       Daughter d{cells.new_id(), proto.model, Eigen::Map<const Eigen::Matrix3Xd>(points, 3, n),
-                 Eigen::Map<const Eigen::Matrix3Xd>(points + 3 * n, 3, n)};
+                 patterned ? Eigen::Matrix3Xd(Eigen::Map<const Eigen::Matrix3Xd>(points + 3 * n, 3, n)) : proto.positions};
       // V0 = the volume at birth, growing from there (set_target_volume).
       const double volume = measure_surface(*d.model.table, d.positions).volume;
       set_target_volume(d.model.pressure, volume, t, cycles.cycle_time(d.id));
-      if (!spec.parameters.tension_pattern.empty())
+      if (patterned)
         d.model.tension = TensionTerm(*d.model.table, pattern_tension_at_points(spec, *d.model.table, d.material));
       cells.lineage[d.id] = CellLineage{mother, t, parent.generation + 1, parent.founder, volume};
       division.daughters[k] = d.id;

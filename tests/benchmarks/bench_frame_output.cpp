@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
                                      f.surface_velocities.size());
       counts[c % ranks] += n;
       if (static_cast<int>(c % ranks) != rank) continue;
-      mine.insert(mine.end(), 6, f.pressure);
+      mine.insert(mine.end(), 6, f.pressure);  // the six scalars (their values do not matter here)
       for (const auto* v : {&f.positions, &f.velocities, &f.surface_positions, &f.surface_velocities})
         mine.insert(mine.end(), v->begin(), v->end());
     }

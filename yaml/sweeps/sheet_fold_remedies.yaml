@@ -3,7 +3,9 @@
 # mesh or the physics? Rerun with remeshing (the icosphere refit when a control triangle's
 # aspect ratio passes 2.6) and with remeshing plus self-repulsion (neither is in the paper).
 #   activesurf-sweep yaml/sweeps/sheet_fold_remedies.yaml --output sheet_fold_remedies --jobs 2
-# Level 2, l~ = 0.1, as sheet_adhesion.yaml; ~1-2 h per run on this 2-core VM.
+# Level 2, l~ = 0.1, as sheet_adhesion.yaml. Slow: ~2 h to t = 5, then more than an hour a tau
+# on this 2-core VM (two runs side by side), as the compacting sheet's nets reach 2.6 again
+# within ~0.4 tau of a remesh and every remesh restarts the integrator (docs/validation.md).
 scenario: ../sheet_6x6.yaml
 set:
   adhesion.depth: 5.0

@@ -1,5 +1,6 @@
 #include "events/reparametrisation.hpp"
 
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <array>
@@ -66,7 +67,8 @@ double mean_edge_length(const TriangleMesh& mesh, const Eigen::Matrix3Xd& X) {
 // L2 projection onto the basis of (v . grad) m, the rate at which the material field seen at
 // a fixed mesh point changes when the mesh moves with v.
 Eigen::Matrix3Xd advection_rate(const BasisTable& table, const Eigen::Matrix3Xd& X, const Eigen::Matrix3Xd& V,
-                                const Eigen::Matrix3Xd& material, const Eigen::SparseLU<Eigen::SparseMatrix<double>>& mass) {
+                                const Eigen::Matrix3Xd& material,
+                                const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& mass) {
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(X.cols(), 3);
   for_each_surface_point(table, X, [&](int e, int q, const SurfacePoint& p, double dS) {
     const auto shape = table.shape_matrix(e, q);
@@ -112,10 +114,16 @@ ReparametrisationReport reparametrise(const TriangleMesh& mesh, const BasisTable
     const Eigen::VectorXd z = lu.solve(b);
     return Eigen::Matrix3Xd(Eigen::Map<const Eigen::Matrix3Xd>(z.data(), 3, n));
   };
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> mass;
+  bool mass_analysed = false;
   auto advect = [&](const Eigen::Matrix3Xd& Y, const Eigen::Matrix3Xd& V, Eigen::SparseMatrix<double>& mass_matrix,
                     const Eigen::Matrix3Xd& m) {
     mass_matrix.makeCompressed();
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> mass(mass_matrix);
+    // The mass matrix is symmetric positive definite, its pattern the mesh's: a Cholesky
+    // factorisation, analysed once.
+    if (!mass_analysed) mass.analyzePattern(mass_matrix), mass_analysed = true;
+    mass.factorize(mass_matrix);
+    if (mass.info() != Eigen::Success) throw std::runtime_error("reparametrisation: singular mass matrix");
     return advection_rate(table, Y, V, m, mass);
   };
   for (r.iterations = 0; r.iterations < o.max_iterations; ++r.iterations) {

@@ -26,21 +26,22 @@ Eigen::SparseMatrix<double> saddle_matrix(const BasisTable& table, const Eigen::
   const std::size_t per_element = static_cast<std::size_t>(table.max_controls()) * table.max_controls();
   t.reserve(static_cast<std::size_t>(table.num_elements()) * per_element * 9);
   m.reserve(static_cast<std::size_t>(table.num_elements()) * per_element);
-  const auto& rule = table.rule();
   Eigen::MatrixXd w;
   std::array<Eigen::MatrixXd, 3> wn;
-  for (int e = 0; e < table.num_elements(); ++e) {
+  // for_each_surface_point visits an element's points one after another: sum them from its
+  // first, scatter at its last.
+  for_each_surface_point(table, X, [&](int e, int q, const SurfacePoint& p, double dS) {
     const auto c = table.controls(e);
     const auto K = static_cast<Eigen::Index>(c.size());
-    w.setZero(K, K);
-    for (auto& x : wn) x.setZero(K, K);
-    for (int q = 0; q < table.num_points(); ++q) {
-      const SurfacePoint p = evaluate_surface_point(table, e, q, X);
-      const auto value = table.shape_matrix(e, q).row(kValue);
-      const Eigen::MatrixXd outer = (0.5 * rule.weights[q] * p.jacobian) * value.transpose() * value;
-      w += outer;
-      for (int k = 0; k < 3; ++k) wn[k] += p.n[k] * outer;
+    if (q == 0) {
+      w.setZero(K, K);
+      for (auto& x : wn) x.setZero(K, K);
     }
+    const auto value = table.shape_matrix(e, q).row(kValue);
+    const Eigen::MatrixXd outer = dS * value.transpose() * value;
+    w += outer;
+    for (int k = 0; k < 3; ++k) wn[k] += p.n[k] * outer;
+    if (q + 1 < table.num_points()) return;
     for (Eigen::Index a = 0; a < K; ++a)
       for (Eigen::Index b = 0; b < K; ++b) {
         m.emplace_back(c[a], c[b], w(a, b));
@@ -50,7 +51,7 @@ Eigen::SparseMatrix<double> saddle_matrix(const BasisTable& table, const Eigen::
           t.emplace_back(3 * n + c[b], 3 * c[a] + k, wn[k](a, b));
         }
       }
-  }
+  });
   Eigen::SparseMatrix<double> A(4 * n, 4 * n);
   A.setFromTriplets(t.begin(), t.end());
   scalar_mass->resize(n, n);

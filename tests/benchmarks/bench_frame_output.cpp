@@ -15,6 +15,7 @@
 #include "geometry/limit_tessellation.hpp"
 #include "io/trajectory_file.hpp"
 #include "mesh/triangle_mesh.hpp"
+#include "simulation/simulation.hpp"  // flat_triangles
 
 using namespace activesurf;
 
@@ -27,9 +28,7 @@ TrajectoryWriter::CellTopology topology_of(const CellFrame& c) {
   const int n = static_cast<int>(c.positions.size() / 3);
   const TriangleMesh mesh(n, std::move(triangles));
   const LimitTessellator surface(mesh);  // holds a reference to mesh
-  TrajectoryWriter::CellTopology t{n, c.triangles, surface.num_points(), {}, c.id, c.lineage};
-  for (const auto& tri : surface.triangles()) t.surface_triangles.insert(t.surface_triangles.end(), tri.begin(), tri.end());
-  return t;
+  return {n, c.triangles, surface.num_points(), flat_triangles(surface.triangles()), c.id, c.lineage};
 }
 
 }  // namespace

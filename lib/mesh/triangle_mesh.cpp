@@ -78,4 +78,25 @@ int TriangleMesh::third_vertex(int i, int j) const {
   return -1;
 }
 
+std::vector<int> flat_triangles(const std::vector<Triangle>& triangles) {
+  std::vector<int> out;
+  out.reserve(3 * triangles.size());
+  for (const Triangle& t : triangles) out.insert(out.end(), t.begin(), t.end());
+  return out;
+}
+
+std::vector<Triangle> triangles_from_flat(const std::vector<int>& flat, int num_vertices) {
+  if (flat.size() % 3 != 0)
+    throw MeshError(std::to_string(flat.size()) + " triangle indices, not a multiple of 3");
+  std::vector<Triangle> triangles(flat.size() / 3);
+  for (std::size_t k = 0; k < flat.size(); ++k) {
+    const int v = flat[k];
+    if (v < 0 || v >= num_vertices)
+      throw MeshError("triangle " + std::to_string(k / 3) + " names vertex " + std::to_string(v) + " of " +
+                      std::to_string(num_vertices));
+    triangles[k / 3][k % 3] = v;
+  }
+  return triangles;
+}
+
 }  // namespace activesurf

@@ -48,4 +48,10 @@ class TriangleMesh {
   std::vector<int> ring_triangles_;
 };
 
+// Triangles as files store them: 3 vertex indices per triangle, one after another.
+std::vector<int> flat_triangles(const std::vector<Triangle>& triangles);
+// The inverse, checked: MeshError unless the size is a multiple of 3 and every index names
+// one of num_vertices vertices.
+std::vector<Triangle> triangles_from_flat(const std::vector<int>& flat, int num_vertices);
+
 }  // namespace activesurf

@@ -8,13 +8,6 @@
 
 namespace activesurf {
 
-std::vector<int> flat_triangles(const std::vector<Triangle>& triangles) {
-  std::vector<int> out;
-  out.reserve(3 * triangles.size());
-  for (const Triangle& t : triangles) out.insert(out.end(), t.begin(), t.end());
-  return out;
-}
-
 TrajectoryWriter::CellTopology Simulation::topology(int c) {
   const MechanicsSystem& sys = *cells_.system;
   const CellId id = sys.cell_id(c);
@@ -43,20 +36,11 @@ void Simulation::rebuild_from_frame(const TrajectoryFrame& f, const std::string&
       throw std::runtime_error(cell + " does not have the mesh of its founder in the scenario (level " +
                                std::to_string(spec.level) + "), and the scenario does not remesh");
     if (!founder_mesh) {
-      if (cf.triangles.empty() || cf.triangles.size() % 3 != 0 || cf.positions.size() % 3 != 0)
+      if (cf.triangles.empty() || cf.positions.size() % 3 != 0)
         throw std::runtime_error(cell + " has no control mesh in the file");
       const int n = static_cast<int>(cf.positions.size() / 3);
-      std::vector<Triangle> triangles(cf.triangles.size() / 3);
-      for (std::size_t k = 0; k < triangles.size(); ++k)
-        for (int j = 0; j < 3; ++j) {
-          const int v = cf.triangles[3 * k + j];
-          if (v < 0 || v >= n) throw std::runtime_error(cell + ": a control triangle names vertex " + std::to_string(v) +
-                                                        " of " + std::to_string(n));
-          triangles[k][j] = v;
-        }
       try {
-        validate_closed_manifold(n, triangles);
-        auto mesh = std::make_shared<const TriangleMesh>(n, std::move(triangles));
+        auto mesh = std::make_shared<const TriangleMesh>(n, triangles_from_flat(cf.triangles, n));
         validate_loop_patches(*mesh);
         model = make_cell_on_mesh(std::move(mesh), spec.parameters);
         model.pressure = proto.model.pressure;

@@ -23,9 +23,6 @@ namespace activesurf {
 class DistributedSystem;
 class ReplicatedStateIntegrator;
 
-// Triangles as the trajectory stores them: 3 vertex indices per triangle, one after another.
-std::vector<int> flat_triangles(const std::vector<Triangle>& triangles);
-
 // Runs a scenario: integrates to every output time (IDA stop times or Euler steps), writes
 // a trajectory frame there (HDF5 + XDMF sidecar), stops at t_end or at equilibrium (the
 // shape at rest: no cell's limit surface moves normal to itself, rigid motion removed,

@@ -15,18 +15,14 @@
 #include "geometry/limit_tessellation.hpp"
 #include "io/trajectory_file.hpp"
 #include "mesh/triangle_mesh.hpp"
-#include "simulation/simulation.hpp"  // flat_triangles
 
 using namespace activesurf;
 
 namespace {
 
 TrajectoryWriter::CellTopology topology_of(const CellFrame& c) {
-  std::vector<Triangle> triangles;
-  for (std::size_t k = 0; k + 2 < c.triangles.size(); k += 3)
-    triangles.push_back({c.triangles[k], c.triangles[k + 1], c.triangles[k + 2]});
   const int n = static_cast<int>(c.positions.size() / 3);
-  const TriangleMesh mesh(n, std::move(triangles));
+  const TriangleMesh mesh(n, triangles_from_flat(c.triangles, n));
   const LimitTessellator surface(mesh);  // holds a reference to mesh
   return {n, c.triangles, surface.num_points(), flat_triangles(surface.triangles()), c.id, c.lineage};
 }

@@ -24,10 +24,8 @@ using namespace activesurf;
 namespace {
 
 ControlMesh net_of(const CellFrame& c) {
-  std::vector<Triangle> triangles;
-  for (std::size_t k = 0; k + 2 < c.triangles.size(); k += 3) triangles.push_back({c.triangles[k], c.triangles[k + 1], c.triangles[k + 2]});
   const int n = static_cast<int>(c.positions.size() / 3);
-  return {TriangleMesh(n, std::move(triangles)), Eigen::Map<const Eigen::Matrix3Xd>(c.positions.data(), 3, n)};
+  return {TriangleMesh(n, triangles_from_flat(c.triangles, n)), Eigen::Map<const Eigen::Matrix3Xd>(c.positions.data(), 3, n)};
 }
 
 }  // namespace

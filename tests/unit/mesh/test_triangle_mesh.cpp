@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "mesh/icosphere.hpp"
+#include "mesh/mesh_error.hpp"
 
 using namespace activesurf;
 
@@ -60,4 +61,19 @@ TEST(TriangleMesh, EveryEdgeKnowsBothTriangles) {
       EXPECT_NE(std::find(tri.begin(), tri.end(), e.v1), tri.end());
     }
   }
+}
+
+TEST(TriangleMesh, FlatTrianglesReadBackAsTheMeshsTrianglesAndBadIndicesAreRefused) {
+  const ControlMesh ico = make_icosphere(1);
+  const std::vector<int> flat = flat_triangles(ico.mesh.triangles());
+  ASSERT_EQ(flat.size(), 3u * ico.mesh.num_triangles());
+  EXPECT_EQ(flat[3 * 7 + 2], ico.mesh.triangle(7)[2]);  // triangle by triangle, in order
+  EXPECT_EQ(triangles_from_flat(flat, ico.mesh.num_vertices()), ico.mesh.triangles());
+  std::vector<int> short_by_one(flat.begin(), flat.end() - 1);
+  EXPECT_THROW(triangles_from_flat(short_by_one, ico.mesh.num_vertices()), MeshError);
+  std::vector<int> out_of_range = flat;
+  out_of_range[4] = ico.mesh.num_vertices();
+  EXPECT_THROW(triangles_from_flat(out_of_range, ico.mesh.num_vertices()), MeshError);
+  out_of_range[4] = -1;
+  EXPECT_THROW(triangles_from_flat(out_of_range, ico.mesh.num_vertices()), MeshError);
 }

@@ -13,6 +13,7 @@
 #include <sunlinsol/sunlinsol_spgmr.h>
 
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <cstdio>
 #include <memory>
@@ -25,6 +26,7 @@
 #include "geometry/remesh.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "parallel/owned_preconditioner.hpp"
+#include "bench_mpi.hpp"
 #include "bench_timing.hpp"
 #include "parallel/distributed_system.hpp"
 #include "simulation/scenario.hpp"
@@ -76,16 +78,7 @@ double timed(int calls, F&& f) {
 
 }  // namespace
 
-// Everything between MPI_Init and MPI_Finalize: the preconditioners (PETSc's) free their
-// objects before MPI ends.
-int run(int argc, char** argv) {
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  if (argc < 2) {
-    if (rank == 0) std::fprintf(stderr, "usage: bench_distributed SCENARIO.yaml [key.path=value ...]\n");
-    return 2;
-  }
+int run(int argc, char** argv, int rank, int ranks) {
   const Scenario scenario = read_scenario(argv[1], std::vector<std::string>(argv + 2, argv + argc));
   BuiltSystem built = build_system(scenario);
   MechanicsSystem& s = *built.system;
@@ -221,8 +214,6 @@ int run(int argc, char** argv) {
 }
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  const int code = run(argc, argv);
-  MPI_Finalize();
-  return code;
+  return bench::run_under_mpi(argc, argv, "bench_distributed", "bench_distributed SCENARIO.yaml [key.path=value ...]", 2,
+                              std::numeric_limits<int>::max(), [&](int rank, int ranks) { return run(argc, argv, rank, ranks); });
 }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "bench_mpi.hpp"
 #include "bench_timing.hpp"
 #include "events/division_event.hpp"
 #include "events/remeshing_event.hpp"
@@ -41,19 +42,7 @@ double slowest(F&& f) {
   return t;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  if (argc != 2 && argc != 3) {
-    if (rank == 0)
-      std::fprintf(stderr, "usage: mpirun -np N bench_distributed_events SCENARIO.yaml [REPARAMETRISATION_ITERATIONS]\n");
-    MPI_Finalize();
-    return 2;
-  }
+int run(int argc, char** argv, int rank, int ranks) {
   Scenario s = read_scenario(argv[1]);
   s.growth.cycle_time = 2.0;  // every cell due at once: its cycle time has no spread
   s.growth.spread = 0;
@@ -75,6 +64,13 @@ int main(int argc, char** argv) {
     std::printf("%d ranks, %d cells: remeshing %.2f s (the first time %.2f s), reparametrisation %.2f s, division %.2f s "
                 "(%d cells after)\n",
                 ranks, n, remesh, first_remesh, reparametrise, divide, cells.system->num_cells());
-  MPI_Finalize();
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return bench::run_under_mpi(argc, argv, "bench_distributed_events",
+                              "mpirun -np N bench_distributed_events SCENARIO.yaml [REPARAMETRISATION_ITERATIONS]", 2, 3,
+                              [&](int rank, int ranks) { return run(argc, argv, rank, ranks); });
 }

@@ -383,6 +383,25 @@ def main():
         r = run(driver, [good, "--set", "cells.0.level=2", "--restart", out, "--output", os.path.join(tmp, "z.h5")])
         checks["restart with another mesh is refused"] = r.returncode != 0 and "vertices in the restart file" in r.stderr
 
+        # A restart file whose remeshed cell names a vertex her control points do not have.
+        remeshing = good.replace("good.yaml", "remeshing.yaml")
+        with open(remeshing, "w") as f:
+            f.write("time: {end: 0.25, output_interval: 0.25}\nintegrator: {method: ida}\n"
+                    "cells:\n  - {semi_axes: [2.6, 0.62, 0.62], level: 2, tension: 1.0, bending_modulus: 0.02,"
+                    " viscosity: 1.0, friction: 0.3}\nremeshing: {aspect_ratio: 2.5, method: cgal}\n")
+        remeshed = os.path.join(tmp, "remeshed.h5")
+        r = run(driver, [remeshing, "--output", remeshed])
+        import h5py
+        with h5py.File(remeshed, "r+") as f:
+            had_new_mesh = r.returncode == 0 and "mesh_1" in f["cells/0"]
+            if had_new_mesh:
+                f["cells/0/mesh_1/triangles"][0, 1] = 99999
+        r = run(driver, [remeshing, "--restart", remeshed, "--output", os.path.join(tmp, "rr.h5")])
+        lines = r.stderr.strip().splitlines()
+        checks["restart file with a bad triangle of a remeshed cell: one-line error naming the cell"] = (
+            had_new_mesh and r.returncode == 1 and len(lines) == 1 and "remeshed.h5: cell 0" in lines[0]
+            and "names vertex 99999" in lines[0])
+
         # Kill a longer run after a few frames: every completed frame stays readable.
         killed = os.path.join(tmp, "killed.h5")
         p = subprocess.Popen([driver, good, "--set", "time.end=1000", "--set", "time.output_interval=0.05",

@@ -8,7 +8,8 @@
 # The interaction quadrature without its subdivision: at level 3 its points lie ~0.026 apart,
 # inside the width l = 0.04, and a residual costs a third (docs/performance.md, The sheet at
 # the paper's l~ = 0.04; the doublet's rest state changes by 2e-4, docs/user-guide.md).
-# Hours per run on a 2-core VM.
+# Slow: the first run reached t = 0.136 in 99 min on a 2-core VM, 13.3 GB (docs/performance.md,
+# The sheet at the paper's l~ = 0.04).
 scenario: ../sheet_6x6_fine.yaml
 ranks: 2
 set:

@@ -122,7 +122,10 @@ ReparametrisationReport reparametrise(const TriangleMesh& mesh, const BasisTable
     mass_matrix.makeCompressed();
     // The mass matrix is symmetric positive definite, its pattern the mesh's: a Cholesky
     // factorisation, analysed once.
-    if (!mass_analysed) mass.analyzePattern(mass_matrix), mass_analysed = true;
+    if (!mass_analysed) {
+      mass.analyzePattern(mass_matrix);
+      mass_analysed = true;
+    }
     mass.factorize(mass_matrix);
     if (mass.info() != Eigen::Success) throw std::runtime_error("reparametrisation: singular mass matrix");
     return advection_rate(table, Y, V, m, mass);

@@ -17,6 +17,7 @@ from checks import SANITIZED, SLOWDOWN, report  # noqa: E402
 import time
 import xml.etree.ElementTree as ET
 
+import h5py
 import numpy as np
 
 GOOD = """time: {end: 2.0, output_interval: 0.25}
@@ -200,7 +201,6 @@ def main():
             and Trajectory(before).cells[0]["positions"].shape[1] == 162)
         xdmf = os.path.join(tmp, "run.xdmf")
         root = ET.parse(xdmf).getroot()
-        import h5py
 
         ok = True
         with h5py.File(out, "r") as f:
@@ -391,7 +391,6 @@ def main():
                     " viscosity: 1.0, friction: 0.3}\nremeshing: {aspect_ratio: 2.5, method: cgal}\n")
         remeshed = os.path.join(tmp, "remeshed.h5")
         r = run(driver, [remeshing, "--output", remeshed])
-        import h5py
         with h5py.File(remeshed, "r+") as f:
             had_new_mesh = r.returncode == 0 and "mesh_1" in f["cells/0"]
             if had_new_mesh:

@@ -47,9 +47,10 @@ struct LinearSolverOptions {
   OwnedBlocks distributed_blocks = OwnedBlocks::rank;
   // OwnedBlocks::petsc: PETSc's options for its preconditioner (PETSc's own syntax; the
   // environment's PETSC_OPTIONS are read after them and win). The default, measured best
-  // (docs/performance.md, PETSc): restricted additive Schwarz over the ranks' blocks, each
-  // grown by one layer of matrix neighbours, factorised by UMFPACK.
-  std::string petsc_options = "-pc_type gasm -pc_gasm_overlap 1 -sub_pc_type lu -sub_pc_factor_mat_solver_type umfpack";
+  // (docs/performance.md, PETSc): MUMPS's distributed LU of the whole matrix — exact, so
+  // GMRES's iterations do not depend on the partition, and lighter than the rank blocks'
+  // UMFPACK factors, whose fill across the contacts each rank holds alone.
+  std::string petsc_options = "-pc_type lu -pc_factor_mat_solver_type mumps";
 };
 
 // "auto", "klu", "umfpack" or "krylov"; throws std::invalid_argument naming the choices.

@@ -1,7 +1,8 @@
 #pragma once
 // PETSc's preconditioners on the distributed Newton matrix (OwnedBlocks::petsc): the owned rows
 // copied into a PETSc parallel AIJ matrix, any PETSc PC chosen by PETSc's own options (e.g.
-// "-pc_type gasm -pc_gasm_overlap 1 -sub_pc_type lu", or "-pc_type fieldsplit" with the
+// "-pc_type lu -pc_factor_mat_solver_type mumps", "-pc_type gasm -pc_gasm_overlap 1
+// -sub_pc_type lu -sub_pc_factor_mat_solver_type umfpack", or "-pc_type fieldsplit" with the
 // fields "x" (positions) and "p" (pressures) set here). Built only when PETSc is found
 // (otherwise petsc_preconditioner_absent.cpp stands in); measured against our own
 // preconditioners in docs/performance.md.

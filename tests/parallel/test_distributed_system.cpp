@@ -257,8 +257,9 @@ TEST(DistributedCellSchwarz, IsTheSerialOverlappingPreconditionerOnEveryPartitio
 // numbering (each rank's unknowns contiguous, where the global layout interleaves ranks'
 // cells): block Jacobi with exact LU must then be our rank block, to round-off — on the
 // square of four and on two far-apart pairs, whose ranks own cells {0, 2} and {1, 3}. The
-// default, restricted additive Schwarz over the ranks' blocks grown by one layer of matrix
-// neighbours, is exact on one rank and nearer the inverse than the rank block on more.
+// default, MUMPS's LU of the whole matrix, is exact on every partition; restricted additive
+// Schwarz over the ranks' blocks grown by one layer of matrix neighbours is exact on one rank
+// and nearer the inverse than the rank block on more.
 namespace {
 
 struct Applied {
@@ -281,7 +282,7 @@ Applied apply_preconditioner(OwnedPreconditioner& P, Distributed& d, const std::
 
 }  // namespace
 
-TEST(PetscPreconditioner, BlockJacobiIsTheRankBlockAndTheDefaultOverlapDoesBetter) {
+TEST(PetscPreconditioner, BlockJacobiIsTheRankBlockTheOverlapDoesBetterAndTheDefaultIsExact) {
   if (!petsc_built()) GTEST_SKIP() << "this build has no PETSc";
   const std::vector<Eigen::Vector3d> pairs = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 0, 0),
                                               Eigen::Vector3d(2.25, 0, 0), Eigen::Vector3d(12.25, 0, 0)};
@@ -294,9 +295,12 @@ TEST(PetscPreconditioner, BlockJacobiIsTheRankBlockAndTheDefaultOverlapDoesBette
     // UMFPACK, as ours: PETSc's own LU does not pivot, and the pressure rows' diagonal is zero.
     OwnedPreconditioner block_jacobi(OwnedBlocks::petsc,
                                      "-pc_type bjacobi -sub_pc_type lu -sub_pc_factor_mat_solver_type umfpack");
-    OwnedPreconditioner schwarz(OwnedBlocks::petsc, LinearSolverOptions{}.petsc_options);
+    OwnedPreconditioner schwarz(OwnedBlocks::petsc,
+                                "-pc_type gasm -pc_gasm_overlap 1 -sub_pc_type lu -sub_pc_factor_mat_solver_type umfpack");
+    OwnedPreconditioner by_default(OwnedBlocks::petsc, LinearSolverOptions{}.petsc_options);
     const Applied by_rank = apply_preconditioner(rank_block, d, A), by_jacobi = apply_preconditioner(block_jacobi, d, A),
-                  by_schwarz = apply_preconditioner(schwarz, d, A);
+                  by_schwarz = apply_preconditioner(schwarz, d, A), exact = apply_preconditioner(by_default, d, A);
+    EXPECT_LT(exact.miss, 1e-9) << "the default (a distributed LU) solves exactly on any partition";
     double diff = 0, size = 0;
     for (std::size_t i = 0; i < by_rank.z.size(); ++i) {
       diff = std::max(diff, std::abs(by_jacobi.z[i] - by_rank.z[i]));

@@ -75,8 +75,11 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
     system.matrix(t, y.data(), zero.data(), 0.0, 1.0, A);
     return true;
   }) == 0;
-  const bool factored =
-      assembled && collective_callback(system.comm(), data.error, [&] { return blocks.factor(system, A); }) == 0;
+  // -1: the factorisation threw somewhere (a preconditioner's set-up error, e.g. PETSc's
+  // options); 1: it returned false (a singular block).
+  const int factor_verdict =
+      assembled ? collective_callback(system.comm(), data.error, [&] { return blocks.factor(system, A); }) : 1;
+  const bool factored = assembled && factor_verdict == 0;
   SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, krylov.krylov_dimension, ctx);
   // Created on every rank or on none: SPGMR allocates locally, and a rank without it must not
   // leave the others in the solve's reductions.
@@ -105,6 +108,7 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   if (status != 0) {
     const std::string here = data.error.empty() ? "" : " (on this rank: " + data.error + ")";
     if (!assembled) throw SolverError("the instantaneous flow: the assembly failed on a rank" + here);
+    if (!factored && factor_verdict < 0) throw SolverError("the instantaneous flow's preconditioner" + here);
     if (!factored) throw SolverError("the instantaneous flow: a velocity block is singular on a rank" + here);
     if (!created) throw SolverError("the instantaneous flow: SUNLinSol_SPGMR could not be created on a rank");
     throw SolverError("the instantaneous flow (GMRES with the velocity blocks) failed with return code " +

@@ -2,6 +2,8 @@
 
 #include <petscksp.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -13,8 +15,25 @@
 namespace activesurf {
 namespace {
 
+// PETSc's first message of its latest error (an unknown solver type, a malformed option),
+// kept by our error handler instead of PETSc's page of traceback on stderr, for the one line
+// our error names.
+std::string& last_petsc_message() {
+  static std::string message;
+  return message;
+}
+
+PetscErrorCode keep_message(MPI_Comm, int, const char*, const char*, PetscErrorCode code, PetscErrorType kind,
+                            const char* message, void*) {
+  if (kind == PETSC_ERROR_INITIAL) last_petsc_message() = message ? message : "";
+  return code;
+}
+
 void check_petsc(PetscErrorCode code, const char* call) {
-  if (code != 0) throw SolverError(std::string("PETSc: ") + call + " failed with error code " + std::to_string(code));
+  if (code == 0) return;
+  const std::string& why = last_petsc_message();
+  throw SolverError(std::string("PETSc: ") + call + " failed (error code " + std::to_string(code) + ")" +
+                    (why.empty() ? "" : ": " + why));
 }
 
 // PETSc is initialised once per process, after MPI (then it leaves MPI_Finalize to us), and
@@ -24,9 +43,44 @@ void initialise_petsc() {
     PetscBool done = PETSC_FALSE;
     check_petsc(PetscInitialized(&done), "PetscInitialized");
     if (!done) check_petsc(PetscInitializeNoArguments(), "PetscInitializeNoArguments");
+    check_petsc(PetscPushErrorHandler(keep_message, nullptr), "PetscPushErrorHandler");
     return true;
   }();
   (void)initialised;
+}
+
+// The option names of a PETSc option string ("-pc_type lu -pc_gasm_overlap 1" -> pc_type,
+// pc_gasm_overlap): a word starting with '-' and then not a digit or '.' (a negative value).
+std::vector<std::string> option_names(const std::string& options) {
+  std::vector<std::string> names;
+  std::size_t i = 0;
+  while (i < options.size()) {
+    const std::size_t start = options.find_first_not_of(" \t\n", i);
+    if (start == std::string::npos) break;
+    const std::size_t end = std::min(options.find_first_of(" \t\n", start), options.size());
+    const std::string word = options.substr(start, end - start);
+    if (word.size() > 1 && word[0] == '-' && !std::isdigit(static_cast<unsigned char>(word[1])) && word[1] != '.')
+      names.push_back(word.substr(1));
+    i = end;
+  }
+  return names;
+}
+
+// Our options that PETSc never read (misspelt, or not an option of the chosen preconditioner)
+// would be silently ignored: refused instead, once the preconditioner is set up (the
+// subdomain solvers read theirs only then). Not where the environment's PETSC_OPTIONS are
+// set: they may choose another preconditioner, leaving ours unread on purpose (PETSc's own
+// -options_left reports there).
+void refuse_unused(const std::string& options) {
+  std::string unused;
+  for (const std::string& name : option_names(options)) {
+    PetscBool used = PETSC_FALSE;
+    check_petsc(PetscOptionsUsed(nullptr, name.c_str(), &used), "PetscOptionsUsed");
+    if (!used) unused += (unused.empty() ? "-" : ", -") + name;
+  }
+  if (!unused.empty())
+    throw SolverError("integrator.petsc_options: PETSc did not use " + unused +
+                      " (misspelt, or not an option of the chosen preconditioner)");
 }
 
 }  // namespace
@@ -39,6 +93,7 @@ struct PetscPreconditioner::State {
   PC pc = nullptr;
   Vec r = nullptr, z = nullptr;
   IS positions = nullptr, pressures = nullptr;
+  bool options_checked = false;  // since the last PCSetFromOptions
 
   void clear() {
     if (pc) PCDestroy(&pc);
@@ -47,6 +102,7 @@ struct PetscPreconditioner::State {
     if (z) VecDestroy(&z);
     if (positions) ISDestroy(&positions);
     if (pressures) ISDestroy(&pressures);
+    options_checked = false;
   }
   ~State() { clear(); }
 };
@@ -117,7 +173,7 @@ bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<do
     if (const char* env = std::getenv("PETSC_OPTIONS"))
       check_petsc(PetscOptionsInsertString(nullptr, env), "PetscOptionsInsertString (PETSC_OPTIONS)");
     check_petsc(PCCreate(comm, &s.pc), "PCCreate");
-    check_petsc(PCSetFromOptions(s.pc), "PCSetFromOptions");
+    check_petsc(PCSetFromOptions(s.pc), "PCSetFromOptions (integrator.petsc_options, PETSC_OPTIONS)");
     PetscBool split = PETSC_FALSE;
     check_petsc(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(s.pc), PCFIELDSPLIT, &split), "PetscObjectTypeCompare");
     if (split) {
@@ -128,8 +184,16 @@ bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<do
   check_petsc(MatSetValuesCOO(s.A, values.data(), INSERT_VALUES), "MatSetValuesCOO");
   check_petsc(PCSetOperators(s.pc, s.A, s.A), "PCSetOperators");
   // PCSetUpOnBlocks: the subdomain solvers (GASM's, block Jacobi's) factorise here, not at
-  // the first solve.
-  if (PCSetUp(s.pc) != 0 || PCSetUpOnBlocks(s.pc) != 0) return false;
+  // the first solve. A failed factorisation is a failed reason, not an error code; an error
+  // code is a wrong option or a PETSc without the solver named.
+  const bool first = !s.options_checked;
+  check_petsc(PCSetUp(s.pc), "PCSetUp (integrator.petsc_options, PETSC_OPTIONS)");
+  check_petsc(PCSetUpOnBlocks(s.pc), "PCSetUpOnBlocks");
+  if (first) {
+    const char* env = std::getenv("PETSC_OPTIONS");
+    if (!env || !*env) refuse_unused(options_);
+    s.options_checked = true;
+  }
   PCFailedReason reason = PC_NOERROR;
   check_petsc(PCGetFailedReasonRank(s.pc, &reason), "PCGetFailedReasonRank");
   int failed = reason != PC_NOERROR ? 1 : 0;

@@ -322,6 +322,35 @@ TEST(PetscPreconditioner, BlockJacobiIsTheRankBlockTheOverlapDoesBetterAndTheDef
   }
 }
 
+// A PETSc option that PETSc never reads (misspelt) and a preconditioner PETSc does not have
+// are errors naming the option, on every rank, not a silently ignored setting or PETSc's
+// traceback.
+TEST(PetscPreconditioner, RefusesAnUnreadOptionAndAnUnknownTypeByName) {
+  if (!petsc_built()) GTEST_SKIP() << "this build has no PETSc";
+  if (std::getenv("PETSC_OPTIONS")) GTEST_SKIP() << "PETSC_OPTIONS is set: our options may be overridden";
+  const TestSystem t = make_test_system(square_of_four(), 1, true);
+  Distributed d = distribute(t);
+  std::vector<double> A;
+  d.system->matrix(0.3, d.y.data(), d.yp.data(), 1.0, 4.0, A);
+  const auto message = [&](const std::string& options) -> std::string {
+    OwnedPreconditioner P(OwnedBlocks::petsc, options);
+    try {
+      P.factor(*d.system, A);
+    } catch (const SolverError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const auto names = [&](const std::string& options, const std::string& part) {
+    const std::string m = message(options);
+    EXPECT_NE(m.find(part), std::string::npos) << options << ": " << m;
+  };
+  names("-pc_type lu -pc_factor_mat_solver_tpye mumps", "did not use -pc_factor_mat_solver_tpye");
+  names("-pc_type lu -pc_factor_mat_solver_type nosuch", "solver type nosuch");
+  names("-pc_type nosuch", "PC type nosuch");
+  EXPECT_EQ(message(LinearSolverOptions{}.petsc_options), "") << "the default's every option is read";
+}
+
 // A callback's verdict is the worst of any rank's, the same on all (so no rank goes on
 // while another stops): a throw anywhere is fatal (-1) with its message kept where it was
 // thrown; a false anywhere, without a throw, recoverable (1); true everywhere, 0.

@@ -25,12 +25,16 @@
 namespace activesurf {
 namespace {
 
-std::string preconditioner_description(OwnedBlocks kind) {
-  switch (kind) {
+std::string preconditioner_description(const LinearSolverOptions& options) {
+  switch (options.distributed_blocks) {
     case OwnedBlocks::rank: return "each rank's block";
     case OwnedBlocks::cells: return "each cell's block";
     case OwnedBlocks::overlap: return "each cell's block with one layer of overlap";
-    case OwnedBlocks::petsc: return "PETSc's (PETSC_OPTIONS)";
+    case OwnedBlocks::petsc: {
+      const char* env = std::getenv("PETSC_OPTIONS");
+      return "PETSc's \"" + options.petsc_options + "\"" +
+             (env && *env ? std::string(", then PETSC_OPTIONS \"") + env + "\"" : std::string());
+    }
   }
   return "?";
 }
@@ -171,7 +175,7 @@ int run(int argc, char** argv, MpiSession& mpi, const std::string& program,
     const std::string solver =
         mpi.size > 1 || distributed
             ? "distributed over " + std::to_string(mpi.size) + " rank(s), GMRES preconditioned by " +
-                  preconditioner_description(scenario.ida.linear_solver.distributed_blocks) + ", cells moved " +
+                  preconditioner_description(scenario.ida.linear_solver) + ", cells moved " +
                   std::to_string(sim.repartitions()) + " times as the contacts changed"
             : "linear solver: " + linear_solver_name(resolve_linear_solver(scenario.ida.linear_solver, sim.system().size())) +
                   (scenario.ida.linear_solver.krylov_overlap > 0

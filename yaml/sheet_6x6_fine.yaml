@@ -5,9 +5,11 @@
 #   D = D~ / (r_min l) = 0.1 / (0.12 x 0.04) = 20.833
 # The interaction rule on 4 sub-triangles per element puts its points closer than l, as in
 # the level-3 doublets (yaml/sweeps/doublet_cap_theory.yaml). Meant for distributed runs
-# (docs/performance.md, Memory), e.g.
+# (docs/performance.md, Memory), e.g. with MUMPS's distributed LU in a build with PETSc (a
+# third less memory than the default rank blocks; `cells` is leaner still but needs far more
+# GMRES iterations):
 #   mpirun -np 2 build/drivers/activesurf-run yaml/sheet_6x6_fine.yaml \
-#       --set integrator.distributed_preconditioner=overlap
+#       --set integrator.distributed_preconditioner=petsc
 time:
   end: 40.0
   output_interval: 1.0

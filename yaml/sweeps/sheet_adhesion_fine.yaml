@@ -9,7 +9,8 @@
 # inside the width l = 0.04, and a residual costs a third (docs/performance.md, The sheet at
 # the paper's l~ = 0.04; the doublet's rest state changes by 2e-4, docs/user-guide.md).
 # Slow: the first run reached t = 0.136 in 99 min on a 2-core VM, 13.3 GB (docs/performance.md,
-# The sheet at the paper's l~ = 0.04).
+# The sheet at the paper's l~ = 0.04); in a build with PETSc, `integrator.distributed_preconditioner:
+# petsc` (MUMPS) added to `set:` holds a third less (7.6 GB at t = 0.05).
 scenario: ../sheet_6x6_fine.yaml
 ranks: 2
 set:

@@ -50,6 +50,5 @@ TEST_P(DistributedEulerSteps, EqualTheSerialSchemesStepsOnAnAdheringCluster) {
   if (rank() == 0) std::printf("distributed: %s\nserial: %s\n", s.summary().c_str(), serial.statistics().summary().c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedEulerSteps,
-                         ::testing::Values(OwnedBlocks::rank, OwnedBlocks::cells, OwnedBlocks::overlap),
+INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedEulerSteps, ::testing::ValuesIn(distributed_preconditioners()),
                          [](const auto& p) { return owned_blocks_name(p.param); });

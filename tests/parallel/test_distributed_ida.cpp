@@ -74,8 +74,7 @@ TEST_P(DistributedIda, ASingularVelocityBlockOnOneRankIsAnErrorOnEveryRank) {
   EXPECT_NE(message.find("singular"), std::string::npos) << "rank " << rank() << ": '" << message << "'";
 }
 
-INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedIda,
-                         ::testing::Values(OwnedBlocks::rank, OwnedBlocks::cells, OwnedBlocks::overlap),
+INSTANTIATE_TEST_SUITE_P(Preconditioners, DistributedIda, ::testing::ValuesIn(distributed_preconditioners()),
                          [](const auto& p) { return owned_blocks_name(p.param); });
 
 // Rebalancing mid-run: cells 0-2 and 1-3 adhere in two far-apart pairs; started while the

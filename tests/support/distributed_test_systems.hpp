@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "parallel/distributed_system.hpp"
+#include "parallel/petsc_preconditioner.hpp"
 #include "support/test_systems.hpp"
 
 namespace activesurf::testing {
@@ -57,6 +58,14 @@ inline int total_ghosts(const DistributedSystem& d) {
 // Four cells on a square, each adhering to two neighbours.
 inline std::vector<Eigen::Vector3d> square_of_four() {
   return {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2.25, 0, 0), Eigen::Vector3d(0, 2.25, 0), Eigen::Vector3d(2.25, 2.25, 0)};
+}
+
+// Every distributed preconditioner this build has (PETSc's, at its default options, only in a
+// build that found PETSc), for the trajectory tests' parameters.
+inline std::vector<OwnedBlocks> distributed_preconditioners() {
+  std::vector<OwnedBlocks> kinds = {OwnedBlocks::rank, OwnedBlocks::cells, OwnedBlocks::overlap};
+  if (petsc_built()) kinds.push_back(OwnedBlocks::petsc);
+  return kinds;
 }
 
 }  // namespace activesurf::testing

@@ -108,7 +108,7 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   if (status != 0) {
     const std::string here = data.error.empty() ? "" : " (on this rank: " + data.error + ")";
     if (!assembled) throw SolverError("the instantaneous flow: the assembly failed on a rank" + here);
-    if (!factored && factor_verdict < 0) throw SolverError("the instantaneous flow's preconditioner" + here);
+    if (!factored && factor_verdict < 0) throw SolverError("the instantaneous flow: the preconditioner failed on a rank" + here);
     if (!factored) throw SolverError("the instantaneous flow: a velocity block is singular on a rank" + here);
     if (!created) throw SolverError("the instantaneous flow: SUNLinSol_SPGMR could not be created on a rank");
     throw SolverError("the instantaneous flow (GMRES with the velocity blocks) failed with return code " +

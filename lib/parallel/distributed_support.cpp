@@ -79,7 +79,7 @@ void distributed_instantaneous_flow(DistributedSystem& system, double t, std::ve
   // options); 1: it returned false (a singular block).
   const int factor_verdict =
       assembled ? collective_callback(system.comm(), data.error, [&] { return blocks.factor(system, A); }) : 1;
-  const bool factored = assembled && factor_verdict == 0;
+  const bool factored = factor_verdict == 0;
   SUNLinearSolver ls = SUNLinSol_SPGMR(b, SUN_PREC_RIGHT, krylov.krylov_dimension, ctx);
   // Created on every rank or on none: SPGMR allocates locally, and a rank without it must not
   // leave the others in the solve's reductions.

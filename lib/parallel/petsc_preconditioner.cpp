@@ -2,8 +2,6 @@
 
 #include <petscksp.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -49,21 +47,19 @@ void initialise_petsc() {
   (void)initialised;
 }
 
-// The option names of a PETSc option string ("-pc_type lu -pc_gasm_overlap 1" -> pc_type,
-// pc_gasm_overlap): a word starting with '-' and then not a digit or '.' (a negative value).
+// The option names of a PETSc option string, by PETSc's own parser: a database of these
+// options alone, all of them unread, so "left" lists every name (without its '-').
 std::vector<std::string> option_names(const std::string& options) {
-  std::vector<std::string> names;
-  std::size_t i = 0;
-  while (i < options.size()) {
-    const std::size_t start = options.find_first_not_of(" \t\n", i);
-    if (start == std::string::npos) break;
-    const std::size_t end = std::min(options.find_first_of(" \t\n", start), options.size());
-    const std::string word = options.substr(start, end - start);
-    if (word.size() > 1 && word[0] == '-' && !std::isdigit(static_cast<unsigned char>(word[1])) && word[1] != '.')
-      names.push_back(word.substr(1));
-    i = end;
-  }
-  return names;
+  PetscOptions parsed = nullptr;
+  check_petsc(PetscOptionsCreate(&parsed), "PetscOptionsCreate");
+  check_petsc(PetscOptionsInsertString(parsed, options.c_str()), "PetscOptionsInsertString (integrator.petsc_options)");
+  PetscInt n = 0;
+  char **names = nullptr, **values = nullptr;
+  check_petsc(PetscOptionsLeftGet(parsed, &n, &names, &values), "PetscOptionsLeftGet");
+  std::vector<std::string> out(names, names + n);
+  check_petsc(PetscOptionsLeftRestore(parsed, &n, &names, &values), "PetscOptionsLeftRestore");
+  check_petsc(PetscOptionsDestroy(&parsed), "PetscOptionsDestroy");
+  return out;
 }
 
 // Our options that PETSc never read (misspelt, or not an option of the chosen preconditioner)
@@ -93,7 +89,6 @@ struct PetscPreconditioner::State {
   PC pc = nullptr;
   Vec r = nullptr, z = nullptr;
   IS positions = nullptr, pressures = nullptr;
-  bool options_checked = false;  // since the last PCSetFromOptions
 
   void clear() {
     if (pc) PCDestroy(&pc);
@@ -102,7 +97,6 @@ struct PetscPreconditioner::State {
     if (z) VecDestroy(&z);
     if (positions) ISDestroy(&positions);
     if (pressures) ISDestroy(&pressures);
-    options_checked = false;
   }
   ~State() { clear(); }
 };
@@ -117,7 +111,9 @@ bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<do
   State& s = *state_;
   const MechanicsSystem& local = system.local();
   const MPI_Comm comm = system.comm();
-  if (s.pattern_of != local.block_pattern()) {
+  const char* env = std::getenv("PETSC_OPTIONS");
+  const bool created = s.pattern_of != local.block_pattern();
+  if (created) {
     s.clear();
     s.pattern_of = local.block_pattern();
     // PETSc's numbering: each rank's owned unknowns contiguous, ranks in order (the global
@@ -170,8 +166,7 @@ bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<do
     // two preconditioners of one process (tests) do not see each other's settings.
     check_petsc(PetscOptionsClear(nullptr), "PetscOptionsClear");
     check_petsc(PetscOptionsInsertString(nullptr, options_.c_str()), "PetscOptionsInsertString (the options)");
-    if (const char* env = std::getenv("PETSC_OPTIONS"))
-      check_petsc(PetscOptionsInsertString(nullptr, env), "PetscOptionsInsertString (PETSC_OPTIONS)");
+    if (env) check_petsc(PetscOptionsInsertString(nullptr, env), "PetscOptionsInsertString (PETSC_OPTIONS)");
     check_petsc(PCCreate(comm, &s.pc), "PCCreate");
     check_petsc(PCSetFromOptions(s.pc), "PCSetFromOptions (integrator.petsc_options, PETSC_OPTIONS)");
     PetscBool split = PETSC_FALSE;
@@ -186,14 +181,9 @@ bool PetscPreconditioner::factor(DistributedSystem& system, const std::vector<do
   // PCSetUpOnBlocks: the subdomain solvers (GASM's, block Jacobi's) factorise here, not at
   // the first solve. A failed factorisation is a failed reason, not an error code; an error
   // code is a wrong option or a PETSc without the solver named.
-  const bool first = !s.options_checked;
   check_petsc(PCSetUp(s.pc), "PCSetUp (integrator.petsc_options, PETSC_OPTIONS)");
   check_petsc(PCSetUpOnBlocks(s.pc), "PCSetUpOnBlocks");
-  if (first) {
-    const char* env = std::getenv("PETSC_OPTIONS");
-    if (!env || !*env) refuse_unused(options_);
-    s.options_checked = true;
-  }
+  if (created && (!env || !*env)) refuse_unused(options_);
   PCFailedReason reason = PC_NOERROR;
   check_petsc(PCGetFailedReasonRank(s.pc, &reason), "PCGetFailedReasonRank");
   int failed = reason != PC_NOERROR ? 1 : 0;
